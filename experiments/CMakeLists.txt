@@ -1,0 +1,26 @@
+# The tool and the benchmarks link every layer that is built.
+set(MPTEB_ALL_LIBS "")
+foreach(lib experiments_lib planners sim predictors edges vertices framework)
+  if(TARGET mpteb::${lib})
+    list(APPEND MPTEB_ALL_LIBS mpteb::${lib})
+  endif()
+endforeach()
+
+add_executable(mpteb
+  mpteb_main.cc
+  pending_commands.cc
+  plan_command.cc
+)
+target_compile_options(mpteb PRIVATE ${MPTEB_WARNINGS})
+target_include_directories(mpteb PRIVATE ${PROJECT_SOURCE_DIR})
+target_link_libraries(mpteb PRIVATE ${MPTEB_ALL_LIBS} CLI11::CLI11)
+install(TARGETS mpteb RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+
+if(MPTEB_BUILD_BENCHMARKS)
+  # Every bench_*.cc in experiments/bench/ adds cases to mpteb_bench.
+  file(GLOB MPTEB_BENCH_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/bench/bench_*.cc)
+  add_executable(mpteb_bench ${MPTEB_BENCH_SOURCES})
+  target_compile_options(mpteb_bench PRIVATE ${MPTEB_WARNINGS})
+  target_include_directories(mpteb_bench PRIVATE ${PROJECT_SOURCE_DIR})
+  target_link_libraries(mpteb_bench PRIVATE ${MPTEB_ALL_LIBS} benchmark::benchmark_main)
+endif()
