@@ -1,3 +1,12 @@
+# Pieces of the experiments layer that the tool, tests and benchmarks share.
+add_library(mpteb_experiments_lib
+  chain_scene.cc
+)
+add_library(mpteb::experiments_lib ALIAS mpteb_experiments_lib)
+target_compile_options(mpteb_experiments_lib PRIVATE ${MPTEB_WARNINGS})
+target_include_directories(mpteb_experiments_lib PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(mpteb_experiments_lib PUBLIC mpteb::edges mpteb::vertices mpteb::framework)
+
 # The tool and the benchmarks link every layer that is built.
 set(MPTEB_ALL_LIBS "")
 foreach(lib experiments_lib planners sim predictors edges vertices framework)

@@ -1,0 +1,11 @@
+mpteb_add_library(edges
+  SOURCES
+    builtin_edges.cc
+  HEADERS
+    builtin_edges.h
+    edge_shortest_path.h
+    edge_time_optimal.h
+  PUBLIC_DEPS
+    mpteb::vertices
+    mpteb::framework
+)

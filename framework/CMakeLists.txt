@@ -1,0 +1,30 @@
+mpteb_add_library(framework
+  SOURCES
+    edge.cc
+    edge_config.cc
+    edge_registry.cc
+    graph.cc
+    obstacles.cc
+    optimizer.cc
+    problem_builder.cc
+    vertex.cc
+    yaml_util.cc
+  HEADERS
+    edge.h
+    edge_config.h
+    edge_registry.h
+    geometry.h
+    graph.h
+    input_error.h
+    obstacles.h
+    optimizer.h
+    penalties.h
+    problem_builder.h
+    version.h
+    vertex.h
+    yaml_util.h
+  PUBLIC_DEPS
+    Ceres::ceres
+    Eigen3::Eigen
+    yaml-cpp
+)

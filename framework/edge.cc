@@ -1,0 +1,72 @@
+#include "framework/edge.h"
+
+namespace mpteb {
+
+ceres::LossFunction* RobustLoss::MakeLossFunction() const {
+  switch (type) {
+    case Type::kNone:
+      return nullptr;
+    case Type::kHuber:
+      return new ceres::HuberLoss(scale);
+    case Type::kCauchy:
+      return new ceres::CauchyLoss(scale);
+    case Type::kSoftLOne:
+      return new ceres::SoftLOneLoss(scale);
+  }
+  return nullptr;
+}
+
+EdgeBase::EdgeBase(std::vector<VertexBase*> vertices, int num_residuals)
+    : vertices_(std::move(vertices)),
+      num_residuals_(num_residuals),
+      weights_(num_residuals, 1.0) {
+  CHECK_GT(num_residuals, 0);
+  for (const VertexBase* v : vertices_) CHECK(v != nullptr);
+}
+
+void EdgeBase::SetWeight(double weight) {
+  CHECK(std::isfinite(weight) && weight >= 0.0) << "weight " << weight;
+  weights_.assign(num_residuals_, weight);
+}
+
+void EdgeBase::SetWeights(const std::vector<double>& weights) {
+  CHECK_EQ(static_cast<int>(weights.size()), num_residuals_);
+  for (double w : weights) CHECK(std::isfinite(w) && w >= 0.0) << "weight " << w;
+  weights_ = weights;
+}
+
+void EdgeBase::ScaleWeights(double factor) {
+  CHECK(std::isfinite(factor) && factor >= 0.0) << "factor " << factor;
+  for (double& w : weights_) w *= factor;
+}
+
+std::unique_ptr<ceres::CostFunction> EdgeBase::MakeCostFunction(
+    double weight_scale) const {
+  CHECK(std::isfinite(weight_scale) && weight_scale >= 0.0) << weight_scale;
+  std::vector<double> sqrt_weights(weights_.size());
+  for (size_t i = 0; i < weights_.size(); ++i) {
+    sqrt_weights[i] = std::sqrt(weights_[i] * weight_scale);
+  }
+  return MakeWeightedCostFunction(sqrt_weights);
+}
+
+std::vector<double> EdgeBase::ComputeError() const {
+  std::vector<double> error(num_residuals_);
+  ComputeError(error.data());
+  return error;
+}
+
+double EdgeBase::Cost() const {
+  const std::vector<double> error = ComputeError();
+  double squared = 0.0;
+  for (int i = 0; i < num_residuals_; ++i) {
+    squared += weights_[i] * error[i] * error[i];
+  }
+  std::unique_ptr<ceres::LossFunction> loss(loss_.MakeLossFunction());
+  if (loss == nullptr) return 0.5 * squared;
+  double rho[3];
+  loss->Evaluate(squared, rho);
+  return 0.5 * rho[0];
+}
+
+}  // namespace mpteb

@@ -1,0 +1,169 @@
+#ifndef MPTEB_FRAMEWORK_EDGE_H_
+#define MPTEB_FRAMEWORK_EDGE_H_
+
+#include <array>
+#include <cmath>
+#include <memory>
+#include <tuple>
+#include <utility>
+#include <vector>
+
+#include "ceres/autodiff_cost_function.h"
+#include "ceres/cost_function.h"
+#include "ceres/loss_function.h"
+#include "framework/vertex.h"
+#include "glog/logging.h"
+
+namespace mpteb {
+
+// A robust loss applied to an edge's weighted squared error.
+struct RobustLoss {
+  enum class Type { kNone, kHuber, kCauchy, kSoftLOne };
+  Type type = Type::kNone;
+  // The loss' scale a (Ceres' convention: quadratic below a^2).
+  double scale = 1.0;
+
+  // A new ceres::LossFunction (caller owns), or nullptr for kNone.
+  ceres::LossFunction* MakeLossFunction() const;
+};
+
+// A cost term of fixed arity.  Its error e (NumResiduals() values, physical
+// units) is computed by a functor; the solver minimises
+//   cost = 1/2 * rho( sum_i w_i * e_i^2 )
+// with per-residual weights w_i >= 0 and an optional robust loss rho (Ceres'
+// convention, hence the 1/2).  The weight is applied outside the functor, so
+// the functor stays in physical units and can be tested on its own.
+class EdgeBase {
+ public:
+  EdgeBase(std::vector<VertexBase*> vertices, int num_residuals);
+  virtual ~EdgeBase() = default;
+  EdgeBase(const EdgeBase&) = delete;
+  EdgeBase& operator=(const EdgeBase&) = delete;
+
+  // Registry name ("velocity") and group ("kinematics"); cost reports and
+  // ablation switches use them.
+  virtual const char* Name() const = 0;
+  virtual const char* Group() const = 0;
+
+  int NumResiduals() const { return num_residuals_; }
+  const std::vector<VertexBase*>& vertices() const { return vertices_; }
+  VertexBase* vertex(int i) const { return vertices_.at(i); }
+  // Block size of each vertex as the edge's functor sees it.
+  virtual std::vector<int> ParameterBlockSizes() const = 0;
+
+  // Same weight on every residual.
+  void SetWeight(double weight);
+  void SetWeights(const std::vector<double>& weights);
+  // Multiplies every weight (teb's weight_adapt_factor, ablation scales).
+  void ScaleWeights(double factor);
+  const std::vector<double>& weights() const { return weights_; }
+
+  void set_loss(const RobustLoss& loss) { loss_ = loss; }
+  const RobustLoss& loss() const { return loss_; }
+
+  // Cost function with the weights (times weight_scale) applied; the caller
+  // owns it.
+  std::unique_ptr<ceres::CostFunction> MakeCostFunction(
+      double weight_scale = 1.0) const;
+  // Cost function of the bare functor: residuals are the error e.
+  virtual std::unique_ptr<ceres::CostFunction> MakeErrorFunction() const = 0;
+
+  // e at the vertices' current values.
+  virtual void ComputeError(double* error) const = 0;
+  std::vector<double> ComputeError() const;
+  // The edge's cost at the current values, as the solver sees it.
+  double Cost() const;
+
+ protected:
+  virtual std::unique_ptr<ceres::CostFunction> MakeWeightedCostFunction(
+      const std::vector<double>& sqrt_weights) const = 0;
+
+ private:
+  std::vector<VertexBase*> vertices_;
+  int num_residuals_;
+  std::vector<double> weights_;
+  RobustLoss loss_;
+};
+
+namespace internal {
+
+// Multiplies a functor's residuals by sqrt(w_i) after it ran, for any arity.
+template <typename Functor, int kNumResiduals>
+class WeightedFunctor {
+ public:
+  WeightedFunctor(const Functor& functor,
+                  const std::array<double, kNumResiduals>& sqrt_weights)
+      : functor_(functor), sqrt_weights_(sqrt_weights) {}
+
+  template <typename... Args>
+  bool operator()(Args... args) const {
+    if (!functor_(args...)) return false;
+    auto* residuals = std::get<sizeof...(Args) - 1>(std::make_tuple(args...));
+    for (int i = 0; i < kNumResiduals; ++i) residuals[i] *= sqrt_weights_[i];
+    return true;
+  }
+
+ private:
+  Functor functor_;
+  std::array<double, kNumResiduals> sqrt_weights_;
+};
+
+}  // namespace internal
+
+// An edge whose error is Functor, a Ceres autodiff functor:
+//   template <typename T>
+//   bool operator()(const T* const block_0, ..., T* residuals) const;
+// with one block per vertex type in VertexTypes (each with a kDimension).
+// Concrete edges derive from this and add Name() and Group().
+template <typename Functor, int kNumResiduals, typename... VertexTypes>
+class Edge : public EdgeBase {
+ public:
+  using FunctorType = Functor;
+  static constexpr int kResiduals = kNumResiduals;
+
+  Edge(const Functor& functor, VertexTypes*... vertices)
+      : EdgeBase({static_cast<VertexBase*>(vertices)...}, kNumResiduals),
+        functor_(functor) {}
+
+  std::vector<int> ParameterBlockSizes() const override {
+    return {VertexTypes::kDimension...};
+  }
+
+  std::unique_ptr<ceres::CostFunction> MakeWeightedCostFunction(
+      const std::vector<double>& sqrt_weights) const override {
+    using Weighted = internal::WeightedFunctor<Functor, kNumResiduals>;
+    std::array<double, kNumResiduals> w;
+    std::copy(sqrt_weights.begin(), sqrt_weights.end(), w.begin());
+    return std::make_unique<ceres::AutoDiffCostFunction<
+        Weighted, kNumResiduals, VertexTypes::kDimension...>>(
+        new Weighted(functor_, w));
+  }
+
+  std::unique_ptr<ceres::CostFunction> MakeErrorFunction() const override {
+    return std::make_unique<ceres::AutoDiffCostFunction<
+        Functor, kNumResiduals, VertexTypes::kDimension...>>(
+        new Functor(functor_));
+  }
+
+  using EdgeBase::ComputeError;
+  void ComputeError(double* error) const override {
+    CallFunctor(error, std::index_sequence_for<VertexTypes...>());
+  }
+
+  const Functor& functor() const { return functor_; }
+  Functor* mutable_functor() { return &functor_; }
+
+ private:
+  template <size_t... I>
+  void CallFunctor(double* error, std::index_sequence<I...>) const {
+    const bool ok = functor_(
+        static_cast<const double*>(vertices()[I]->data())..., error);
+    CHECK(ok) << Name() << ": functor returned false";
+  }
+
+  Functor functor_;
+};
+
+}  // namespace mpteb
+
+#endif  // MPTEB_FRAMEWORK_EDGE_H_

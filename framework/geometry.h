@@ -1,0 +1,110 @@
+#ifndef MPTEB_FRAMEWORK_GEOMETRY_H_
+#define MPTEB_FRAMEWORK_GEOMETRY_H_
+
+// Geometry helpers templated on the scalar so that edge functors can use them
+// with ceres::Jet.  Every function is finite, with finite derivatives, at
+// degenerate inputs (coincident points, zero-length segments).
+
+#include <cmath>
+
+#include "Eigen/Core"
+#include "ceres/jet.h"
+
+namespace mpteb {
+
+// Squared norms below this are treated as zero by SafeNorm.
+inline constexpr double kSafeNormEpsilon = 1e-9;
+
+// sqrt(x^2 + y^2) with a finite derivative at the origin.  sqrt has an
+// infinite derivative at 0 (Ceres issue #447: NaN Jacobians for coincident
+// poses); below kSafeNormEpsilon the norm is replaced by the C1-continuous
+// quadratic 0.5 * (n^2 / eps + eps), which matches sqrt's value and slope at
+// n = eps and has zero slope at n = 0.
+template <typename T>
+T SafeNorm(const T& x, const T& y) {
+  using std::sqrt;
+  const T squared = x * x + y * y;
+  if (squared > T(kSafeNormEpsilon * kSafeNormEpsilon)) return sqrt(squared);
+  return T(0.5) * (squared / T(kSafeNormEpsilon) + T(kSafeNormEpsilon));
+}
+
+// Wraps an angle to (-pi, pi].  atan2(sin, cos) keeps the derivative exactly 1.
+template <typename T>
+T NormalizeAngle(const T& angle) {
+  using std::atan2;
+  using std::cos;
+  using std::sin;
+  return atan2(sin(angle), cos(angle));
+}
+
+// Distance from point p to the segment [a, b]; a == b is allowed.
+template <typename T>
+T PointSegmentDistance(const T& px, const T& py, const T& ax, const T& ay,
+                       const T& bx, const T& by) {
+  const T dx = bx - ax;
+  const T dy = by - ay;
+  const T length_squared = dx * dx + dy * dy;
+  T s(0.0);
+  if (length_squared > T(1e-18)) {
+    s = ((px - ax) * dx + (py - ay) * dy) / length_squared;
+    if (s < T(0.0)) s = T(0.0);
+    if (s > T(1.0)) s = T(1.0);
+  }
+  return SafeNorm(px - (ax + s * dx), py - (ay + s * dy));
+}
+
+// Closest point on segment [a, b] to p (doubles only; for association).
+inline void ClosestPointOnSegment(double px, double py, double ax, double ay,
+                                  double bx, double by, double* cx,
+                                  double* cy) {
+  const double dx = bx - ax;
+  const double dy = by - ay;
+  const double length_squared = dx * dx + dy * dy;
+  double s = 0.0;
+  if (length_squared > 1e-18) {
+    s = ((px - ax) * dx + (py - ay) * dy) / length_squared;
+    s = s < 0.0 ? 0.0 : (s > 1.0 ? 1.0 : s);
+  }
+  *cx = ax + s * dx;
+  *cy = ay + s * dy;
+}
+
+// True when p lies inside the closed polygon with vertices v[0..n-1]
+// (even-odd rule; either orientation).
+template <typename T>
+bool PointInPolygon(const T& px, const T& py, const Eigen::Vector2d* v,
+                    int n) {
+  bool inside = false;
+  for (int i = 0, j = n - 1; i < n; j = i++) {
+    const bool crosses = (T(v[i].y()) > py) != (T(v[j].y()) > py);
+    if (crosses) {
+      const T x_cross = T(v[j].x() - v[i].x()) * (py - T(v[i].y())) /
+                            T(v[j].y() - v[i].y()) +
+                        T(v[i].x());
+      if (px < x_cross) inside = !inside;
+    }
+  }
+  return inside;
+}
+
+// Distance from p to the boundary of the polygon with n >= 1 vertices; zero
+// inside it.  A polygon with 1 or 2 vertices is a point or a segment.
+template <typename T>
+T PointPolygonDistance(const T& px, const T& py, const Eigen::Vector2d* v,
+                       int n) {
+  if (n == 1) return SafeNorm(px - T(v[0].x()), py - T(v[0].y()));
+  if (n > 2 && PointInPolygon(px, py, v, n)) return T(0.0);
+  const int edges = n == 2 ? 1 : n;
+  T best = T(0.0);
+  for (int i = 0; i < edges; ++i) {
+    const int j = (i + 1) % n;
+    const T d = PointSegmentDistance(px, py, T(v[i].x()), T(v[i].y()),
+                                     T(v[j].x()), T(v[j].y()));
+    if (i == 0 || d < best) best = d;
+  }
+  return best;
+}
+
+}  // namespace mpteb
+
+#endif  // MPTEB_FRAMEWORK_GEOMETRY_H_

@@ -1,0 +1,55 @@
+#include "framework/graph.h"
+
+#include <algorithm>
+
+#include "glog/logging.h"
+
+namespace mpteb {
+
+VertexBase* Graph::AddVertex(std::unique_ptr<VertexBase> vertex) {
+  CHECK(vertex != nullptr);
+  vertex->set_id(next_id_++);
+  vertices_.push_back(std::move(vertex));
+  return vertices_.back().get();
+}
+
+EdgeBase* Graph::AddEdge(std::unique_ptr<EdgeBase> edge) {
+  CHECK(edge != nullptr);
+  // Cheap ownership check: ids are unique within a graph, and a vertex of
+  // another graph would make Ceres read memory this graph does not own.
+  for (const VertexBase* v : edge->vertices()) {
+    CHECK(Contains(v)) << edge->Name() << ": vertex " << v->id()
+                       << " is not in this graph";
+  }
+  edges_.push_back(std::move(edge));
+  return edges_.back().get();
+}
+
+bool Graph::Contains(const VertexBase* vertex) const {
+  if (vertex == nullptr || vertex->id() < 0) return false;
+  // Vertices are kept in id order, so binary search finds them.
+  auto it = std::lower_bound(
+      vertices_.begin(), vertices_.end(), vertex->id(),
+      [](const std::unique_ptr<VertexBase>& v, int id) { return v->id() < id; });
+  return it != vertices_.end() && it->get() == vertex;
+}
+
+void Graph::RemoveVertex(VertexBase* vertex) {
+  CHECK(Contains(vertex));
+  for (const auto& edge : edges_) {
+    for (const VertexBase* v : edge->vertices()) {
+      CHECK(v != vertex) << "vertex " << vertex->id() << " is used by edge "
+                         << edge->Name();
+    }
+  }
+  vertices_.erase(std::find_if(
+      vertices_.begin(), vertices_.end(),
+      [vertex](const std::unique_ptr<VertexBase>& v) { return v.get() == vertex; }));
+}
+
+void Graph::Clear() {
+  edges_.clear();
+  vertices_.clear();
+}
+
+}  // namespace mpteb

@@ -1,0 +1,73 @@
+#ifndef MPTEB_FRAMEWORK_OPTIMIZER_H_
+#define MPTEB_FRAMEWORK_OPTIMIZER_H_
+
+#include <map>
+#include <string>
+
+#include "ceres/solver.h"
+#include "framework/edge_config.h"
+#include "framework/graph.h"
+
+namespace mpteb {
+
+struct OptimizerOptions {
+  enum class Strategy { kLevenbergMarquardt, kDogleg };
+  Strategy strategy = Strategy::kLevenbergMarquardt;
+  ceres::LinearSolverType linear_solver = ceres::SPARSE_NORMAL_CHOLESKY;
+  // Ceres iterations of one solve (teb's no_inner_iterations).
+  int max_iterations = 5;
+  int num_threads = 1;
+  double function_tolerance = 1e-6;
+  double gradient_tolerance = 1e-10;
+  double parameter_tolerance = 1e-8;
+  // Ceres progress to stdout.
+  bool verbose = false;
+};
+
+// Cost of all edges of one type after a solve.
+struct EdgeTypeCost {
+  double cost = 0.0;
+  int count = 0;
+};
+
+enum class OptimizerStatus {
+  kConverged,        // a Ceres convergence criterion was met
+  kIterationLimit,   // stopped at max_iterations; the solution is usable
+  kFailed,           // Ceres failed; the vertices hold the last usable values
+};
+
+const char* ToString(OptimizerStatus status);
+
+struct OptimizerResult {
+  OptimizerStatus status = OptimizerStatus::kFailed;
+  std::string message;
+  ceres::Solver::Summary summary;
+  double initial_cost = 0.0;
+  double final_cost = 0.0;
+  // Edge type name -> cost (as the solver sees it: weighted, with loss) and
+  // number of edges, evaluated at the solution.
+  std::map<std::string, EdgeTypeCost> cost_per_edge_type;
+
+  bool usable() const { return status != OptimizerStatus::kFailed; }
+};
+
+// Solves a graph with Ceres: builds the problem (see BuildProblem), runs the
+// trust-region solver, writes the solution into the vertices and reports the
+// cost per edge type.
+class Optimizer {
+ public:
+  explicit Optimizer(const OptimizerOptions& options = OptimizerOptions());
+
+  const OptimizerOptions& options() const { return options_; }
+  OptimizerOptions* mutable_options() { return &options_; }
+
+  OptimizerResult Optimize(Graph* graph,
+                           const EdgeConfig* config = nullptr) const;
+
+ private:
+  OptimizerOptions options_;
+};
+
+}  // namespace mpteb
+
+#endif  // MPTEB_FRAMEWORK_OPTIMIZER_H_

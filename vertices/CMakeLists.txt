@@ -1,0 +1,13 @@
+mpteb_add_library(vertices
+  SOURCES
+    vertex_factory.cc
+    vertex_pose.cc
+    vertex_time_diff.cc
+  HEADERS
+    vertex_factory.h
+    vertex_human.h
+    vertex_pose.h
+    vertex_time_diff.h
+  PUBLIC_DEPS
+    mpteb::framework
+)
