@@ -2,30 +2,39 @@
 #define MPTEB_EDGES_EDGE_SHORTEST_PATH_H_
 
 #include "framework/edge.h"
-#include "framework/geometry.h"
 #include "vertices/vertex_pose.h"
 
 namespace mpteb {
 
-// Path length between two consecutive band poses:
+// Path length between two consecutive band poses.  teb_local_planner's
+// EdgeShortestPath has the scalar error |p_{i+1} - p_i|; here the error is the
+// displacement itself,
 //
-//   e = || (x_{i+1}, y_{i+1}) - (x_i, y_i) ||          [m]
+//   e = (x_{i+1} - x_i,  y_{i+1} - y_i)                 [m]
 //
-// with the safe norm (finite derivative for coincident poses).  Summed over
-// the band, w/2 * e^2 is smallest for a straight, evenly spaced band.
+// whose squared norm is the same squared distance, so the cost w/2 * |e|^2
+// equals teb's.  The vector form is linear in the poses: Gauss-Newton models
+// it exactly, where the scalar norm's model drops the lateral curvature (a
+// large-residual problem) and Levenberg-Marquardt crawls.  Measured on the
+// 12-pose zig-zag chain of experiments/chain_scene.h: with the scalar form
+// the first pose was still 0.21 m from even spacing after 200 iterations;
+// with this form the solve converges in 5.  It is also smooth for
+// coincident poses.  Summed over the
+// band it is smallest for a straight, evenly spaced band.
 // Vertices: VertexPose s_i (3), VertexPose s_{i+1} (3).  No parameters.
 // Registry name "shortest_path"; teb's weight_shortest_path.
 struct ShortestPathCost {
   template <typename T>
   bool operator()(const T* const pose1, const T* const pose2,
                   T* residual) const {
-    residual[0] = SafeNorm(pose2[0] - pose1[0], pose2[1] - pose1[1]);
+    residual[0] = pose2[0] - pose1[0];
+    residual[1] = pose2[1] - pose1[1];
     return true;
   }
 };
 
 class EdgeShortestPath final
-    : public Edge<ShortestPathCost, 1, VertexPose, VertexPose> {
+    : public Edge<ShortestPathCost, 2, VertexPose, VertexPose> {
  public:
   static constexpr char kName[] = "shortest_path";
   static constexpr char kGroup[] = "path";

@@ -14,8 +14,25 @@ function(mpteb_add_test name)
                        WORKING_DIRECTORY ${PROJECT_BINARY_DIR})
 endfunction()
 
+# The edge test kit every edge test links.
+add_library(mpteb_edge_test_kit STATIC edge_test_kit.cc)
+add_library(mpteb::edge_test_kit ALIAS mpteb_edge_test_kit)
+target_compile_options(mpteb_edge_test_kit PRIVATE ${MPTEB_WARNINGS})
+target_include_directories(mpteb_edge_test_kit PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(mpteb_edge_test_kit PUBLIC mpteb::framework GTest::gtest)
+
 foreach(folder framework edges predictors planners sim experiments)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${folder}/CMakeLists.txt)
     add_subdirectory(${folder})
   endif()
 endforeach()
+
+# A downstream CMake project finds the installed mpteb (needs everything
+# built, which ctest runs after).
+add_test(NAME InstallAndFindPackage
+         COMMAND ${CMAKE_COMMAND}
+                 -DMPTEB_BINARY_DIR=${PROJECT_BINARY_DIR}
+                 -DMPTEB_SOURCE_DIR=${PROJECT_SOURCE_DIR}
+                 -DWORK_DIR=${PROJECT_BINARY_DIR}/consumer_check
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/consumer/run_consumer.cmake)
+set_tests_properties(InstallAndFindPackage PROPERTIES TIMEOUT 600)

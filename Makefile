@@ -1,0 +1,45 @@
+# All set-up goes through here: each target installs missing Debian packages
+# (scripts/install_deps.sh, a no-op when everything is present), configures
+# CMake in Release and builds with every core before it runs.
+
+BUILD_DIR ?= build
+SANITIZE_DIR ?= build-sanitize
+JOBS ?= $(shell nproc)
+CMAKE_FLAGS ?=
+
+.PHONY: all deps configure build run test test-sanitize bench clean
+
+all: build
+
+deps:
+	@bash scripts/install_deps.sh
+
+configure: deps
+	cmake -S . -B $(BUILD_DIR) -DCMAKE_BUILD_TYPE=Release $(CMAKE_FLAGS)
+
+build: configure
+	cmake --build $(BUILD_DIR) -j$(JOBS)
+
+# The main job on the built-in default.
+run: build
+	./$(BUILD_DIR)/experiments/mpteb plan
+
+test: build
+	cd $(BUILD_DIR) && ctest --output-on-failure -j$(JOBS)
+
+# AddressSanitizer + UndefinedBehaviorSanitizer over the tests of every part
+# that does not link libtorch.
+test-sanitize: deps
+	cmake -S . -B $(SANITIZE_DIR) -DCMAKE_BUILD_TYPE=RelWithDebInfo \
+	  -DMPTEB_SANITIZE=ON -DMPTEB_WITH_TORCH=OFF -DMPTEB_BUILD_BENCHMARKS=OFF
+	cmake --build $(SANITIZE_DIR) -j$(JOBS)
+	cd $(SANITIZE_DIR) && ASAN_OPTIONS=detect_leaks=1 \
+	  UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
+	  ctest --output-on-failure -j$(JOBS) -E InstallAndFindPackage
+
+bench: build
+	./$(BUILD_DIR)/experiments/mpteb_bench --benchmark_repetitions=5 \
+	  --benchmark_report_aggregates_only=true
+
+clean:
+	rm -rf $(BUILD_DIR) $(SANITIZE_DIR)

@@ -1,0 +1,11 @@
+mpteb_add_test(framework_test
+  SOURCES
+    edge_config_test.cc
+    edge_registry_test.cc
+    edge_test_kit_test.cc
+    geometry_test.cc
+    graph_test.cc
+    optimizer_test.cc
+    vertex_test.cc
+    yaml_util_test.cc
+  DEPS mpteb::edge_test_kit mpteb::experiments_lib mpteb::edges mpteb::vertices mpteb::framework)
