@@ -19,6 +19,11 @@ if(MPTEB_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer
                       -fno-sanitize-recover=undefined)
   add_link_options(-fsanitize=address,undefined)
+  # Eigen switches to its own aligned allocator under AddressSanitizer, which
+  # does not match the system's libceres (built without it): matrices
+  # allocated inside Ceres and freed in our inline code would be freed the
+  # wrong way.  Keep glibc's aligned malloc, as the library does.
+  add_compile_definitions(EIGEN_MALLOC_ALREADY_ALIGNED=1)
 endif()
 
 include(GNUInstallDirs)
@@ -72,8 +77,12 @@ endif()
 
 # Layers, lowest first: framework <- vertices <- edges <- planners; predictors
 # and sim stand beside planners; experiments wires everything together.
+# MPTEB_SKIP_FOLDERS leaves folders out (e.g. "sim;predictors"), for working
+# on one layer while another is mid-change.
+set(MPTEB_SKIP_FOLDERS "" CACHE STRING "Folders not to build")
 foreach(folder framework vertices edges predictors planners sim experiments)
-  if(EXISTS ${PROJECT_SOURCE_DIR}/${folder}/CMakeLists.txt)
+  if(EXISTS ${PROJECT_SOURCE_DIR}/${folder}/CMakeLists.txt
+     AND NOT folder IN_LIST MPTEB_SKIP_FOLDERS)
     add_subdirectory(${folder})
   endif()
 endforeach()

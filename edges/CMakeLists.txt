@@ -1,10 +1,23 @@
 mpteb_add_library(edges
   SOURCES
     builtin_edges.cc
+    robot_footprint.cc
   HEADERS
+    band_kinematics.h
     builtin_edges.h
+    edge_acceleration.h
+    edge_dynamic_obstacle.h
+    edge_inflated_obstacle.h
+    edge_kinematics_car_like.h
+    edge_kinematics_diff_drive.h
+    edge_obstacle.h
+    edge_prefer_rot_dir.h
+    edge_segment_obstacle.h
     edge_shortest_path.h
     edge_time_optimal.h
+    edge_velocity.h
+    edge_via_point.h
+    robot_footprint.h
   PUBLIC_DEPS
     mpteb::vertices
     mpteb::framework

@@ -1,11 +1,15 @@
 # Pieces of the experiments layer that the tool, tests and benchmarks share.
 add_library(mpteb_experiments_lib
   chain_scene.cc
+  plan_render.cc
+  scene.cc
 )
 add_library(mpteb::experiments_lib ALIAS mpteb_experiments_lib)
 target_compile_options(mpteb_experiments_lib PRIVATE ${MPTEB_WARNINGS})
 target_include_directories(mpteb_experiments_lib PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(mpteb_experiments_lib PUBLIC mpteb::edges mpteb::vertices mpteb::framework)
+target_link_libraries(mpteb_experiments_lib
+  PUBLIC mpteb::planners mpteb::edges mpteb::vertices mpteb::framework
+  PRIVATE opencv_core opencv_imgproc opencv_imgcodecs)
 
 # The tool and the benchmarks link every layer that is built.
 set(MPTEB_ALL_LIBS "")
@@ -19,6 +23,7 @@ add_executable(mpteb
   mpteb_main.cc
   pending_commands.cc
   plan_command.cc
+  predict_command.cc
 )
 target_compile_options(mpteb PRIVATE ${MPTEB_WARNINGS})
 target_include_directories(mpteb PRIVATE ${PROJECT_SOURCE_DIR})

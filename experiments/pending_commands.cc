@@ -44,9 +44,4 @@ void AddTableCommand(CLI::App& app, CommandAction* selected) {
   AddPending(app, "table", "Reproduce the paper's Table 1", selected);
 }
 
-void AddPredictCommand(CLI::App& app, CommandAction* selected) {
-  AddPending(app, "predict", "Evaluate or train human motion predictors",
-             selected);
-}
-
 }  // namespace mpteb

@@ -1,61 +1,108 @@
-// `mpteb plan`: one optimisation of a scene, printing the result.  Until the
-// TEB planner lands, the built-in scene is the framework's chain example.
+// `mpteb plan [--scene FILE.yaml] [--planner teb] [--params FILE.yaml]
+//             [--out DIR]`: one planning call on a scene (the built-in
+// standard scene by default).  Prints status, number of poses, band
+// duration, cost per edge type and solve time; writes DIR/trajectory.csv
+// (t, x, y, theta, v, omega) and DIR/plan.png.
 
-#include <chrono>
 #include <cstdio>
+#include <filesystem>
+#include <fstream>
 #include <iostream>
 #include <memory>
 #include <string>
 
-#include "experiments/chain_scene.h"
 #include "experiments/command.h"
-#include "framework/optimizer.h"
+#include "experiments/plan_render.h"
+#include "experiments/scene.h"
+#include "framework/input_error.h"
+#include "framework/yaml_util.h"
+#include "planners/band_checks.h"
+#include "planners/teb_planner.h"
 
 namespace mpteb {
 namespace {
 
 struct PlanOptions {
-  int num_poses = 30;
-  int iterations = 50;
+  std::string scene;
+  std::string planner = "teb";
+  std::string params;
+  std::string out = "out/plan";
 };
 
+void WriteTrajectory(const std::vector<TrajectoryPoint>& trajectory,
+                     const std::string& path) {
+  std::ofstream out(path);
+  if (!out) throw InputError(path + ": cannot write file");
+  out << "t,x,y,theta,v,omega\n";
+  out.precision(9);
+  for (const TrajectoryPoint& p : trajectory) {
+    out << p.t << "," << p.x << "," << p.y << "," << p.theta << "," << p.v
+        << "," << p.omega << "\n";
+  }
+}
+
 int RunPlan(const PlanOptions& options) {
-  ChainSceneOptions scene_options;
-  scene_options.num_poses = options.num_poses;
-  ChainScene scene;
-  BuildChainScene(scene_options, &scene);
-
-  OptimizerOptions optimizer_options;
-  optimizer_options.max_iterations = options.iterations;
-  const Optimizer optimizer(optimizer_options);
-  const auto start = std::chrono::steady_clock::now();
-  const OptimizerResult result = optimizer.Optimize(&scene.graph);
-  const double ms = std::chrono::duration<double, std::milli>(
-                        std::chrono::steady_clock::now() - start)
-                        .count();
-
-  double duration = 0.0;
-  for (const VertexTimeDiff* dt : scene.time_diffs) duration += dt->dt();
-  double max_lateral = 0.0;
-  for (const VertexPose* p : scene.poses) {
-    max_lateral = std::max(max_lateral, std::abs(p->y()));
+  TebConfig config;
+  if (!options.params.empty()) {
+    config.ApplyYaml(YamlMap(LoadYamlFile(options.params), options.params));
   }
-  std::printf("scene: built-in chain, %d poses from (0, 0) to (10, 0)\n",
-              options.num_poses);
-  std::printf("status: %s (%s)\n", ToString(result.status),
-              result.message.c_str());
-  std::printf("iterations: %d\n",
-              static_cast<int>(result.summary.iterations.size()) - 1);
-  std::printf("cost: initial %.6g final %.6g\n", result.initial_cost,
-              result.final_cost);
+  const Scene scene = options.scene.empty() ? [&] {
+    Scene s = StandardScene();
+    s.config = config;
+    return s;
+  }()
+                                            : LoadScene(options.scene, config);
+
+  TebPlanner planner(scene.config);
+  const PlanResult result = planner.Plan(scene.request);
+  const TimedElasticBand& band = planner.band();
+
+  std::printf("scene: %s\n", scene.name.c_str());
+  std::printf("planner: %s\n", planner.Name());
+  std::printf("status: %s%s%s\n", ToString(result.status),
+              result.reason.empty() ? "" : " - ", result.reason.c_str());
+  std::printf("poses: %d\n", static_cast<int>(result.trajectory.size()));
+  const double duration =
+      result.trajectory.empty() ? 0.0 : result.trajectory.back().t;
+  std::printf("band duration: %.3f s\n", duration);
+  std::printf("command: v %.4f m/s, omega %.4f rad/s\n", result.v,
+              result.omega);
+  double max_v = 0.0, max_omega = 0.0;
+  for (const TrajectoryPoint& p : result.trajectory) {
+    max_v = std::max(max_v, std::abs(p.v));
+    max_omega = std::max(max_omega, std::abs(p.omega));
+  }
+  std::printf("band max |v|: %.4f m/s (limit %.3f), max |omega|: %.4f rad/s "
+              "(limit %.3f)\n",
+              max_v, scene.config.max_vel_x, max_omega,
+              scene.config.max_vel_theta);
+  if (!band.IsEmpty()) {
+    std::printf("min obstacle distance: %.4f m (min_obstacle_dist %.3f)\n",
+                MinClearance(band, scene.config.footprint,
+                             scene.request.obstacles),
+                scene.config.min_obstacle_dist);
+  }
+  std::printf("cost per edge type:\n");
   for (const auto& [name, cost] : result.cost_per_edge_type) {
-    std::printf("  %-16s %4d edges  cost %.6g\n", name.c_str(), cost.count,
-                cost.cost);
+    std::printf("  %-22s %5d edges  %.6g\n", name.c_str(),
+                result.edges_per_type.at(name), cost);
   }
-  std::printf("band duration: %.3f s, max |y|: %.3g m\n", duration,
-              max_lateral);
-  std::printf("solve time: %.3f ms\n", ms);
-  return result.usable() ? 0 : 1;
+  std::printf("total cost: %.6g\n", result.total_cost);
+  std::printf("solve time: %.3f ms\n", result.solve_ms);
+
+  std::filesystem::create_directories(options.out);
+  const std::string csv = options.out + "/trajectory.csv";
+  const std::string png = options.out + "/plan.png";
+  WriteTrajectory(result.trajectory, csv);
+  if (!RenderPlan(scene.request, scene.config.footprint,
+                  {{result.trajectory, "", true}}, png)) {
+    throw InputError(png + ": cannot write image");
+  }
+  std::printf("wrote: %s %s\n", csv.c_str(), png.c_str());
+  return result.status == PlanStatus::kOk ||
+                 result.status == PlanStatus::kGoalReached
+             ? 0
+             : 1;
 }
 
 }  // namespace
@@ -63,13 +110,15 @@ int RunPlan(const PlanOptions& options) {
 void AddPlanCommand(CLI::App& app, CommandAction* selected) {
   auto options = std::make_shared<PlanOptions>();
   CLI::App* sub = app.add_subcommand(
-      "plan", "Optimise one scene and print the result (built-in scene)");
-  sub->add_option("--poses", options->num_poses,
-                  "Number of poses of the built-in chain")
-      ->check(CLI::Range(3, 10000));
-  sub->add_option("--iterations", options->iterations,
-                  "Solver iterations")
-      ->check(CLI::Range(1, 10000));
+      "plan", "Plan once on a scene and print the result");
+  sub->add_option("--scene", options->scene,
+                  "Scene YAML file (default: the built-in standard scene)");
+  sub->add_option("--planner", options->planner, "Planner")
+      ->check(CLI::IsMember({"teb"}));
+  sub->add_option("--params", options->params,
+                  "Planner parameters YAML (teb_local_planner names)");
+  sub->add_option("--out", options->out,
+                  "Output directory for trajectory.csv and plan.png");
   sub->callback([options, selected] {
     *selected = [options] { return RunPlan(*options); };
   });

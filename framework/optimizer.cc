@@ -45,6 +45,7 @@ OptimizerResult Optimizer::Optimize(Graph* graph,
   options.function_tolerance = options_.function_tolerance;
   options.gradient_tolerance = options_.gradient_tolerance;
   options.parameter_tolerance = options_.parameter_tolerance;
+  options.initial_trust_region_radius = options_.initial_trust_region_radius;
   options.minimizer_progress_to_stdout = options_.verbose;
   options.logging_type =
       options_.verbose ? ceres::PER_MINIMIZER_ITERATION : ceres::SILENT;
@@ -60,6 +61,10 @@ OptimizerResult Optimizer::Optimize(Graph* graph,
   result.initial_cost = result.summary.initial_cost;
   result.final_cost = result.summary.final_cost;
   result.message = result.summary.message;
+  if (!result.summary.iterations.empty()) {
+    result.final_trust_region_radius =
+        result.summary.iterations.back().trust_region_radius;
+  }
   if (!result.summary.IsSolutionUsable()) {
     result.status = OptimizerStatus::kFailed;
   } else if (result.summary.termination_type == ceres::NO_CONVERGENCE) {

@@ -20,6 +20,10 @@ struct OptimizerOptions {
   double function_tolerance = 1e-6;
   double gradient_tolerance = 1e-10;
   double parameter_tolerance = 1e-8;
+  // Levenberg-Marquardt's first trust region (Ceres' default 1e4 is a pure
+  // Gauss-Newton step, which the hinge penalties of a planner reject: a TEB
+  // solve then spends its few iterations shrinking the region).
+  double initial_trust_region_radius = 1e4;
   // Ceres progress to stdout.
   bool verbose = false;
 };
@@ -44,6 +48,8 @@ struct OptimizerResult {
   ceres::Solver::Summary summary;
   double initial_cost = 0.0;
   double final_cost = 0.0;
+  // Where the trust region ended, to start a related solve from.
+  double final_trust_region_radius = 0.0;
   // Edge type name -> cost (as the solver sees it: weighted, with loss) and
   // number of edges, evaluated at the solution.
   std::map<std::string, EdgeTypeCost> cost_per_edge_type;

@@ -119,7 +119,16 @@ class JsonParser {
       Fail("number out of range");
     }
     if (result.ec != std::errc() || result.ptr == start) {
-      Fail("expected a value");
+      // A number cut by the end of the file ("-", "1e") is a truncation.
+      bool only_number_chars = true;
+      for (const char* p = begin; p < end; ++p) {
+        if (std::string("+-.eE0123456789").find(*p) == std::string::npos) {
+          only_number_chars = false;
+          break;
+        }
+      }
+      Fail(only_number_chars ? "unexpected end of file (truncated?)"
+                             : "expected a value");
     }
     pos_ += static_cast<size_t>(result.ptr - begin);
     return value;

@@ -21,11 +21,12 @@ namespace mpteb {
 namespace testing {
 
 struct JacobianCheckOptions {
-  // Relative tolerance of GradientChecker::Probe.
+  // Relative tolerance of GradientChecker::Probe.  GradientChecker always
+  // uses Ridders' extrapolation; the kit starts it at a relative step of
+  // 1e-3, and Ceres' first step is 32 times that (about 0.03-0.1 in
+  // parameter units), so smoothness predicates must keep kinks that far
+  // away.
   double relative_precision = 1e-6;
-  // Central differences with Ridders' extrapolation keep the numeric side
-  // accurate enough for the tolerance above.
-  bool use_ridders = true;
 };
 
 // Compares the edge's autodiff Jacobians with numeric differences at the

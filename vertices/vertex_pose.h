@@ -2,33 +2,29 @@
 #define MPTEB_VERTICES_VERTEX_POSE_H_
 
 #include "Eigen/Core"
-#include "ceres/autodiff_manifold.h"
+#include "ceres/manifold.h"
 #include "framework/geometry.h"
 #include "framework/vertex.h"
 
 namespace mpteb {
 
-// Plus and Minus of SE(2) poses in (x, y, theta) coordinates: translation is
+// Plus and Minus of poses in (x, y, theta) coordinates: translation is
 // Euclidean, the heading wraps to (-pi, pi].  Minus takes the shortest
-// angular difference, so Minus(Plus(x, d), x) == d for |d_theta| < pi.
-struct PoseManifoldFunctor {
-  template <typename T>
-  bool Plus(const T* x, const T* delta, T* x_plus_delta) const {
-    x_plus_delta[0] = x[0] + delta[0];
-    x_plus_delta[1] = x[1] + delta[1];
-    x_plus_delta[2] = NormalizeAngle(x[2] + delta[2]);
-    return true;
-  }
-  template <typename T>
-  bool Minus(const T* y, const T* x, T* y_minus_x) const {
-    y_minus_x[0] = y[0] - x[0];
-    y_minus_x[1] = y[1] - x[1];
-    y_minus_x[2] = NormalizeAngle(y[2] - x[2]);
-    return true;
-  }
+// angular difference, so Minus(Plus(x, d), x) == d for |d_theta| < pi.  Both
+// Jacobians are the identity, written out by hand: Ceres calls PlusJacobian
+// for every pose in every iteration, and autodiff through atan2/sin/cos
+// there cost about a tenth of a TEB solve.
+class PoseManifold final : public ceres::Manifold {
+ public:
+  int AmbientSize() const override { return 3; }
+  int TangentSize() const override { return 3; }
+  bool Plus(const double* x, const double* delta,
+            double* x_plus_delta) const override;
+  bool PlusJacobian(const double* x, double* jacobian) const override;
+  bool Minus(const double* y, const double* x,
+             double* y_minus_x) const override;
+  bool MinusJacobian(const double* x, double* jacobian) const override;
 };
-
-using PoseManifold = ceres::AutoDiffManifold<PoseManifoldFunctor, 3, 3>;
 
 // A robot pose (x, y, theta) in metres and radians: teb's VertexPose.
 class VertexPose : public Vertex<3> {

@@ -26,6 +26,6 @@ endif()
 execute_process(COMMAND ${WORK_DIR}/build/consumer RESULT_VARIABLE rc
                 OUTPUT_VARIABLE out)
 message("${out}")
-if(NOT rc EQUAL 0 OR NOT out MATCHES "edges: shortest_path, time_optimal")
+if(NOT rc EQUAL 0 OR NOT out MATCHES "edges: .*shortest_path.*time_optimal")
   message(FATAL_ERROR "the consumer failed: ${rc}")
 endif()

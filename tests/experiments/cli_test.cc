@@ -1,6 +1,7 @@
 // The mpteb tool's contract: exit codes, one-line errors, real output.
 
 #include <sys/wait.h>
+#include <unistd.h>
 
 #include <array>
 #include <cstdio>
@@ -22,7 +23,12 @@ struct ToolRun {
 };
 
 ToolRun RunTool(const std::string& args) {
-  const std::string err_path = ::testing::TempDir() + "/mpteb_cli_stderr.txt";
+  // ctest runs tests in parallel processes: one stderr file per process and
+  // call.
+  static int calls = 0;
+  const std::string err_path = ::testing::TempDir() + "/mpteb_cli_stderr_" +
+                               std::to_string(getpid()) + "_" +
+                               std::to_string(calls++) + ".txt";
   const std::string command =
       std::string(MPTEB_TOOL) + " " + args + " 2>" + err_path;
   ToolRun run;
@@ -41,6 +47,7 @@ ToolRun RunTool(const std::string& args) {
     }
     fclose(f);
   }
+  std::remove(err_path.c_str());
   return run;
 }
 
@@ -62,8 +69,8 @@ TEST(MptebTool, HelpAndVersion) {
 }
 
 TEST(MptebTool, WrongArgumentsAreOneLineAndExitCodeTwo) {
-  for (const char* args : {"", "--bogus", "plan --bogus", "plan --poses 1",
-                           "plan --poses abc", "nosuchcommand"}) {
+  for (const char* args : {"", "--bogus", "plan --bogus", "plan --planner x",
+                           "plan --scene", "nosuchcommand"}) {
     const ToolRun run = RunTool(args);
     EXPECT_EQ(run.exit_code, 2) << args;
     EXPECT_EQ(CountLines(run.err), 1) << args << ": " << run.err;
@@ -71,13 +78,48 @@ TEST(MptebTool, WrongArgumentsAreOneLineAndExitCodeTwo) {
   }
 }
 
-TEST(MptebTool, PlanPrintsARealResult) {
-  const ToolRun run = RunTool("plan");
+TEST(MptebTool, PlanPrintsARealResultAndWritesFiles) {
+  const std::string out = ::testing::TempDir() + "/mpteb_plan_" +
+                          std::to_string(getpid());
+  const ToolRun run = RunTool("plan --out " + out);
   EXPECT_EQ(run.exit_code, 0) << run.err;
-  EXPECT_THAT(run.out, HasSubstr("status: converged"));
-  EXPECT_THAT(run.out, HasSubstr("shortest_path"));
+  EXPECT_THAT(run.out, HasSubstr("status: ok"));
+  EXPECT_THAT(run.out, MatchesRegex("(.|\n)*poses: [0-9]+\n(.|\n)*"));
+  EXPECT_THAT(run.out, HasSubstr("band duration:"));
+  EXPECT_THAT(run.out, HasSubstr("velocity"));
   EXPECT_THAT(run.out, HasSubstr("time_optimal"));
   EXPECT_THAT(run.out, HasSubstr("solve time:"));
+  FILE* csv = fopen((out + "/trajectory.csv").c_str(), "r");
+  ASSERT_NE(csv, nullptr);
+  char header[64] = {0};
+  ASSERT_NE(fgets(header, sizeof(header), csv), nullptr);
+  fclose(csv);
+  EXPECT_STREQ(header, "t,x,y,theta,v,omega\n");
+  FILE* png = fopen((out + "/plan.png").c_str(), "rb");
+  ASSERT_NE(png, nullptr);
+  unsigned char magic[4] = {0};
+  ASSERT_EQ(fread(magic, 1, 4, png), 4u);
+  fclose(png);
+  EXPECT_EQ(magic[1], 'P');
+  EXPECT_EQ(magic[2], 'N');
+  EXPECT_EQ(magic[3], 'G');
+}
+
+TEST(MptebTool, BadSceneFileIsExitCodeOne) {
+  const std::string path = ::testing::TempDir() + "/bad_scene_" +
+                           std::to_string(getpid()) + ".yaml";
+  FILE* f = fopen(path.c_str(), "w");
+  ASSERT_NE(f, nullptr);
+  fputs("{start: [0, 0, 0], goal: [5, 0, 0], robot: {max_vel_x: -1}}\n", f);
+  fclose(f);
+  const ToolRun run = RunTool("plan --scene " + path + " --out " +
+                              ::testing::TempDir());
+  EXPECT_EQ(run.exit_code, 1);
+  EXPECT_EQ(CountLines(run.err), 1) << run.err;
+  EXPECT_THAT(run.err, HasSubstr("key 'robot.max_vel_x'"));
+  const ToolRun missing = RunTool("plan --scene /nonexistent.yaml");
+  EXPECT_EQ(missing.exit_code, 1);
+  EXPECT_THAT(missing.err, HasSubstr("/nonexistent.yaml: cannot open file"));
 }
 
 }  // namespace

@@ -1,0 +1,20 @@
+mpteb_add_library(planners
+  SOURCES
+    band_checks.cc
+    planner.cc
+    teb_band_optimizer.cc
+    teb_config.cc
+    teb_planner.cc
+    timed_elastic_band.cc
+  HEADERS
+    band_checks.h
+    planner.h
+    teb_band_optimizer.h
+    teb_config.h
+    teb_planner.h
+    timed_elastic_band.h
+  PUBLIC_DEPS
+    mpteb::edges
+    mpteb::vertices
+    mpteb::framework
+)

@@ -1,0 +1,69 @@
+#ifndef MPTEB_PLANNERS_BAND_CHECKS_H_
+#define MPTEB_PLANNERS_BAND_CHECKS_H_
+
+// Checks and read-outs of a band shared by the TEB-based planners.
+
+#include <string>
+#include <vector>
+
+#include "edges/robot_footprint.h"
+#include "framework/obstacles.h"
+#include "planners/planner.h"
+#include "planners/teb_config.h"
+#include "planners/timed_elastic_band.h"
+
+namespace mpteb {
+
+// An empty string when the request is usable, else why not (non-finite
+// numbers, an obstacle with a bad shape).
+std::string ValidateRequest(const PlanRequest& request);
+
+// Smallest clearance between the footprint swept along the band (poses
+// interpolated linearly between band poses) and the obstacles (dynamic ones
+// at the band's time).  Exactly 0 when they touch anywhere along the way,
+// not only at samples; the reported minimum is sampled at least every
+// `resolution` metres.  +infinity without obstacles.
+double MinClearance(const TimedElasticBand& band,
+                    const RobotFootprint& footprint,
+                    const Obstacles& obstacles, double resolution = 0.05);
+
+// The band as time-stamped samples with the velocities of each segment
+// (the last sample gets zero velocity).
+std::vector<TrajectoryPoint> BandTrajectory(const TimedElasticBand& band);
+
+// Stretches band intervals so that the band keeps the velocity and
+// acceleration limits exactly: the solver's penalties are soft and leave
+// violations (teb_local_planner's bands exceed max_vel_x by 20-40% on the
+// standard scene).  Each dT_i grows to at least |ds_i| / v_max and
+// |dtheta_i| / omega_max; then passes over consecutive segments stretch
+// the faster one of each pair until the linear and angular accelerations
+// keep the limits (the band's start velocity counts as a segment).  Only
+// time changes, never the path, so clearance is unaffected.  Returns the
+// number of intervals changed.
+int RetimeBand(const TebConfig& config, double start_v, double start_omega,
+               TimedElasticBand* band);
+
+// (v, omega) of the band's first segment, as teb's getVelocityCommand, then
+// saturated to the limits: always finite.
+void FirstSegmentCommand(const TimedElasticBand& band,
+                         const TebConfig& config, double* v, double* omega);
+
+// teb's oscillation detector: over the last commands, the mean normalised
+// linear and angular velocities are both small while omega changes sign
+// more than once.
+class OscillationDetector {
+ public:
+  explicit OscillationDetector(int capacity = 10) : capacity_(capacity) {}
+  void Add(double v_normalised, double omega_normalised);
+  bool Detect(double v_eps, double omega_eps) const;
+  void Clear();
+
+ private:
+  int capacity_;
+  std::vector<double> v_;
+  std::vector<double> omega_;
+};
+
+}  // namespace mpteb
+
+#endif  // MPTEB_PLANNERS_BAND_CHECKS_H_

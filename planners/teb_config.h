@@ -1,0 +1,126 @@
+#ifndef MPTEB_PLANNERS_TEB_CONFIG_H_
+#define MPTEB_PLANNERS_TEB_CONFIG_H_
+
+#include <set>
+#include <string>
+
+#include "edges/robot_footprint.h"
+#include "framework/yaml_util.h"
+
+namespace mpteb {
+
+// The TEB planner's parameters, with teb_local_planner's names and defaults
+// (its teb_config.h), so that a user's teb YAML works as it is.  Read with
+// ApplyYaml: a flat map of these names, optionally under a
+// `TebLocalPlannerROS:` key as in a ROS parameter file.
+struct TebConfig {
+  // Robot.
+  double max_vel_x = 0.4;             // m/s
+  double max_vel_x_backwards = 0.2;   // m/s
+  double max_vel_theta = 0.3;         // rad/s
+  double acc_lim_x = 0.5;             // m/s^2
+  double acc_lim_theta = 0.5;         // rad/s^2
+  double min_turning_radius = 0.0;    // m; > 0 selects car-like kinematics
+  RobotFootprint footprint = RobotFootprint::Point();
+
+  // Goal tolerance.
+  double xy_goal_tolerance = 0.2;     // m
+  double yaw_goal_tolerance = 0.2;    // rad
+  bool free_goal_vel = false;
+
+  // Trajectory.
+  bool teb_autosize = true;
+  double dt_ref = 0.3;                // s
+  double dt_hysteresis = 0.1;         // s
+  int min_samples = 3;
+  int max_samples = 500;
+  bool global_plan_overwrite_orientation = true;
+  bool allow_init_with_backwards_motion = false;
+  bool exact_arc_length = false;
+  double force_reinit_new_goal_dist = 1.0;     // m
+  double force_reinit_new_goal_angular = 0.5 * 3.14159265358979323846;  // rad
+  int feasibility_check_no_poses = 5;
+
+  // Obstacles.
+  double min_obstacle_dist = 0.5;     // m
+  double inflation_dist = 0.6;        // m
+  double dynamic_obstacle_inflation_dist = 0.6;  // m
+  bool include_dynamic_obstacles = true;
+  bool legacy_obstacle_association = false;
+  double obstacle_association_force_inclusion_factor = 1.5;
+  double obstacle_association_cutoff_factor = 5.0;
+  int obstacle_poses_affected = 25;
+
+  // Optimisation.
+  int no_inner_iterations = 5;
+  int no_outer_iterations = 4;
+  double penalty_epsilon = 0.05;
+  double weight_max_vel_x = 2.0;
+  double weight_max_vel_theta = 1.0;
+  double weight_acc_lim_x = 1.0;
+  double weight_acc_lim_theta = 1.0;
+  double weight_kinematics_nh = 1000.0;
+  double weight_kinematics_forward_drive = 1.0;
+  double weight_kinematics_turning_radius = 1.0;
+  double weight_optimaltime = 1.0;
+  double weight_shortest_path = 0.0;
+  double weight_obstacle = 50.0;
+  double weight_inflation = 0.1;
+  double weight_dynamic_obstacle = 50.0;
+  double weight_dynamic_obstacle_inflation = 0.1;
+  double weight_viapoint = 1.0;
+  double weight_prefer_rotdir = 50.0;
+  double weight_adapt_factor = 2.0;
+
+  // Homotopy class planning (used by the hteb planner).
+  bool enable_homotopy_class_planning = true;
+  int max_number_classes = 5;
+  double selection_cost_hysteresis = 1.0;
+  double selection_prefer_initial_plan = 0.95;
+  double selection_obst_cost_scale = 100.0;
+  double h_signature_threshold = 0.1;
+
+  // Recovery.
+  bool oscillation_recovery = true;
+  double oscillation_v_eps = 0.1;
+  double oscillation_omega_eps = 0.1;
+  double oscillation_recovery_min_duration = 10.0;  // s
+  double oscillation_filter_duration = 10.0;        // s
+
+  // Print Ceres' progress (teb's optimization_verbose).
+  bool optimization_verbose = false;
+
+  // Obstacle terms between band poses too (EdgeSegmentObstacle), so the band
+  // cannot jump over an obstacle between two poses; mpteb's own.
+  bool segment_obstacle_edges = true;
+
+  // After the solve, stretch intervals that break the velocity or
+  // acceleration limits (RetimeBand in band_checks.h); mpteb's own, not in
+  // teb.  Off reproduces teb's raw band.
+  bool retime_band = true;
+
+  // Solver (mpteb's own; not in teb).
+  std::string solver = "levenberg_marquardt";  // or "dogleg"
+  int num_threads = 1;
+
+  // Overrides the fields named in `map` (InputError for an unknown key, with
+  // the nearest known one, or a value out of range), then Validate()s.
+  void ApplyYaml(const YamlMap& map);
+  // Cross-field checks (dt_hysteresis < dt_ref, min_samples <= max_samples,
+  // ...); throws InputError naming `source`.
+  void Validate(const std::string& source) const;
+
+  // Every key ApplyYaml knows, and the teb keys that are accepted and
+  // ignored because they only make sense inside ROS.
+  static std::set<std::string> KnownKeys();
+  static const std::set<std::string>& IgnoredRosKeys();
+};
+
+// Reads a teb `footprint_model` map: {type: point | circular | two_circles |
+// polygon, radius, front_offset, front_radius, rear_offset, rear_radius,
+// vertices: [[x, y], ...]}.
+RobotFootprint ReadFootprint(const YamlMap& map);
+
+}  // namespace mpteb
+
+#endif  // MPTEB_PLANNERS_TEB_CONFIG_H_

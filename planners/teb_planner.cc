@@ -1,0 +1,114 @@
+#include "planners/teb_planner.h"
+
+#include <chrono>
+#include <cmath>
+
+#include "framework/geometry.h"
+
+namespace mpteb {
+
+bool CheckGoal(const PlanRequest& request, const TebConfig& config,
+               PlanResult* result) {
+  const std::string invalid = ValidateRequest(request);
+  if (!invalid.empty()) {
+    result->status = PlanStatus::kFailed;
+    result->reason = invalid;
+    return true;
+  }
+  const double distance =
+      (request.goal.position() - request.start.position()).norm();
+  const double yaw = std::abs(NormalizeAngle(request.goal.theta -
+                                             request.start.theta));
+  if (distance < config.xy_goal_tolerance && yaw < config.yaw_goal_tolerance) {
+    result->status = PlanStatus::kGoalReached;
+    result->reason = "within the goal tolerances";
+    result->trajectory = {{0.0, request.start.x, request.start.y,
+                           request.start.theta, 0.0, 0.0}};
+    return true;
+  }
+  for (const Obstacle& o : request.obstacles) {
+    if (o.IsDynamic()) continue;
+    if (config.footprint.Distance(request.goal.x, request.goal.y,
+                                  request.goal.theta, o) <= 0.0) {
+      result->status = PlanStatus::kInfeasible;
+      result->reason = "the goal is inside an obstacle";
+      return true;
+    }
+  }
+  return false;
+}
+
+void FinishBandResult(const TimedElasticBand& band, const TebConfig& config,
+                      const Obstacles& obstacles, PlanResult* result) {
+  result->trajectory = BandTrajectory(band);
+  const double clearance = MinClearance(band, config.footprint, obstacles);
+  if (!(clearance > 0.0)) {
+    result->status = PlanStatus::kInfeasible;
+    result->reason = "the optimised band collides with an obstacle";
+    result->v = 0.0;
+    result->omega = 0.0;
+    return;
+  }
+  result->status = PlanStatus::kOk;
+  FirstSegmentCommand(band, config, &result->v, &result->omega);
+}
+
+TebPlanner::TebPlanner(const TebConfig& config, const EdgeConfig* edge_config)
+    : config_(config), optimizer_(&config_) {
+  optimizer_.SetEdgeConfig(edge_config);
+}
+
+void TebPlanner::Reset() {
+  optimizer_.Reset();
+  oscillation_.Clear();
+  recovery_calls_left_ = 0;
+  recovery_direction_ = 0;
+}
+
+PlanResult TebPlanner::Plan(const PlanRequest& request) {
+  const auto start_time = std::chrono::steady_clock::now();
+  PlanResult result;
+  if (CheckGoal(request, config_, &result)) return result;
+
+  optimizer_.Prepare(request);
+  optimizer_.SetObstacles(request.obstacles);
+  optimizer_.SetViaPoints(request.via_points);
+  optimizer_.SetStartVelocity(request.start_v, request.start_omega);
+  optimizer_.SetPreferredRotation(recovery_calls_left_ > 0 ? recovery_direction_
+                                                           : 0);
+  if (recovery_calls_left_ > 0) --recovery_calls_left_;
+
+  if (!optimizer_.Optimize()) {
+    result.status = PlanStatus::kFailed;
+    result.reason = "solver failed: " + optimizer_.last_result().message;
+  } else {
+    FinishBandResult(optimizer_.band(), config_, request.obstacles, &result);
+  }
+  for (const auto& [name, cost] : optimizer_.last_result().cost_per_edge_type) {
+    result.cost_per_edge_type[name] = cost.cost;
+    result.edges_per_type[name] = cost.count;
+  }
+  result.total_cost = optimizer_.total_cost();
+
+  if (config_.oscillation_recovery) {
+    oscillation_.Add(result.v / config_.max_vel_x,
+                     result.omega / config_.max_vel_theta);
+    result.oscillating =
+        oscillation_.Detect(config_.oscillation_v_eps,
+                            config_.oscillation_omega_eps);
+    if (result.oscillating && recovery_calls_left_ == 0) {
+      // Commit to the current turning direction for a while (teb's
+      // recovery); counted in calls at the usual 10 Hz.
+      recovery_direction_ = result.omega >= 0.0 ? 1 : -1;
+      recovery_calls_left_ =
+          static_cast<int>(10.0 * config_.oscillation_recovery_min_duration);
+      oscillation_.Clear();
+    }
+  }
+  result.solve_ms = std::chrono::duration<double, std::milli>(
+                        std::chrono::steady_clock::now() - start_time)
+                        .count();
+  return result;
+}
+
+}  // namespace mpteb

@@ -1,0 +1,48 @@
+#ifndef MPTEB_PLANNERS_TEB_PLANNER_H_
+#define MPTEB_PLANNERS_TEB_PLANNER_H_
+
+#include "framework/edge_config.h"
+#include "planners/band_checks.h"
+#include "planners/planner.h"
+#include "planners/teb_band_optimizer.h"
+#include "planners/teb_config.h"
+
+namespace mpteb {
+
+// The Timed Elastic Band planner (Rösmann et al. 2012/2017) on the
+// framework: one band, warm-started between calls, checked for collisions
+// along its whole length before its first segment is commanded.
+class TebPlanner : public LocalPlanner {
+ public:
+  explicit TebPlanner(const TebConfig& config,
+                      const EdgeConfig* edge_config = nullptr);
+
+  const char* Name() const override { return "teb"; }
+  PlanResult Plan(const PlanRequest& request) override;
+  void Reset() override;
+
+  const TebConfig& config() const { return config_; }
+  const TimedElasticBand& band() const { return optimizer_.band(); }
+  TebBandOptimizer* band_optimizer() { return &optimizer_; }
+
+ private:
+  TebConfig config_;
+  TebBandOptimizer optimizer_;
+  OscillationDetector oscillation_;
+  int recovery_calls_left_ = 0;
+  int recovery_direction_ = 0;
+};
+
+// Fills everything of a result that comes from a finished band: status by
+// the collision check, command, trajectory.  Shared by the TEB planners.
+void FinishBandResult(const TimedElasticBand& band, const TebConfig& config,
+                      const Obstacles& obstacles, PlanResult* result);
+
+// Goal-reached and goal-in-obstacle checks before planning; true when
+// `result` is final.
+bool CheckGoal(const PlanRequest& request, const TebConfig& config,
+               PlanResult* result);
+
+}  // namespace mpteb
+
+#endif  // MPTEB_PLANNERS_TEB_PLANNER_H_

@@ -1,0 +1,83 @@
+#ifndef MPTEB_PREDICTORS_SGAN_TRAINER_H_
+#define MPTEB_PREDICTORS_SGAN_TRAINER_H_
+
+#include <array>
+#include <cstdint>
+#include <iosfwd>
+#include <string>
+#include <vector>
+
+#include "predictors/sgan_model_file.h"
+#include "predictors/trajectory_dataset.h"
+
+namespace mpteb {
+
+// Social GAN training as sgan's scripts/train.py does it with the released
+// models' arguments (SganConfig's defaults):
+//  - every iteration is one discriminator step on one batch of 64 windows
+//    followed by one generator step on the next batch (d_steps = g_steps =
+//    1); batches come from a reshuffled pass over the windows ("epoch" of
+//    the data loader); when a pass has an odd number of batches, its last
+//    batch gets a discriminator step only, as in sgan's loop;
+//  - the number of iterations is int(windows / batch_size * epochs), sgan's
+//    formula (with two batches per iteration this is two passes over the
+//    data per "epoch"), capped by max_iterations;
+//  - D loss: BCE(D(real), y_real) + BCE(D(fake), y_fake) with y_real drawn
+//    once per step from U(0.7, 1.2), y_fake from U(0, fake_target_max);
+//    D = encoder LSTM over the 20 steps, pool_net at the start positions,
+//    real_classifier (d_type global), Adam lr 1e-3, no clipping;
+//  - G loss: variety loss + BCE(D(fake), U(0.7, 1.2)); the variety loss runs
+//    best_k = 20 noise draws, sums the squared displacement error over
+//    each window's persons and steps, takes the minimum over the draws and
+//    divides by persons * pred_len, summed over windows; the adversarial
+//    term uses the last draw; Adam lr 1e-4; gradient norm clipped to 2.0;
+//  - every checkpoint_every iterations (and after the last one) the
+//    generator is validated (one sample, ADE over all validation persons, as
+//    sgan's check_accuracy) and the model file is written; its "tensors" are
+//    the generator with the lowest validation ADE so far.
+// Everything is drawn from std::mt19937 streams derived from the seed and
+// the iteration number, so a run resumed from its file continues exactly as
+// if it had not stopped.
+struct SganTrainOptions {
+  SganConfig config;  // architecture and optimiser settings
+  std::string scene;  // recorded in the file (args.dataset_name)
+  std::string out_path;
+  std::string resume_path;  // empty: start from scratch
+  int epochs = 200;
+  int64_t max_iterations = -1;  // < 0: no cap
+  uint64_t seed = 0;
+  int checkpoint_every = 300;  // iterations
+  int print_every = 100;       // iterations
+  // sgan's gan_d_loss writes the fake target as zeros_like(x) *
+  // uniform(0, 0.3), which is always 0; 0 reproduces that, 0.3 gives the
+  // smoothed targets the code seems to intend.
+  double fake_target_max = 0.0;
+  int torch_threads = 2;  // at::set_num_threads (process-wide) when > 0
+  std::ostream* log = nullptr;  // progress lines; nullptr: none
+};
+
+struct SganTrainResult {
+  int64_t iterations = 0;  // total done, including resumed ones
+  int64_t num_iterations = 0;  // planned total
+  int64_t best_iteration = -1;
+  double best_val_ade = 0.0;
+  double last_val_ade = 0.0;
+  double last_val_fde = 0.0;
+  double last_d_loss = 0.0;
+  double last_g_l2_loss = 0.0;
+  double last_g_adv_loss = 0.0;
+  double seconds = 0.0;
+  // iteration, d_loss, g_l2_loss, g_adv_loss, val_ade, val_fde per check
+  std::vector<std::array<double, 6>> history;
+};
+
+// Trains on `train`, validates on `val`, writes options.out_path.  Only
+// available with libtorch (MPTEB_HAVE_TORCH).  InputError for bad options
+// or a resume file that does not fit (other architecture or data).
+SganTrainResult TrainSocialGan(const SganTrainOptions& options,
+                               const TrajectoryDataset& train,
+                               const TrajectoryDataset& val);
+
+}  // namespace mpteb
+
+#endif  // MPTEB_PREDICTORS_SGAN_TRAINER_H_

@@ -1,0 +1,56 @@
+# The simulator layer: world, robot, people, sensors, perception, metrics and
+# rendering.  Uses framework/ only (obstacle types, YAML helpers, geometry).
+# PCL is included by lidar.cc, lidar_detector.cc and simulator.cc only.
+mpteb_add_library(sim
+  SOURCES
+    assignment.cc
+    camera.cc
+    detection.cc
+    lidar.cc
+    lidar_detector.cc
+    metrics.cc
+    occupancy_map.cc
+    people.cc
+    perception.cc
+    perception_quality.cc
+    render.cc
+    robot.cc
+    route_planner.cc
+    scenario.cc
+    simulator.cc
+    tracker.cc
+    world.cc
+    yaml_helpers.cc
+  HEADERS
+    assignment.h
+    body.h
+    camera.h
+    detection.h
+    lidar.h
+    lidar_detector.h
+    metrics.h
+    occupancy_map.h
+    people.h
+    perception.h
+    perception_quality.h
+    render.h
+    robot.h
+    route_planner.h
+    scenario.h
+    simulator.h
+    tracker.h
+    world.h
+    yaml_helpers.h
+  PUBLIC_DEPS
+    mpteb::framework
+    opencv_core
+    # pcl::PointCloud<pcl::PointXYZ> is in the LiDAR's public interface.
+    pcl_common
+  PRIVATE_DEPS
+    opencv_imgproc
+    opencv_imgcodecs
+    opencv_videoio
+    pcl_segmentation
+    pcl_search
+    pcl_kdtree
+)

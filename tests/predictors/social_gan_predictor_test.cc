@@ -1,0 +1,182 @@
+// Social GAN port against the original implementation's own outputs.
+
+#ifdef MPTEB_HAVE_TORCH
+
+#include "predictors/social_gan_predictor.h"
+
+#include <algorithm>
+#include <cmath>
+#include <string>
+#include <vector>
+
+#include "gtest/gtest.h"
+#include "predictors/json_reader.h"
+
+namespace mpteb {
+namespace {
+
+const std::string kSourceDir = MPTEB_SOURCE_DIR;
+
+std::string ModelPath(const std::string& name) {
+  return kSourceDir + "/models/sgan_official/" + name + ".json";
+}
+
+std::vector<float> Floats(const JsonValue& fixture, const std::string& key,
+                          std::vector<int>* shape) {
+  std::vector<double> values;
+  std::vector<int> local_shape;
+  FlattenJsonNumbers(*fixture.Find(key), "golden_forward.json", key,
+                     shape != nullptr ? shape : &local_shape, &values);
+  return std::vector<float>(values.begin(), values.end());
+}
+
+class GoldenForwardTest : public ::testing::TestWithParam<std::string> {
+ protected:
+  static const JsonValue& Golden() {
+    static const JsonValue golden = LoadJsonFile(
+        kSourceDir + "/tests/predictors/fixtures/golden_forward.json");
+    return golden;
+  }
+};
+
+// Runs the fixture's inputs and noise through the port and compares with
+// the original's pred_traj_fake_rel and pred_traj_fake.
+void CheckGolden(const JsonValue& fixture, const SocialGanPredictor& predictor,
+                 bool reference) {
+  std::vector<int> obs_shape;
+  const std::vector<float> obs = Floats(fixture, "obs_traj", &obs_shape);
+  const std::vector<float> obs_rel = Floats(fixture, "obs_traj_rel", nullptr);
+  const std::vector<float> noise = Floats(fixture, "user_noise", nullptr);
+  std::vector<int> out_shape;
+  const std::vector<float> expected_rel =
+      Floats(fixture, "pred_traj_fake_rel", &out_shape);
+  const std::vector<float> expected_abs =
+      Floats(fixture, "pred_traj_fake", nullptr);
+  std::vector<int> sse_shape;
+  const std::vector<float> sse = Floats(fixture, "seq_start_end", &sse_shape);
+  std::vector<std::pair<int, int>> seq_start_end;
+  for (size_t i = 0; i + 1 < sse.size(); i += 2) {
+    seq_start_end.emplace_back(static_cast<int>(sse[i]),
+                               static_cast<int>(sse[i + 1]));
+  }
+  ASSERT_EQ(obs_shape.size(), 3u);
+  const int n = obs_shape[1];
+  ASSERT_EQ(out_shape, (std::vector<int>{12, n, 2}));
+  ASSERT_EQ(seq_start_end.back().second, n);
+
+  const std::vector<float> rel =
+      predictor.ForwardWithNoise(obs, obs_rel, seq_start_end, noise, reference);
+  ASSERT_EQ(rel.size(), expected_rel.size());
+  double max_rel_error = 0.0;
+  double max_abs_error = 0.0;
+  double max_displacement = 0.0;
+  for (int p = 0; p < n; ++p) {
+    double x = obs[(7 * n + p) * 2 + 0];
+    double y = obs[(7 * n + p) * 2 + 1];
+    for (int t = 0; t < 12; ++t) {
+      const int i = (t * n + p) * 2;
+      max_rel_error = std::max(
+          {max_rel_error, double{std::abs(rel[i] - expected_rel[i])},
+           double{std::abs(rel[i + 1] - expected_rel[i + 1])}});
+      x += rel[i];
+      y += rel[i + 1];
+      max_abs_error =
+          std::max(max_abs_error, std::hypot(x - expected_abs[i],
+                                             y - expected_abs[i + 1]));
+      max_displacement = std::max(
+          max_displacement,
+          std::hypot(double{expected_rel[i]}, double{expected_rel[i + 1]}));
+    }
+  }
+  EXPECT_LT(max_rel_error, 1e-4);
+  EXPECT_LT(max_abs_error, 1e-4);
+  // The fixture is not trivial: people move by centimetres per step.
+  EXPECT_GT(max_displacement, 0.05);
+}
+
+TEST_P(GoldenForwardTest, FastPathMatchesOriginal) {
+  const JsonValue* fixture = Golden().Find(GetParam());
+  ASSERT_NE(fixture, nullptr);
+  const SocialGanPredictor predictor(ModelPath(GetParam()));
+  CheckGolden(*fixture, predictor, /*reference=*/false);
+}
+
+TEST_P(GoldenForwardTest, ReferencePathMatchesOriginal) {
+  const JsonValue* fixture = Golden().Find(GetParam());
+  ASSERT_NE(fixture, nullptr);
+  const SocialGanPredictor predictor(ModelPath(GetParam()));
+  CheckGolden(*fixture, predictor, /*reference=*/true);
+}
+
+INSTANTIATE_TEST_SUITE_P(AllFixtureModels, GoldenForwardTest,
+                         ::testing::Values("sgan-20vp-20_zara1_12_model",
+                                           "sgan-20v-20_zara1_12_model",
+                                           "sgan-20vp-20_hotel_12_model"),
+                         [](const auto& info) {
+                           std::string name = info.param;
+                           for (char& c : name) {
+                             if (c == '-') c = '_';
+                           }
+                           return name;
+                         });
+
+PredictorInput WalkingPeople() {
+  PredictorInput input;
+  for (int id = 0; id < 4; ++id) {
+    AgentHistory person;
+    person.id = 10 + id;
+    for (int t = 0; t < 8; ++t) {
+      person.positions.emplace_back(0.5 * t * 0.4 * (id % 2 == 0 ? 1 : -1),
+                                    1.5 * id);
+      person.stamps.push_back(100.0 + 0.4 * t);
+    }
+    input.people.push_back(person);
+  }
+  return input;
+}
+
+TEST(SocialGanPredictorTest, SamplesAreSeededAndDiffer) {
+  const SocialGanPredictor predictor(
+      ModelPath("sgan-20vp-20_zara1_12_model"));
+  const PredictorInput input = WalkingPeople();
+  const PredictorOutput a = predictor.Predict(input, 20, 7);
+  const PredictorOutput b = predictor.Predict(input, 20, 7);
+  const PredictorOutput c = predictor.Predict(input, 20, 8);
+  ASSERT_EQ(a.people.size(), 4u);
+  ASSERT_EQ(a.people[0].samples.size(), 20u);
+  EXPECT_EQ(a.people[2].id, 12);
+  EXPECT_NEAR(a.people[0].stamps[0], 100.0 + 0.4 * 8, 1e-9);
+  EXPECT_NEAR(a.people[0].stamps[11], 100.0 + 0.4 * 19, 1e-9);
+  EXPECT_TRUE(a.people[1].samples[3].isApprox(b.people[1].samples[3], 0.0));
+  EXPECT_GT((a.people[1].samples[3] - c.people[1].samples[3]).norm(), 1e-3);
+  EXPECT_GT((a.people[1].samples[0] - a.people[1].samples[1]).norm(), 1e-3);
+  // Person 10 walks along +x at 0.5 m/s; the samples continue roughly so.
+  double mean_end_x = 0.0;
+  for (const PredTrack& sample : a.people[0].samples) {
+    mean_end_x += sample(0, 11) / 20.0;
+  }
+  EXPECT_GT(mean_end_x, a.people[0].samples[0](0, 0));
+}
+
+TEST(SocialGanPredictorTest, PredictsTheRobotAsAnAgent) {
+  const SocialGanPredictor predictor(ModelPath("sgan-20v-20_zara1_12_model"));
+  PredictorInput input = WalkingPeople();
+  AgentHistory robot;
+  robot.id = -1;
+  for (int t = 0; t < 3; ++t) {  // a short history is padded
+    robot.positions.emplace_back(2.0, 0.3 * t);
+    robot.stamps.push_back(101.6 + 0.4 * t);
+  }
+  input.robot = robot;
+  const PredictorOutput out = predictor.Predict(input, 5, 1);
+  ASSERT_TRUE(out.robot.has_value());
+  EXPECT_EQ(out.robot->id, -1);
+  EXPECT_EQ(out.robot->samples.size(), 5u);
+  EXPECT_EQ(out.people.size(), 4u);
+  EXPECT_TRUE(out.robot->samples[0].allFinite());
+}
+
+}  // namespace
+}  // namespace mpteb
+
+#endif  // MPTEB_HAVE_TORCH

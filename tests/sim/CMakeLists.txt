@@ -1,0 +1,16 @@
+mpteb_add_test(sim_test
+  SOURCES
+    camera_test.cc
+    lidar_test.cc
+    occupancy_map_test.cc
+    people_test.cc
+    render_test.cc
+    robot_test.cc
+    scenario_test.cc
+    simulator_test.cc
+    tracker_test.cc
+    world_test.cc
+  DEPS
+    mpteb::sim
+    opencv_imgcodecs
+)
