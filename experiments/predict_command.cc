@@ -44,7 +44,7 @@ struct TrainCommandOptions {
   int best_k = 20;
   int max_train_windows = -1;
   int max_val_windows = -1;
-  int threads = 2;
+  int threads = 1;
   double fake_target_max = 0.0;
 };
 
@@ -53,9 +53,8 @@ std::string DataRoot(const std::string& option) {
 }
 
 int RunEval(const EvalCommandOptions& options) {
-  const std::string directory =
-      EthUcyDirectory(DataRoot(options.data_root), options.scene,
-                      options.split);
+  const std::string directory = EthUcyDirectory(DataRoot(options.data_root),
+                                                options.scene, options.split);
   const std::unique_ptr<Predictor> predictor =
       CreatePredictor(options.model, options.heading_noise_deg);
   const TrajectoryDataset dataset = TrajectoryDataset::LoadDirectory(directory);
@@ -65,12 +64,12 @@ int RunEval(const EvalCommandOptions& options) {
   eval_options.num_threads = options.threads;
   const EvaluationResult result =
       EvaluateAdeFde(*predictor, dataset, eval_options);
-  std::printf("model %s, scene %s (%s): %d windows, %d persons, %d samples, "
-              "seed %llu, %.2f s\n",
-              predictor->Name().c_str(), options.scene.c_str(),
-              options.split.c_str(), result.num_windows, result.num_persons,
-              result.num_samples,
-              static_cast<unsigned long long>(options.seed), result.seconds);
+  std::printf(
+      "model %s, scene %s (%s): %d windows, %d persons, %d samples, "
+      "seed %llu, %.2f s\n",
+      predictor->Name().c_str(), options.scene.c_str(), options.split.c_str(),
+      result.num_windows, result.num_persons, result.num_samples,
+      static_cast<unsigned long long>(options.seed), result.seconds);
   if (options.json) {
     std::string line = "{\"model\": ";
     AppendJsonString(predictor->Name(), &line);
@@ -126,13 +125,13 @@ int RunTrain(const TrainCommandOptions& options) {
   train_options.torch_threads = options.threads;
   train_options.log = &std::cout;
   const SganTrainResult result = TrainSocialGan(train_options, train, val);
-  std::printf("trained %lld of %lld iterations in %.1f s; best validation "
-              "ADE %.4f at iteration %lld; model file %s\n",
-              static_cast<long long>(result.iterations),
-              static_cast<long long>(result.num_iterations), result.seconds,
-              result.best_val_ade,
-              static_cast<long long>(result.best_iteration),
-              options.out.c_str());
+  std::printf(
+      "trained %lld of %lld iterations in %.1f s; best validation "
+      "ADE %.4f at iteration %lld; model file %s\n",
+      static_cast<long long>(result.iterations),
+      static_cast<long long>(result.num_iterations), result.seconds,
+      result.best_val_ade, static_cast<long long>(result.best_iteration),
+      options.out.c_str());
   return 0;
 }
 
@@ -153,15 +152,13 @@ void AddPredictCommand(CLI::App& app, CommandAction* selected) {
                    "cv, linear, or a Social GAN model file (.json)")
       ->required();
   eval_cmd
-      ->add_option("--scene", eval->scene,
-                   "eth, hotel, univ, zara1 or zara2")
+      ->add_option("--scene", eval->scene, "eth, hotel, univ, zara1 or zara2")
       ->required();
   eval_cmd->add_option("--split", eval->split, "train, val or test")
       ->capture_default_str();
-  eval_cmd
-      ->add_option("--data", eval->data_root,
-                   "ETH/UCY root holding <scene>/<split>/ (default: the "
-                   "source tree's data/eth_ucy)");
+  eval_cmd->add_option("--data", eval->data_root,
+                       "ETH/UCY root holding <scene>/<split>/ (default: the "
+                       "source tree's data/eth_ucy)");
   eval_cmd->add_option("--samples", eval->samples, "samples per person (K)")
       ->check(CLI::Range(1, 10000))
       ->capture_default_str();
@@ -180,9 +177,8 @@ void AddPredictCommand(CLI::App& app, CommandAction* selected) {
   eval_cmd->add_flag(
       "--json", eval->json,
       "also print the result as one JSON object (the line before the last)");
-  eval_cmd->callback([eval, selected] {
-    *selected = [eval] { return RunEval(*eval); };
-  });
+  eval_cmd->callback(
+      [eval, selected] { *selected = [eval] { return RunEval(*eval); }; });
 
   auto train = std::make_shared<TrainCommandOptions>();
   CLI::App* train_cmd = predict->add_subcommand(
@@ -247,9 +243,8 @@ void AddPredictCommand(CLI::App& app, CommandAction* selected) {
                    "fake labels drawn in [0, X]; sgan's code gives 0")
       ->check(CLI::Range(0.0, 1.0))
       ->capture_default_str();
-  train_cmd->callback([train, selected] {
-    *selected = [train] { return RunTrain(*train); };
-  });
+  train_cmd->callback(
+      [train, selected] { *selected = [train] { return RunTrain(*train); }; });
 }
 
 }  // namespace mpteb

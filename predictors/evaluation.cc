@@ -83,9 +83,9 @@ EvaluationResult EvaluateAdeFde(const Predictor& predictor,
   result.num_samples = options.num_samples;
   result.ade = ade_total / (static_cast<double>(result.num_persons) * kPredLen);
   result.fde = fde_total / result.num_persons;
-  result.seconds = std::chrono::duration<double>(
-                       std::chrono::steady_clock::now() - start)
-                       .count();
+  result.seconds =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - start)
+          .count();
   return result;
 }
 

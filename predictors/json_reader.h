@@ -28,9 +28,7 @@ class JsonValue {
   bool IsArray() const { return type_ == Type::kArray; }
   bool IsObject() const { return type_ == Type::kObject; }
   // An array all of whose elements are numbers (an empty array is one too).
-  bool IsNumberArray() const {
-    return type_ == Type::kArray && items_.empty();
-  }
+  bool IsNumberArray() const { return type_ == Type::kArray && items_.empty(); }
 
   double number() const { return number_; }
   bool boolean() const { return number_ != 0.0; }

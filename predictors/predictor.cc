@@ -80,8 +80,8 @@ ObsTrack NormalizeHistory(const AgentHistory& history, const std::string& what,
 ObservedScene MakeObservedScene(const PredictorInput& input) {
   ObservedScene scene;
   std::set<int> ids;
-  const int count = static_cast<int>(input.people.size()) +
-                    (input.robot.has_value() ? 1 : 0);
+  const int count =
+      static_cast<int>(input.people.size()) + (input.robot.has_value() ? 1 : 0);
   scene.ids.reserve(count);
   scene.tracks.reserve(count);
   scene.last_stamps.reserve(count);
@@ -143,8 +143,8 @@ AgentHistory ResampleHistory(const AgentHistory& history, int count) {
   return out;
 }
 
-PredictorOutput Predictor::Predict(const PredictorInput& input,
-                                   int num_samples, uint64_t seed) const {
+PredictorOutput Predictor::Predict(const PredictorInput& input, int num_samples,
+                                   uint64_t seed) const {
   if (num_samples < 1) {
     throw InputError("predictor " + Name() +
                      ": number of samples must be at least 1, got " +

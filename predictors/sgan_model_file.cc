@@ -87,8 +87,7 @@ class ObjectReader {
     if (x != std::floor(x) || x < static_cast<double>(min) ||
         x > static_cast<double>(max)) {
       std::ostringstream out;
-      out << "expected an integer in [" << min << ", " << max << "], got "
-          << x;
+      out << "expected an integer in [" << min << ", " << max << "], got " << x;
       Fail(key, out.str());
     }
     return static_cast<int64_t>(x);
@@ -272,7 +271,8 @@ AdamStateData ReadAdam(const JsonValue& value, const std::string& source,
   return adam;
 }
 
-SganTrainingState ReadTraining(const JsonValue& value, const std::string& source,
+SganTrainingState ReadTraining(const JsonValue& value,
+                               const std::string& source,
                                const SganConfig& config) {
   ObjectReader reader(value, source, "training");
   SganTrainingState state;
@@ -300,10 +300,10 @@ SganTrainingState ReadTraining(const JsonValue& value, const std::string& source
   state.discriminator =
       ReadTensors(reader.Get("d_tensors"), source, "training.d_tensors");
   CheckTensors(state.discriminator, d_shapes, source, "training.d_tensors");
-  state.g_adam = ReadAdam(reader.Get("g_adam"), source, "training.g_adam",
-                          g_shapes);
-  state.d_adam = ReadAdam(reader.Get("d_adam"), source, "training.d_adam",
-                          d_shapes);
+  state.g_adam =
+      ReadAdam(reader.Get("g_adam"), source, "training.g_adam", g_shapes);
+  state.d_adam =
+      ReadAdam(reader.Get("d_adam"), source, "training.d_adam", d_shapes);
   if (const JsonValue* history = reader.Find("history")) {
     if (!history->IsArray()) reader.Fail("history", "expected an array");
     for (const JsonValue& row : history->items()) {
@@ -363,38 +363,74 @@ void AppendConfig(const SganConfig& c, std::string* out) {
   };
   auto str = [out](const std::string& s) { AppendJsonString(s, out); };
   *out += "{";
-  key("obs_len"); *out += std::to_string(c.obs_len) + ",";
-  key("pred_len"); *out += std::to_string(c.pred_len) + ",";
-  key("embedding_dim"); *out += std::to_string(c.embedding_dim) + ",";
-  key("encoder_h_dim_g"); *out += std::to_string(c.encoder_h_dim_g) + ",";
-  key("decoder_h_dim_g"); *out += std::to_string(c.decoder_h_dim_g) + ",";
-  key("mlp_dim"); *out += std::to_string(c.mlp_dim) + ",";
-  key("bottleneck_dim"); *out += std::to_string(c.bottleneck_dim) + ",";
-  key("noise_dim"); *out += "[" + std::to_string(c.noise_dim) + "],";
-  key("noise_type"); str(c.noise_type); *out += ",";
-  key("noise_mix_type"); str(c.noise_mix_type); *out += ",";
-  key("pooling_type"); str(c.pooling_type); *out += ",";
-  key("pool_every_timestep"); *out += "false,";
-  key("batch_norm"); *out += "false,";
-  key("num_layers"); *out += "1,";
-  key("dropout"); *out += "0.0,";
-  key("d_type"); str(c.d_type); *out += ",";
-  key("encoder_h_dim_d"); *out += std::to_string(c.encoder_h_dim_d) + ",";
-  key("best_k"); *out += std::to_string(c.best_k) + ",";
-  key("l2_loss_weight"); AppendNumber(c.l2_loss_weight, out); *out += ",";
-  key("g_learning_rate"); AppendNumber(c.g_learning_rate, out); *out += ",";
-  key("d_learning_rate"); AppendNumber(c.d_learning_rate, out); *out += ",";
+  key("obs_len");
+  *out += std::to_string(c.obs_len) + ",";
+  key("pred_len");
+  *out += std::to_string(c.pred_len) + ",";
+  key("embedding_dim");
+  *out += std::to_string(c.embedding_dim) + ",";
+  key("encoder_h_dim_g");
+  *out += std::to_string(c.encoder_h_dim_g) + ",";
+  key("decoder_h_dim_g");
+  *out += std::to_string(c.decoder_h_dim_g) + ",";
+  key("mlp_dim");
+  *out += std::to_string(c.mlp_dim) + ",";
+  key("bottleneck_dim");
+  *out += std::to_string(c.bottleneck_dim) + ",";
+  key("noise_dim");
+  *out += "[" + std::to_string(c.noise_dim) + "],";
+  key("noise_type");
+  str(c.noise_type);
+  *out += ",";
+  key("noise_mix_type");
+  str(c.noise_mix_type);
+  *out += ",";
+  key("pooling_type");
+  str(c.pooling_type);
+  *out += ",";
+  key("pool_every_timestep");
+  *out += "false,";
+  key("batch_norm");
+  *out += "false,";
+  key("num_layers");
+  *out += "1,";
+  key("dropout");
+  *out += "0.0,";
+  key("d_type");
+  str(c.d_type);
+  *out += ",";
+  key("encoder_h_dim_d");
+  *out += std::to_string(c.encoder_h_dim_d) + ",";
+  key("best_k");
+  *out += std::to_string(c.best_k) + ",";
+  key("l2_loss_weight");
+  AppendNumber(c.l2_loss_weight, out);
+  *out += ",";
+  key("g_learning_rate");
+  AppendNumber(c.g_learning_rate, out);
+  *out += ",";
+  key("d_learning_rate");
+  AppendNumber(c.d_learning_rate, out);
+  *out += ",";
   key("clipping_threshold_g");
   AppendNumber(c.clipping_threshold_g, out);
   *out += ",";
-  key("batch_size"); *out += std::to_string(c.batch_size) + ",";
-  key("num_epochs"); *out += std::to_string(c.num_epochs) + ",";
-  key("checkpoint_every"); *out += std::to_string(c.checkpoint_every) + ",";
-  key("d_steps"); *out += "1,";
-  key("g_steps"); *out += "1,";
-  key("skip"); *out += "1,";
-  key("delim"); *out += "\"tab\",";
-  key("dataset_name"); str(c.dataset_name);
+  key("batch_size");
+  *out += std::to_string(c.batch_size) + ",";
+  key("num_epochs");
+  *out += std::to_string(c.num_epochs) + ",";
+  key("checkpoint_every");
+  *out += std::to_string(c.checkpoint_every) + ",";
+  key("d_steps");
+  *out += "1,";
+  key("g_steps");
+  *out += "1,";
+  key("skip");
+  *out += "1,";
+  key("delim");
+  *out += "\"tab\",";
+  key("dataset_name");
+  str(c.dataset_name);
   *out += "\n  }";
 }
 
@@ -434,8 +470,8 @@ std::map<std::string, std::vector<int>> GeneratorShapes(
   }
   if (config.context_mlp()) {
     AddLinear("mlp_decoder_context.0", context_in, config.mlp_dim, &shapes);
-    AddLinear("mlp_decoder_context.2", config.mlp_dim,
-              h_dec - config.noise_dim, &shapes);
+    AddLinear("mlp_decoder_context.2", config.mlp_dim, h_dec - config.noise_dim,
+              &shapes);
   }
   return shapes;
 }
@@ -487,14 +523,13 @@ SganModelFile LoadSganModelFile(const std::string& path) {
   SganModelFile model;
   const std::string format = reader.GetString("format", kFormat);
   if (format != kFormat) {
-    reader.Fail("format", "unknown format '" + format + "' (expected '" +
-                              kFormat + "')");
+    reader.Fail("format",
+                "unknown format '" + format + "' (expected '" + kFormat + "')");
   }
   model.source_sha256 = reader.GetString("source_sha256", "");
   model.config = ReadConfig(reader.Get("args"), path);
   model.generator = ReadTensors(reader.Get("tensors"), path, "tensors");
-  CheckTensors(model.generator, GeneratorShapes(model.config), path,
-               "tensors");
+  CheckTensors(model.generator, GeneratorShapes(model.config), path, "tensors");
   if (const JsonValue* d = reader.Find("d_tensors")) {
     model.discriminator = ReadTensors(*d, path, "d_tensors");
     CheckTensors(model.discriminator, DiscriminatorShapes(model.config), path,

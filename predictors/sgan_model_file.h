@@ -16,8 +16,8 @@ namespace mpteb {
 //   { "format": "mpteb-sgan-1",               (optional)
 //     "source_sha256": "...",                 (optional, released files)
 //     "args": { sgan's training arguments },
-//     "tensors": { "<generator state-dict name>": {"shape": [..], "data": [..]} },
-//     "d_tensors": { discriminator tensors },  (optional; trained files)
+//     "tensors": { "<generator state-dict name>": {"shape": [..], "data": [..]}
+//     }, "d_tensors": { discriminator tensors },  (optional; trained files)
 //     "training": { ... }                      (optional; for --resume) }
 //
 // "tensors" is the generator used for prediction; for a trained file it is
@@ -42,7 +42,7 @@ struct SganConfig {
   int decoder_h_dim_g = 32;
   int mlp_dim = 64;
   int bottleneck_dim = 8;
-  int noise_dim = 8;  // sgan's noise_dim[0]; 0 = no noise
+  int noise_dim = 8;                      // sgan's noise_dim[0]; 0 = no noise
   std::string noise_type = "gaussian";    // gaussian | uniform
   std::string noise_mix_type = "global";  // global | ped
   std::string pooling_type = "pool_net";  // pool_net | none
@@ -83,10 +83,10 @@ struct AdamStateData {
 struct SganTrainingState {
   std::string scene;
   uint64_t seed = 0;
-  int64_t iteration = 0;      // iterations done
-  int64_t epoch = 0;          // epochs started (the current one)
-  int64_t batch_cursor = 0;   // next batch of the current epoch
-  int64_t num_iterations = 0; // planned total
+  int64_t iteration = 0;       // iterations done
+  int64_t epoch = 0;           // epochs started (the current one)
+  int64_t batch_cursor = 0;    // next batch of the current epoch
+  int64_t num_iterations = 0;  // planned total
   int64_t best_iteration = -1;
   double best_val_ade = 0.0;
   TensorMap generator;      // latest

@@ -52,12 +52,14 @@ struct SganTrainOptions {
   // uniform(0, 0.3), which is always 0; 0 reproduces that, 0.3 gives the
   // smoothed targets the code seems to intend.
   double fake_target_max = 0.0;
-  int torch_threads = 2;  // at::set_num_threads (process-wide) when > 0
+  // at::set_num_threads (process-wide) when > 0.  One by default: on a
+  // shared 2-core machine extra torch threads spin and slow training down.
+  int torch_threads = 1;
   std::ostream* log = nullptr;  // progress lines; nullptr: none
 };
 
 struct SganTrainResult {
-  int64_t iterations = 0;  // total done, including resumed ones
+  int64_t iterations = 0;      // total done, including resumed ones
   int64_t num_iterations = 0;  // planned total
   int64_t best_iteration = -1;
   double best_val_ade = 0.0;

@@ -323,9 +323,8 @@ torch::Tensor Encode(const Params& params, const std::string& prefix,
 }
 
 torch::Tensor NoisePerPerson(const SganConfig& config,
-                             const SeqStartEnd& seq_start_end,
-                             int num_persons, int samples,
-                             const torch::Tensor& noise) {
+                             const SeqStartEnd& seq_start_end, int num_persons,
+                             int samples, const torch::Tensor& noise) {
   if (config.noise_mix_type != "global") {
     CHECK_EQ(noise.size(0), static_cast<int64_t>(samples) * num_persons);
     return noise;
@@ -356,7 +355,8 @@ torch::Tensor GeneratorForwardSamples(const SganConfig& config,
                                           batch.obs[kObsLen - 1], batch.groups);
     context = torch::cat({encoder_h, pool}, 1);
   }
-  if (config.context_mlp()) context = Mlp2(params, "mlp_decoder_context", context);
+  if (config.context_mlp())
+    context = Mlp2(params, "mlp_decoder_context", context);
   // The deterministic part is the same for every sample: repeat it.
   context = context.repeat({samples, 1});
   torch::Tensor h = context;
@@ -423,9 +423,9 @@ FastGenerator::FastGenerator(const SganConfig& config, const Params& params)
     const torch::Tensor w_ih = p("encoder.encoder.weight_ih_l0");
     const torch::Tensor in =
         w_ih.mm(p("encoder.spatial_embedding.weight"));  // [4H, 2]
-    const torch::Tensor bias = torch::mv(w_ih, p("encoder.spatial_embedding.bias")) +
-                               p("encoder.encoder.bias_ih_l0") +
-                               p("encoder.encoder.bias_hh_l0");
+    const torch::Tensor bias =
+        torch::mv(w_ih, p("encoder.spatial_embedding.bias")) +
+        p("encoder.encoder.bias_ih_l0") + p("encoder.encoder.bias_hh_l0");
     enc_in_t_ = f(ScaleGateG(in).t());
     enc_bias_ = f(ScaleGateG(bias));
     enc_hh_t_ = f(ScaleGateG(p("encoder.encoder.weight_hh_l0")).t());
@@ -455,9 +455,9 @@ FastGenerator::FastGenerator(const SganConfig& config, const Params& params)
     const torch::Tensor w_pos = p("decoder.hidden2pos.weight");  // [2, H]
     const torch::Tensor b_pos = p("decoder.hidden2pos.bias");
     const torch::Tensor in = w_ih.mm(p("decoder.spatial_embedding.weight"));
-    const torch::Tensor bias0 = torch::mv(w_ih, p("decoder.spatial_embedding.bias")) +
-                                p("decoder.decoder.bias_ih_l0") +
-                                p("decoder.decoder.bias_hh_l0");
+    const torch::Tensor bias0 =
+        torch::mv(w_ih, p("decoder.spatial_embedding.bias")) +
+        p("decoder.decoder.bias_ih_l0") + p("decoder.decoder.bias_hh_l0");
     // Later steps: the input is hidden2pos(h) of the previous step, whose h
     // is also the recurrent state, so input and recurrence fold into one
     // matrix.
@@ -473,7 +473,8 @@ FastGenerator::FastGenerator(const SganConfig& config, const Params& params)
   }
 }
 
-torch::Tensor FastGenerator::RunLstmEncoder(const torch::Tensor& obs_rel) const {
+torch::Tensor FastGenerator::RunLstmEncoder(
+    const torch::Tensor& obs_rel) const {
   const int64_t steps = obs_rel.size(0);
   const int64_t b = obs_rel.size(1);
   const torch::Tensor input_gates =
@@ -533,9 +534,9 @@ torch::Tensor FastGenerator::Decode(const Batch& batch,
   const int b = batch.num_persons();
   torch::Tensor h = samples == 1 ? context : context.repeat({samples, 1});
   if (config_.noise_dim > 0) {
-    h = torch::cat({h, NoisePerPerson(config_, batch.seq_start_end, b,
-                                      samples, noise)},
-                   1);
+    h = torch::cat(
+        {h, NoisePerPerson(config_, batch.seq_start_end, b, samples, noise)},
+        1);
   }
   const int64_t rows = h.size(0);
   const int64_t hidden = h.size(1);
@@ -601,8 +602,7 @@ SocialGanPredictor::SocialGanPredictor(const std::string& model_path,
 SocialGanPredictor::SocialGanPredictor(const SganModelFile& model,
                                        const std::string& name,
                                        const Options& options) {
-  CheckTensors(model.generator, GeneratorShapes(model.config), name,
-               "tensors");
+  CheckTensors(model.generator, GeneratorShapes(model.config), name, "tensors");
   SetThreads(options);
   impl_ = std::make_unique<Impl>(model, name);
 }
@@ -622,9 +622,9 @@ SceneFutures SocialGanPredictor::PredictScene(const ObservedScene& scene,
   c10::InferenceMode inference;
   const sgan::Batch batch = sgan::MakeSceneBatch(scene);
   std::mt19937 rng(static_cast<uint32_t>(MixSeed(seed, 1)));
-  const int noise_rows =
-      impl_->config.noise_mix_type == "global" ? num_samples
-                                               : num_samples * scene.size();
+  const int noise_rows = impl_->config.noise_mix_type == "global"
+                             ? num_samples
+                             : num_samples * scene.size();
   torch::Tensor noise;
   if (impl_->config.noise_dim > 0) {
     noise = sgan::SampleNoise(impl_->config, noise_rows, &rng);
@@ -633,7 +633,8 @@ SceneFutures SocialGanPredictor::PredictScene(const ObservedScene& scene,
   const torch::Tensor rel =
       impl_->fast.Decode(batch, context, num_samples, noise);
   const torch::Tensor abs =
-      sgan::RelativeToAbsolute(rel, batch.obs[kObsLen - 1].repeat({num_samples, 1}))
+      sgan::RelativeToAbsolute(rel,
+                               batch.obs[kObsLen - 1].repeat({num_samples, 1}))
           .contiguous();
   const float* p = abs.data_ptr<float>();
   const int b = scene.size();
@@ -668,8 +669,10 @@ std::vector<float> SocialGanPredictor::ForwardWithNoise(
   batch.groups = sgan::MakePoolGroups(seq_start_end);
   torch::Tensor z;
   if (impl_->config.noise_dim > 0) {
-    const int64_t rows = static_cast<int64_t>(noise.size()) / impl_->config.noise_dim;
-    CHECK_EQ(rows * impl_->config.noise_dim, static_cast<int64_t>(noise.size()));
+    const int64_t rows =
+        static_cast<int64_t>(noise.size()) / impl_->config.noise_dim;
+    CHECK_EQ(rows * impl_->config.noise_dim,
+             static_cast<int64_t>(noise.size()));
     z = sgan::FromVector(noise, {rows, impl_->config.noise_dim});
   }
   torch::Tensor rel;

@@ -50,10 +50,10 @@ PoolGroups MakePoolGroups(const SeqStartEnd& seq_start_end);
 
 // One batch of windows in sgan's layout: [time, person, xy], float32.
 struct Batch {
-  torch::Tensor obs;        // [8, B, 2]
-  torch::Tensor obs_rel;    // [8, B, 2], obs_rel[0] = 0
-  torch::Tensor pred;       // [12, B, 2] (empty when not known)
-  torch::Tensor pred_rel;   // [12, B, 2], pred_rel[0] = pred[0] - obs[7]
+  torch::Tensor obs;       // [8, B, 2]
+  torch::Tensor obs_rel;   // [8, B, 2], obs_rel[0] = 0
+  torch::Tensor pred;      // [12, B, 2] (empty when not known)
+  torch::Tensor pred_rel;  // [12, B, 2], pred_rel[0] = pred[0] - obs[7]
   SeqStartEnd seq_start_end;
   PoolGroups groups;
   int num_persons() const { return static_cast<int>(obs.size(1)); }
@@ -62,7 +62,8 @@ Batch MakeBatch(const std::vector<const TrajectoryWindow*>& windows);
 Batch MakeSceneBatch(const ObservedScene& scene);
 
 // Gaussian N(0, 1) or uniform U(-1, 1) noise, [rows, noise_dim], from rng.
-torch::Tensor SampleNoise(const SganConfig& config, int rows, std::mt19937* rng);
+torch::Tensor SampleNoise(const SganConfig& config, int rows,
+                          std::mt19937* rng);
 
 // The reference (autograd) networks, written op for op after sgan/models.py.
 // pool_net: sgan's PoolHiddenNet for person i: max over j of
@@ -118,9 +119,9 @@ class FastGenerator {
 
   SganConfig config_;
   // Encoder.
-  torch::Tensor enc_in_t_;    // [2, 4H] input matrix (transposed)
-  torch::Tensor enc_bias_;    // [4H]
-  torch::Tensor enc_hh_t_;    // [H, 4H]
+  torch::Tensor enc_in_t_;  // [2, 4H] input matrix (transposed)
+  torch::Tensor enc_bias_;  // [4H]
+  torch::Tensor enc_hh_t_;  // [H, 4H]
   // Pool net.
   torch::Tensor pool_pos_t_;  // [2, 512]
   torch::Tensor pool_h_t_;    // [H, 512]
@@ -142,9 +143,8 @@ class FastGenerator {
 // Expands global noise [windows, d] to the persons [B, d] (per-person
 // noise is returned as it is).
 torch::Tensor NoisePerPerson(const SganConfig& config,
-                             const SeqStartEnd& seq_start_end,
-                             int num_persons, int samples,
-                             const torch::Tensor& noise);
+                             const SeqStartEnd& seq_start_end, int num_persons,
+                             int samples, const torch::Tensor& noise);
 
 }  // namespace sgan
 }  // namespace mpteb

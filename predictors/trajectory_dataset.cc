@@ -76,8 +76,7 @@ void AddFileWindows(const std::vector<Row>& rows, int file_index,
   const int num_frames = static_cast<int>(frames.size());
   auto frame_index = [&](double frame) {
     return static_cast<int>(
-        std::lower_bound(frames.begin(), frames.end(), frame) -
-        frames.begin());
+        std::lower_bound(frames.begin(), frames.end(), frame) - frames.begin());
   };
   // Per person: (frame index, position), sorted by frame index; and per
   // frame: the persons present.
@@ -90,10 +89,9 @@ void AddFileWindows(const std::vector<Row>& rows, int file_index,
     persons_in_frame[f].push_back(row.person);
   }
   for (auto& [person, track] : by_person) {
-    std::stable_sort(track.begin(), track.end(),
-                     [](const auto& a, const auto& b) {
-                       return a.first < b.first;
-                     });
+    std::stable_sort(
+        track.begin(), track.end(),
+        [](const auto& a, const auto& b) { return a.first < b.first; });
   }
   for (auto& persons : persons_in_frame) {
     std::sort(persons.begin(), persons.end());
@@ -163,8 +161,7 @@ TrajectoryDataset TrajectoryDataset::LoadFiles(
   }
   std::vector<TrajectoryWindow> windows;
   for (size_t i = 0; i < files.size(); ++i) {
-    AddFileWindows(ReadRows(files[i]), static_cast<int>(i), options,
-                   &windows);
+    AddFileWindows(ReadRows(files[i]), static_cast<int>(i), options, &windows);
   }
   return TrajectoryDataset(std::move(windows), files);
 }
@@ -192,9 +189,8 @@ ObservedScene WindowScene(const TrajectoryWindow& window) {
   ObservedScene scene;
   scene.ids = window.person_ids;
   scene.tracks = window.observed;
-  scene.last_stamps.assign(window.size(),
-                           (window.first_frame + kObsLen - 1) *
-                               kPredictionStep);
+  scene.last_stamps.assign(
+      window.size(), (window.first_frame + kObsLen - 1) * kPredictionStep);
   return scene;
 }
 

@@ -79,8 +79,7 @@ ObservedScene WindowScene(const TrajectoryWindow& window);
 // one of eth, hotel, univ, zara1, zara2 and `split` one of train, val, test
 // (InputError with a "did you mean" hint otherwise).
 std::string EthUcyDirectory(const std::string& data_root,
-                            const std::string& scene,
-                            const std::string& split);
+                            const std::string& scene, const std::string& split);
 
 // data/eth_ucy of the source tree this library was built from (a
 // compile-time path; tools take a --data override for installed use).

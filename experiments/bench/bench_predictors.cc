@@ -25,7 +25,8 @@ PredictorInput TenPeople() {
     AgentHistory person;
     person.id = p;
     const double angle = 0.6 * p;
-    const Eigen::Vector2d velocity(1.2 * std::cos(angle), 1.2 * std::sin(angle));
+    const Eigen::Vector2d velocity(1.2 * std::cos(angle),
+                                   1.2 * std::sin(angle));
     const Eigen::Vector2d start(0.7 * p, -0.4 * p);
     for (int t = 0; t < kObsLen; ++t) {
       person.positions.push_back(start + velocity * (kPredictionStep * t));
@@ -52,8 +53,8 @@ BENCHMARK(BM_ConstantVelocity)->Unit(benchmark::kMicrosecond);
 #ifdef MPTEB_HAVE_TORCH
 void BM_SganInference(benchmark::State& state) {
   const PredictorInput input = TenPeople();
-  const SocialGanPredictor predictor(
-      DefaultSganModelDirectory() + "/sgan-20vp-20_zara1_12_model.json");
+  const SocialGanPredictor predictor(DefaultSganModelDirectory() +
+                                     "/sgan-20vp-20_zara1_12_model.json");
   uint64_t seed = 0;
   for (auto _ : state) {
     PredictorOutput out = predictor.Predict(input, kSamples, ++seed);

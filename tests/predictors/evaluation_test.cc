@@ -23,9 +23,8 @@ TrajectoryWindow StraightWindow(const std::vector<double>& offsets,
       obs.col(t) = Eigen::Vector2d(0.4 * t, static_cast<double>(p));
     }
     for (int t = 0; t < kPredLen; ++t) {
-      future.col(t) =
-          Eigen::Vector2d(0.4 * (kObsLen + t), static_cast<double>(p) +
-                                                   offsets[p]);
+      future.col(t) = Eigen::Vector2d(0.4 * (kObsLen + t),
+                                      static_cast<double>(p) + offsets[p]);
     }
     window.person_ids.push_back(first_id + static_cast<int>(p));
     window.observed.push_back(obs);
@@ -90,9 +89,8 @@ TEST(EvaluateAdeFdeTest, TakesTheMinimumOverSamplesOfTheWindowSum) {
   EXPECT_NEAR(result.fde, 3.0 / 2.0, 1e-12);
 
   double ade_sum = 0.0, fde_sum = 0.0;
-  WindowErrorSums(window,
-                  predictor.PredictScene(WindowScene(window), 2, 0), &ade_sum,
-                  &fde_sum);
+  WindowErrorSums(window, predictor.PredictScene(WindowScene(window), 2, 0),
+                  &ade_sum, &fde_sum);
   EXPECT_NEAR(ade_sum, 11 * 1.5 + 3.0, 1e-12);
   EXPECT_NEAR(fde_sum, 3.0, 1e-12);
 }

@@ -66,8 +66,8 @@ TEST(ConstantVelocityPredictorTest, ExtrapolatesAStraightLine) {
 
 TEST(ConstantVelocityPredictorTest, UsesTheLastDisplacement) {
   // Standing, then one step of (0.3, 0): the prediction keeps that step.
-  AgentHistory history = StraightLine(1, Eigen::Vector2d(0, 0),
-                                      Eigen::Vector2d(0, 0));
+  AgentHistory history =
+      StraightLine(1, Eigen::Vector2d(0, 0), Eigen::Vector2d(0, 0));
   history.positions[7] = Eigen::Vector2d(0.3, 0.0);
   PredictorInput input;
   input.people.push_back(history);
@@ -125,14 +125,16 @@ TEST(LinearPredictorTest, ExtrapolatesAStraightLine) {
 TEST(LinearPredictorTest, FitsNoisyPointsByLeastSquares) {
   // x alternates +-0.1 around x = 0 (slope 0); y = 0.2 t with a kink at the
   // end.  Closed form: mean of t is 3.5, sum (t - 3.5)^2 = 42.
-  AgentHistory h = StraightLine(1, Eigen::Vector2d(0, 0), Eigen::Vector2d(0, 0));
+  AgentHistory h =
+      StraightLine(1, Eigen::Vector2d(0, 0), Eigen::Vector2d(0, 0));
   for (int t = 0; t < 8; ++t) {
     h.positions[t] = Eigen::Vector2d(t % 2 == 0 ? 0.1 : -0.1, 0.2 * t);
   }
   h.positions[7].y() = 2.0;  // instead of 1.4
   PredictorInput input;
   input.people.push_back(h);
-  const PredTrack s = LinearPredictor().Predict(input, 1, 0).people[0].samples[0];
+  const PredTrack s =
+      LinearPredictor().Predict(input, 1, 0).people[0].samples[0];
   double sx = 0.0, sy = 0.0, my = 0.0;
   for (int t = 0; t < 8; ++t) my += h.positions[t].y() / 8.0;
   for (int t = 0; t < 8; ++t) {
@@ -288,7 +290,9 @@ TEST(OraclePredictorTest, ReturnsTheSuppliedFutures) {
   EXPECT_THAT(InputErrorMessage([&] { strict_oracle.Predict(input, 1, 0); }),
               HasSubstr("no future was set for agent 2"));
   future.resize(5);
-  EXPECT_THAT(InputErrorMessage([&] { oracle.SetFutures({{3, future}}); }),
+  EXPECT_THAT(InputErrorMessage([&] {
+                oracle.SetFutures({{3, future}});
+              }),
               HasSubstr("agent 3: 5 positions, need 12"));
 }
 

@@ -1,12 +1,12 @@
 #include "predictors/sgan_model_file.h"
 
+#include <unistd.h>
+
 #include <filesystem>
 #include <fstream>
 #include <random>
 #include <sstream>
 #include <string>
-
-#include <unistd.h>
 
 #include "framework/input_error.h"
 #include "gmock/gmock.h"
@@ -17,7 +17,8 @@ namespace {
 
 using ::testing::HasSubstr;
 
-const std::string kModels = std::string(MPTEB_SOURCE_DIR) + "/models/sgan_official/";
+const std::string kModels =
+    std::string(MPTEB_SOURCE_DIR) + "/models/sgan_official/";
 
 class SganModelFileTest : public ::testing::Test {
  protected:
@@ -50,7 +51,8 @@ class SganModelFileTest : public ::testing::Test {
 };
 
 TEST_F(SganModelFileTest, ReadsTheReleasedFiles) {
-  const SganModelFile p = LoadSganModelFile(kModels + "sgan-20vp-20_zara1_12_model.json");
+  const SganModelFile p =
+      LoadSganModelFile(kModels + "sgan-20vp-20_zara1_12_model.json");
   EXPECT_EQ(p.config.pooling_type, "pool_net");
   EXPECT_EQ(p.config.noise_dim, 8);
   EXPECT_EQ(p.config.noise_mix_type, "global");
@@ -64,7 +66,8 @@ TEST_F(SganModelFileTest, ReadsTheReleasedFiles) {
   EXPECT_EQ(p.generator.at("pool_net.mlp_pre_pool.0.weight").shape,
             (std::vector<int>{512, 48}));
 
-  const SganModelFile v = LoadSganModelFile(kModels + "sgan-20v-20_eth_12_model.json");
+  const SganModelFile v =
+      LoadSganModelFile(kModels + "sgan-20v-20_eth_12_model.json");
   EXPECT_EQ(v.config.pooling_type, "none");
   EXPECT_EQ(v.generator.size(), 18u);
   EXPECT_EQ(v.generator.at("mlp_decoder_context.0.weight").shape,
@@ -72,7 +75,8 @@ TEST_F(SganModelFileTest, ReadsTheReleasedFiles) {
 }
 
 TEST_F(SganModelFileTest, RoundTripsExactly) {
-  SganModelFile model = LoadSganModelFile(kModels + "sgan-20v-20_hotel_12_model.json");
+  SganModelFile model =
+      LoadSganModelFile(kModels + "sgan-20v-20_hotel_12_model.json");
   SganTrainingState state;
   state.scene = "hotel";
   state.seed = 18446744073709551615ULL;  // survives as a string
@@ -114,7 +118,8 @@ TEST_F(SganModelFileTest, RoundTripsExactly) {
 }
 
 TEST_F(SganModelFileTest, NamesAWronglyShapedTensor) {
-  SganModelFile model = LoadSganModelFile(kModels + "sgan-20vp-20_zara1_12_model.json");
+  SganModelFile model =
+      LoadSganModelFile(kModels + "sgan-20vp-20_zara1_12_model.json");
   TensorData& t = model.generator.at("mlp_decoder_context.0.weight");
   t.shape = {64, 32};  // a no-pooling context MLP in a pooling model
   t.values.resize(64 * 32);
@@ -126,7 +131,8 @@ TEST_F(SganModelFileTest, NamesAWronglyShapedTensor) {
 }
 
 TEST_F(SganModelFileTest, NamesAMissingTensor) {
-  SganModelFile model = LoadSganModelFile(kModels + "sgan-20v-20_zara1_12_model.json");
+  SganModelFile model =
+      LoadSganModelFile(kModels + "sgan-20v-20_zara1_12_model.json");
   model.generator.erase("decoder.decoder.bias_hh_l0");
   SaveSganModelFile(model, Path("missing.json"));
   const std::string error = LoadError(Path("missing.json"));
@@ -171,8 +177,7 @@ TEST_F(SganModelFileTest, RejectsUnsupportedArguments) {
               HasSubstr("key 'args.pool_every_timestep': only false"));
   EXPECT_THAT(LoadError(Path("nothing.json")), HasSubstr("cannot open"));
   std::ofstream(Path("empty.json")) << "{\"tensors\": {}}";
-  EXPECT_THAT(LoadError(Path("empty.json")),
-              HasSubstr("key 'args': missing"));
+  EXPECT_THAT(LoadError(Path("empty.json")), HasSubstr("key 'args': missing"));
 }
 
 }  // namespace

@@ -5,12 +5,12 @@
 
 #include "predictors/sgan_trainer.h"
 
+#include <unistd.h>
+
 #include <cmath>
 #include <filesystem>
 #include <sstream>
 #include <string>
-
-#include <unistd.h>
 
 #include "framework/input_error.h"
 #include "gmock/gmock.h"

@@ -75,14 +75,14 @@ void CheckGolden(const JsonValue& fixture, const SocialGanPredictor& predictor,
     double y = obs[(7 * n + p) * 2 + 1];
     for (int t = 0; t < 12; ++t) {
       const int i = (t * n + p) * 2;
-      max_rel_error = std::max(
-          {max_rel_error, double{std::abs(rel[i] - expected_rel[i])},
-           double{std::abs(rel[i + 1] - expected_rel[i + 1])}});
+      max_rel_error =
+          std::max({max_rel_error, double{std::abs(rel[i] - expected_rel[i])},
+                    double{std::abs(rel[i + 1] - expected_rel[i + 1])}});
       x += rel[i];
       y += rel[i + 1];
       max_abs_error =
-          std::max(max_abs_error, std::hypot(x - expected_abs[i],
-                                             y - expected_abs[i + 1]));
+          std::max(max_abs_error,
+                   std::hypot(x - expected_abs[i], y - expected_abs[i + 1]));
       max_displacement = std::max(
           max_displacement,
           std::hypot(double{expected_rel[i]}, double{expected_rel[i + 1]}));
@@ -120,6 +120,50 @@ INSTANTIATE_TEST_SUITE_P(AllFixtureModels, GoldenForwardTest,
                            return name;
                          });
 
+// Per-person noise ("ped") equal to each person's window noise gives the
+// global-noise result.
+TEST(SocialGanPredictorTest, PerPersonNoiseMatchesGlobalWhenEqual) {
+  const std::string name = "sgan-20vp-20_zara1_12_model";
+  const JsonValue golden = LoadJsonFile(
+      kSourceDir + "/tests/predictors/fixtures/golden_forward.json");
+  const JsonValue& fixture = *golden.Find(name);
+  SganModelFile model = LoadSganModelFile(ModelPath(name));
+  model.config.noise_mix_type = "ped";
+  const SocialGanPredictor per_person(model, "ped", {});
+  const std::vector<float> obs = Floats(fixture, "obs_traj", nullptr);
+  const std::vector<float> obs_rel = Floats(fixture, "obs_traj_rel", nullptr);
+  const std::vector<float> noise = Floats(fixture, "user_noise", nullptr);
+  const std::vector<float> expected =
+      Floats(fixture, "pred_traj_fake_rel", nullptr);
+  const std::vector<float> sse = Floats(fixture, "seq_start_end", nullptr);
+  std::vector<std::pair<int, int>> seq_start_end;
+  std::vector<float> person_noise;
+  for (size_t w = 0; 2 * w + 1 < sse.size(); ++w) {
+    seq_start_end.emplace_back(static_cast<int>(sse[2 * w]),
+                               static_cast<int>(sse[2 * w + 1]));
+    for (int p = seq_start_end.back().first; p < seq_start_end.back().second;
+         ++p) {
+      person_noise.insert(person_noise.end(), noise.begin() + 8 * w,
+                          noise.begin() + 8 * (w + 1));
+    }
+  }
+  for (bool reference : {false, true}) {
+    const std::vector<float> rel = per_person.ForwardWithNoise(
+        obs, obs_rel, seq_start_end, person_noise, reference);
+    ASSERT_EQ(rel.size(), expected.size());
+    for (size_t i = 0; i < rel.size(); ++i) {
+      ASSERT_NEAR(rel[i], expected[i], 1e-4) << i;
+    }
+  }
+  // Different noise per person changes the prediction.
+  person_noise[0] += 1.0f;
+  const std::vector<float> changed =
+      per_person.ForwardWithNoise(obs, obs_rel, seq_start_end, person_noise);
+  EXPECT_GT(
+      std::abs(changed[0] - expected[0]) + std::abs(changed[1] - expected[1]),
+      1e-4);
+}
+
 PredictorInput WalkingPeople() {
   PredictorInput input;
   for (int id = 0; id < 4; ++id) {
@@ -136,8 +180,7 @@ PredictorInput WalkingPeople() {
 }
 
 TEST(SocialGanPredictorTest, SamplesAreSeededAndDiffer) {
-  const SocialGanPredictor predictor(
-      ModelPath("sgan-20vp-20_zara1_12_model"));
+  const SocialGanPredictor predictor(ModelPath("sgan-20vp-20_zara1_12_model"));
   const PredictorInput input = WalkingPeople();
   const PredictorOutput a = predictor.Predict(input, 20, 7);
   const PredictorOutput b = predictor.Predict(input, 20, 7);

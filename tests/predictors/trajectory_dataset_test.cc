@@ -1,11 +1,11 @@
 #include "predictors/trajectory_dataset.h"
 
+#include <unistd.h>
+
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <string>
-
-#include <unistd.h>
 
 #include "framework/input_error.h"
 #include "gmock/gmock.h"
@@ -39,13 +39,15 @@ TEST_P(EthUcyTestSplitTest, MatchesSganCounts) {
   }
 }
 
-INSTANTIATE_TEST_SUITE_P(
-    AllScenes, EthUcyTestSplitTest,
-    ::testing::Values(SplitCount{"eth", 70, 181}, SplitCount{"hotel", 301, 1053},
-                      SplitCount{"univ", 947, 24334},
-                      SplitCount{"zara1", 602, 2253},
-                      SplitCount{"zara2", 921, 5833}),
-    [](const auto& info) { return std::string(info.param.scene); });
+INSTANTIATE_TEST_SUITE_P(AllScenes, EthUcyTestSplitTest,
+                         ::testing::Values(SplitCount{"eth", 70, 181},
+                                           SplitCount{"hotel", 301, 1053},
+                                           SplitCount{"univ", 947, 24334},
+                                           SplitCount{"zara1", 602, 2253},
+                                           SplitCount{"zara2", 921, 5833}),
+                         [](const auto& info) {
+                           return std::string(info.param.scene);
+                         });
 
 class TempDir {
  public:
@@ -83,7 +85,8 @@ std::string HandMadeFile() {
       text += line;
     }
     if (f >= 1) {
-      std::snprintf(line, sizeof(line), "%d\t3.0\t5.0\t%.1f\n", frame, -0.5 * f);
+      std::snprintf(line, sizeof(line), "%d\t3.0\t5.0\t%.1f\n", frame,
+                    -0.5 * f);
       text += line;
     }
     if (f != 10) {
@@ -97,7 +100,8 @@ std::string HandMadeFile() {
 TEST(TrajectoryDatasetTest, AppliesSgansWindowRule) {
   TempDir dir;
   dir.Write("a.txt", HandMadeFile());
-  const TrajectoryDataset dataset = TrajectoryDataset::LoadDirectory(dir.path());
+  const TrajectoryDataset dataset =
+      TrajectoryDataset::LoadDirectory(dir.path());
   // 21 frames: windows start at frames 0 and 1.  Window 0 has persons 1 and
   // 2 (3 starts late, 4 misses a frame); window 1 has 1 and 3.
   ASSERT_EQ(dataset.num_windows(), 2);
@@ -129,7 +133,8 @@ TEST(TrajectoryDatasetTest, AppliesSgansWindowRule) {
 
 TEST(TrajectoryDatasetTest, ReportsBadFiles) {
   TempDir dir;
-  const std::string file = dir.Write("bad.txt", "0\t1\t2.0\t3.0\n10\t1\tx\t3\n");
+  const std::string file =
+      dir.Write("bad.txt", "0\t1\t2.0\t3.0\n10\t1\tx\t3\n");
   try {
     TrajectoryDataset::LoadFiles({file}, TrajectoryDataset::Options());
     FAIL() << "no InputError";
