@@ -25,7 +25,10 @@ void BM_ChainOptimization(benchmark::State& state) {
     state.ResumeTiming();
     const OptimizerResult result = optimizer.Optimize(&scene.graph);
     final_cost = result.final_cost;
-    benchmark::DoNotOptimize(final_cost);
+    // Not DoNotOptimize(final_cost): Google Benchmark 1.7.1 passes doubles
+    // through a general register constraint and the value came back
+    // corrupted (seen: 25 and 1.7e-320 for a cost of 2.11).
+    benchmark::ClobberMemory();
   }
   state.counters["final_cost"] = final_cost;
   state.counters["poses"] = static_cast<double>(options.num_poses);

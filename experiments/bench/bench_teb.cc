@@ -38,11 +38,30 @@ void BM_TebStandardScene(benchmark::State& state) {
     planner = std::make_unique<TebPlanner>(scene.config);  // cold start
     state.ResumeTiming();
     result = planner->Plan(scene.request);
-    benchmark::DoNotOptimize(result.v);
+    benchmark::DoNotOptimize(result.trajectory.data());
   }
   ReportBand(state, *planner, result, scene.request.obstacles);
 }
 BENCHMARK(BM_TebStandardScene)->Unit(benchmark::kMillisecond);
+
+// The same call with mpteb's additions off (no segment obstacle edges, no
+// retiming): the baseline for what they cost and buy, in the same run.
+void BM_TebStandardSceneWithoutAdditions(benchmark::State& state) {
+  Scene scene = StandardScene();
+  scene.config.segment_obstacle_edges = false;
+  scene.config.retime_band = false;
+  PlanResult result;
+  std::unique_ptr<TebPlanner> planner;
+  for (auto _ : state) {
+    state.PauseTiming();
+    planner = std::make_unique<TebPlanner>(scene.config);
+    state.ResumeTiming();
+    result = planner->Plan(scene.request);
+    benchmark::DoNotOptimize(result.trajectory.data());
+  }
+  ReportBand(state, *planner, result, scene.request.obstacles);
+}
+BENCHMARK(BM_TebStandardSceneWithoutAdditions)->Unit(benchmark::kMillisecond);
 
 // The standard scene with a fixed number of poses (no resizing).
 void BM_TebScalingPoses(benchmark::State& state) {
@@ -56,7 +75,7 @@ void BM_TebScalingPoses(benchmark::State& state) {
     planner = std::make_unique<TebPlanner>(scene.config);
     state.ResumeTiming();
     result = planner->Plan(scene.request);
-    benchmark::DoNotOptimize(result.v);
+    benchmark::DoNotOptimize(result.trajectory.data());
   }
   ReportBand(state, *planner, result, scene.request.obstacles);
 }
@@ -83,7 +102,7 @@ void BM_TebScalingObstacles(benchmark::State& state) {
     planner = std::make_unique<TebPlanner>(scene.config);
     state.ResumeTiming();
     result = planner->Plan(scene.request);
-    benchmark::DoNotOptimize(result.v);
+    benchmark::DoNotOptimize(result.trajectory.data());
   }
   ReportBand(state, *planner, result, scene.request.obstacles);
 }
