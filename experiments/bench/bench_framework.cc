@@ -25,9 +25,9 @@ void BM_ChainOptimization(benchmark::State& state) {
     state.ResumeTiming();
     const OptimizerResult result = optimizer.Optimize(&scene.graph);
     final_cost = result.final_cost;
-    // Not DoNotOptimize(final_cost): Google Benchmark 1.7.1 passes doubles
-    // through a general register constraint and the value came back
-    // corrupted (seen: 25 and 1.7e-320 for a cost of 2.11).
+    // Not DoNotOptimize(final_cost): with Debian's Google Benchmark 1.7.1
+    // and -O3 the double came back corrupted (seen: 25 and 1.7e-320 for a
+    // cost of 2.11); ClobberMemory keeps the solve without touching it.
     benchmark::ClobberMemory();
   }
   state.counters["final_cost"] = final_cost;
