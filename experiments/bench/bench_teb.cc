@@ -29,18 +29,23 @@ void ReportBand(benchmark::State& state, const TebPlanner& planner,
   state.counters["ok"] = result.status == PlanStatus::kOk ? 1.0 : 0.0;
 }
 
-void BM_TebStandardScene(benchmark::State& state) {
-  const Scene scene = StandardScene();
+// Times one planning call per iteration, each from a cold start (a new
+// planner, built outside the timing), and reports the last band.
+void RunColdPlans(benchmark::State& state, const Scene& scene) {
   PlanResult result;
   std::unique_ptr<TebPlanner> planner;
   for (auto _ : state) {
     state.PauseTiming();
-    planner = std::make_unique<TebPlanner>(scene.config);  // cold start
+    planner = std::make_unique<TebPlanner>(scene.config);
     state.ResumeTiming();
     result = planner->Plan(scene.request);
     benchmark::DoNotOptimize(result.trajectory.data());
   }
   ReportBand(state, *planner, result, scene.request.obstacles);
+}
+
+void BM_TebStandardScene(benchmark::State& state) {
+  RunColdPlans(state, StandardScene());
 }
 BENCHMARK(BM_TebStandardScene)->Unit(benchmark::kMillisecond);
 
@@ -50,16 +55,7 @@ void BM_TebStandardSceneWithoutAdditions(benchmark::State& state) {
   Scene scene = StandardScene();
   scene.config.segment_obstacle_edges = false;
   scene.config.retime_band = false;
-  PlanResult result;
-  std::unique_ptr<TebPlanner> planner;
-  for (auto _ : state) {
-    state.PauseTiming();
-    planner = std::make_unique<TebPlanner>(scene.config);
-    state.ResumeTiming();
-    result = planner->Plan(scene.request);
-    benchmark::DoNotOptimize(result.trajectory.data());
-  }
-  ReportBand(state, *planner, result, scene.request.obstacles);
+  RunColdPlans(state, scene);
 }
 BENCHMARK(BM_TebStandardSceneWithoutAdditions)->Unit(benchmark::kMillisecond);
 
@@ -68,16 +64,7 @@ void BM_TebScalingPoses(benchmark::State& state) {
   Scene scene = StandardScene();
   scene.config.teb_autosize = false;
   scene.config.min_samples = static_cast<int>(state.range(0));
-  PlanResult result;
-  std::unique_ptr<TebPlanner> planner;
-  for (auto _ : state) {
-    state.PauseTiming();
-    planner = std::make_unique<TebPlanner>(scene.config);
-    state.ResumeTiming();
-    result = planner->Plan(scene.request);
-    benchmark::DoNotOptimize(result.trajectory.data());
-  }
-  ReportBand(state, *planner, result, scene.request.obstacles);
+  RunColdPlans(state, scene);
 }
 BENCHMARK(BM_TebScalingPoses)
     ->Arg(25)->Arg(50)->Arg(100)->Arg(200)->Arg(400)
@@ -95,16 +82,7 @@ void BM_TebScalingObstacles(benchmark::State& state) {
     scene.request.obstacles.push_back(
         Obstacle::Point(x(rng), (side(rng) ? 1.0 : -1.0) * offset(rng)));
   }
-  PlanResult result;
-  std::unique_ptr<TebPlanner> planner;
-  for (auto _ : state) {
-    state.PauseTiming();
-    planner = std::make_unique<TebPlanner>(scene.config);
-    state.ResumeTiming();
-    result = planner->Plan(scene.request);
-    benchmark::DoNotOptimize(result.trajectory.data());
-  }
-  ReportBand(state, *planner, result, scene.request.obstacles);
+  RunColdPlans(state, scene);
 }
 BENCHMARK(BM_TebScalingObstacles)
     ->Arg(0)->Arg(10)->Arg(25)->Arg(50)->Arg(100)
