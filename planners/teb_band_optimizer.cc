@@ -156,24 +156,6 @@ bool TebBandOptimizer::Optimize() {
   return ok;
 }
 
-std::map<std::string, double> TebBandOptimizer::EvaluateCost() {
-  band_.graph()->ClearEdges();
-  double multiplier = 1.0;
-  for (int i = 1; i < config_->no_outer_iterations; ++i) {
-    multiplier *= config_->weight_adapt_factor;
-  }
-  BuildGraph(multiplier);
-  std::map<std::string, double> costs;
-  for (const auto& edge : band_.graph()->edges()) {
-    if (!Enabled(edge->Name())) continue;
-    const double scale =
-        edge_config_ == nullptr ? 1.0 : edge_config_->WeightScale(edge->Name());
-    costs[edge->Name()] += scale * edge->Cost();
-  }
-  band_.graph()->ClearEdges();
-  return costs;
-}
-
 void TebBandOptimizer::BuildGraph(double weight_multiplier) {
   Graph* graph = band_.graph();
   const TebConfig& c = *config_;

@@ -60,10 +60,6 @@ class TebBandOptimizer {
   const OptimizerResult& last_result() const { return last_result_; }
   double total_cost() const { return last_result_.final_cost; }
 
-  // Edges of the graph are cleared after Optimize(); this rebuilds them at
-  // the current weights and returns the cost per edge type (used to compare
-  // bands of different homotopy classes on the same terms).
-  std::map<std::string, double> EvaluateCost();
 
  private:
   void BuildGraph(double weight_multiplier);
