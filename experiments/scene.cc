@@ -16,24 +16,6 @@ Eigen::Vector2d ReadPoint(const YamlMap& map, const std::string& key) {
   return {v[0], v[1]};
 }
 
-// A list of fixed-length number lists, e.g. [[x, y], ...].
-std::vector<std::vector<double>> ReadTuples(const YamlMap& map,
-                                            const std::string& key, int size) {
-  const YAML::Node node = map.node()[key];
-  if (!node.IsSequence()) {
-    map.Fail(key, "expected a list of [" + std::to_string(size) +
-                      " numbers] entries");
-  }
-  std::vector<std::vector<double>> tuples;
-  for (size_t i = 0; i < node.size(); ++i) {
-    YAML::Node wrapper(YAML::NodeType::Map);
-    wrapper[key + "[" + std::to_string(i) + "]"] = node[i];
-    const YamlMap item(wrapper, map.source(), map.path());
-    tuples.push_back(item.GetDoubles(key + "[" + std::to_string(i) + "]", size));
-  }
-  return tuples;
-}
-
 Obstacle ReadObstacle(const YamlMap& map) {
   const std::string type =
       map.GetEnum("type", {"point", "circle", "segment", "polygon"});
@@ -54,7 +36,7 @@ Obstacle ReadObstacle(const YamlMap& map) {
   } else {
     map.CheckKeys({"type", "vertices", "velocity"});
     std::vector<Eigen::Vector2d> vertices;
-    for (const auto& v : ReadTuples(map, "vertices", 2)) {
+    for (const auto& v : map.GetDoubleTuples("vertices", 2)) {
       vertices.emplace_back(v[0], v[1]);
     }
     if (vertices.size() < 3) {
@@ -96,12 +78,12 @@ Scene LoadScene(const std::string& path, const TebConfig& base) {
     }
   }
   if (map.Has("via_points")) {
-    for (const auto& v : ReadTuples(map, "via_points", 2)) {
+    for (const auto& v : map.GetDoubleTuples("via_points", 2)) {
       scene.request.via_points.emplace_back(v[0], v[1]);
     }
   }
   if (map.Has("global_plan")) {
-    for (const auto& v : ReadTuples(map, "global_plan", 3)) {
+    for (const auto& v : map.GetDoubleTuples("global_plan", 3)) {
       scene.request.global_plan.push_back({v[0], v[1], v[2]});
     }
   }

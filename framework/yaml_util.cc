@@ -182,6 +182,24 @@ std::vector<double> YamlMap::GetDoubles(const std::string& key,
   return values;
 }
 
+std::vector<std::vector<double>> YamlMap::GetDoubleTuples(
+    const std::string& key, int size) const {
+  const YAML::Node child = Child(key);
+  if (!child.IsSequence()) {
+    Fail(key, "expected a list of [" + std::to_string(size) +
+                  " numbers] entries");
+  }
+  std::vector<std::vector<double>> tuples;
+  for (size_t i = 0; i < child.size(); ++i) {
+    // Read each item through a one-key map so its messages say "key[i]".
+    const std::string item_key = key + "[" + std::to_string(i) + "]";
+    YAML::Node wrapper(YAML::NodeType::Map);
+    wrapper[item_key] = child[i];
+    tuples.push_back(YamlMap(wrapper, source_, path_).GetDoubles(item_key, size));
+  }
+  return tuples;
+}
+
 YamlMap YamlMap::GetMap(const std::string& key) const {
   return YamlMap(Child(key), source_, KeyPath(key));
 }

@@ -58,6 +58,10 @@ class YamlMap {
                       const std::string& default_value) const;
   // A sequence of exactly `size` finite numbers (size < 0: any length).
   std::vector<double> GetDoubles(const std::string& key, int size) const;
+  // A list of such lists ([[x, y], ...]); an error names the item as
+  // "key[i]".
+  std::vector<std::vector<double>> GetDoubleTuples(const std::string& key,
+                                                   int size) const;
 
   YamlMap GetMap(const std::string& key) const;
   // Child maps of a sequence of maps.

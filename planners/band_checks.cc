@@ -4,6 +4,7 @@
 #include <cmath>
 #include <limits>
 
+#include "edges/band_kinematics.h"
 #include "framework/geometry.h"
 
 namespace mpteb {
@@ -12,8 +13,6 @@ namespace {
 bool Finite(const Pose2d& p) {
   return std::isfinite(p.x) && std::isfinite(p.y) && std::isfinite(p.theta);
 }
-
-double FastSigmoid(double x) { return x / (1.0 + std::abs(x)); }
 
 double Clamp(double value, double lo, double hi) {
   return std::min(std::max(value, lo), hi);
@@ -204,16 +203,13 @@ void FirstSegmentCommand(const TimedElasticBand& band, const TebConfig& config,
   *v = 0.0;
   *omega = 0.0;
   if (band.NumPoses() < 2) return;
-  const VertexPose* p = band.pose(0);
-  const VertexPose* q = band.pose(1);
   const double dt = band.time_diff(0)->dt();
   if (!(dt > 0.0) || !std::isfinite(dt)) return;
-  const Eigen::Vector2d d = q->position() - p->position();
-  const double forward =
-      d.x() * std::cos(p->theta()) + d.y() * std::sin(p->theta());
-  // teb's sign: a smooth switch, exactly +-1 away from pure sideways moves.
-  const double value = d.norm() / dt * FastSigmoid(100.0 * forward);
-  const double turn = NormalizeAngle(q->theta() - p->theta()) / dt;
+  // The same velocities the velocity edge penalised (teb's smooth sign).
+  const double* p = band.pose(0)->data();
+  const double* q = band.pose(1)->data();
+  const double value = BandLinearVelocity(p, q, dt, config.exact_arc_length);
+  const double turn = BandAngularVelocity(p, q, dt);
   *v = std::isfinite(value)
            ? Clamp(value, -config.max_vel_x_backwards, config.max_vel_x)
            : 0.0;

@@ -212,13 +212,7 @@ RobotFootprint ReadFootprint(const YamlMap& map) {
     map.Fail("vertices", "expected a list of at least 3 [x, y] points");
   }
   std::vector<Eigen::Vector2d> points;
-  for (size_t i = 0; i < vertices.size(); ++i) {
-    // Wrap the item so the error path reads "...vertices[i]".
-    const std::string key = "vertices[" + std::to_string(i) + "]";
-    YAML::Node wrapper(YAML::NodeType::Map);
-    wrapper[key] = vertices[i];
-    const YamlMap item(wrapper, map.source(), map.path());
-    const std::vector<double> xy = item.GetDoubles(key, 2);
+  for (const std::vector<double>& xy : map.GetDoubleTuples("vertices", 2)) {
     points.emplace_back(xy[0], xy[1]);
   }
   return RobotFootprint::Polygon(points);
