@@ -2,6 +2,7 @@ mpteb_add_library(planners
   SOURCES
     band_checks.cc
     planner.cc
+    planner_factory.cc
     teb_band_optimizer.cc
     teb_config.cc
     teb_planner.cc
@@ -9,6 +10,7 @@ mpteb_add_library(planners
   HEADERS
     band_checks.h
     planner.h
+    planner_factory.h
     teb_band_optimizer.h
     teb_config.h
     teb_planner.h

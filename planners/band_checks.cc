@@ -48,12 +48,55 @@ std::string ValidateRequest(const PlanRequest& request) {
       return name + " radius must be positive";
     }
   }
+  std::vector<const PredictedPerson*> people;
+  for (const PredictedPerson& p : request.people) people.push_back(&p);
+  if (request.robot_prediction) people.push_back(&*request.robot_prediction);
+  for (size_t i = 0; i < people.size(); ++i) {
+    const PredictedPerson& p = *people[i];
+    const std::string name = i < request.people.size()
+                                 ? "person " + std::to_string(p.id)
+                                 : std::string("robot prediction");
+    if (!p.position.allFinite() || !p.velocity.allFinite()) {
+      return name + " is not finite";
+    }
+    if (!(std::isfinite(p.radius) && p.radius > 0.0)) {
+      return name + " radius must be positive";
+    }
+    if (p.samples.size() != p.weights.size()) {
+      return name + " has " + std::to_string(p.samples.size()) +
+             " samples but " + std::to_string(p.weights.size()) + " weights";
+    }
+    if (!p.samples.empty() && p.times.empty()) {
+      return name + " has samples but no times";
+    }
+    double previous = 0.0;
+    for (double t : p.times) {
+      if (!(std::isfinite(t) && t > previous)) {
+        return name + " prediction times must be positive and increasing";
+      }
+      previous = t;
+    }
+    for (size_t k = 0; k < p.samples.size(); ++k) {
+      if (p.samples[k].size() != p.times.size()) {
+        return name + " sample " + std::to_string(k) + " has " +
+               std::to_string(p.samples[k].size()) + " positions for " +
+               std::to_string(p.times.size()) + " times";
+      }
+      for (const Eigen::Vector2d& q : p.samples[k]) {
+        if (!q.allFinite()) return name + " prediction is not finite";
+      }
+      if (!(std::isfinite(p.weights[k]) && p.weights[k] >= 0.0)) {
+        return name + " sample weights must be finite and >= 0";
+      }
+    }
+  }
   return "";
 }
 
 double MinClearance(const TimedElasticBand& band,
                     const RobotFootprint& footprint,
-                    const Obstacles& obstacles, double resolution) {
+                    const Obstacles& obstacles, double resolution,
+                    int max_poses) {
   double best = std::numeric_limits<double>::infinity();
   if (obstacles.empty() || band.IsEmpty()) return best;
   double max_obstacle_speed = 0.0;
@@ -70,7 +113,8 @@ double MinClearance(const TimedElasticBand& band,
     return d;
   };
   double time = 0.0;
-  const int n = band.NumPoses();
+  const int n = max_poses > 0 ? std::min(max_poses, band.NumPoses())
+                              : band.NumPoses();
   for (int i = 0; i < n; ++i) {
     const VertexPose* a = band.pose(i);
     if (i + 1 == n) {
@@ -101,6 +145,19 @@ double MinClearance(const TimedElasticBand& band,
     time += dt;
   }
   return best;
+}
+
+double BandCheckClearance(const TimedElasticBand& band, const TebConfig& config,
+                          const Obstacles& obstacles) {
+  Obstacles fixed;
+  Obstacles moving;
+  for (const Obstacle& o : obstacles) {
+    (o.IsDynamic() ? moving : fixed).push_back(o);
+  }
+  return std::min(MinClearance(band, config.footprint, fixed),
+                  MinClearance(band, config.footprint, moving, 0.05,
+                               std::max(config.feasibility_check_no_poses,
+                                        2)));
 }
 
 std::vector<TrajectoryPoint> BandTrajectory(const TimedElasticBand& band) {

@@ -22,10 +22,19 @@ std::string ValidateRequest(const PlanRequest& request);
 // interpolated linearly between band poses) and the obstacles (dynamic ones
 // at the band's time).  Exactly 0 when they touch anywhere along the way,
 // not only at samples; the reported minimum is sampled at least every
-// `resolution` metres.  +infinity without obstacles.
+// `resolution` metres.  +infinity without obstacles.  With max_poses > 0
+// only the band up to pose max_poses - 1 is checked.
 double MinClearance(const TimedElasticBand& band,
                     const RobotFootprint& footprint,
-                    const Obstacles& obstacles, double resolution = 0.05);
+                    const Obstacles& obstacles, double resolution = 0.05,
+                    int max_poses = 0);
+
+// The collision check a TEB planner applies before commanding a band:
+// static obstacles along the whole band, moving ones (people, whose
+// predictions grow uncertain) only over the first
+// config.feasibility_check_no_poses poses, as teb's feasibility check.
+double BandCheckClearance(const TimedElasticBand& band, const TebConfig& config,
+                          const Obstacles& obstacles);
 
 // The band as time-stamped samples with the velocities of each segment
 // (the last sample gets zero velocity).

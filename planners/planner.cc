@@ -1,6 +1,52 @@
 #include "planners/planner.h"
 
+#include <algorithm>
+
+#include "glog/logging.h"
+
 namespace mpteb {
+
+Eigen::Vector2d PredictedPerson::PositionAt(double t, int k) const {
+  t = std::max(t, 0.0);
+  if (samples.empty() || times.empty()) return position + velocity * t;
+  CHECK_GE(k, 0);
+  CHECK_LT(k, NumSamples());
+  const std::vector<Eigen::Vector2d>& s = samples[k];
+  CHECK_EQ(s.size(), times.size());
+  if (t <= times[0]) {
+    const double a = times[0] > 0.0 ? t / times[0] : 1.0;
+    return position + a * (s[0] - position);
+  }
+  const int n = static_cast<int>(times.size());
+  for (int j = 1; j < n; ++j) {
+    if (t <= times[j]) {
+      const double a = (t - times[j - 1]) / (times[j] - times[j - 1]);
+      return s[j - 1] + a * (s[j] - s[j - 1]);
+    }
+  }
+  // Beyond the horizon: the last step's velocity.
+  const Eigen::Vector2d previous = n >= 2 ? s[n - 2] : position;
+  const double previous_time = n >= 2 ? times[n - 2] : 0.0;
+  const Eigen::Vector2d v =
+      (s[n - 1] - previous) / std::max(times[n - 1] - previous_time, 1e-6);
+  return s[n - 1] + v * (t - times[n - 1]);
+}
+
+Eigen::Vector2d PredictedPerson::VelocityAt(double t, int k) const {
+  constexpr double kDt = 0.05;
+  const double t0 = std::max(t - kDt, 0.0);
+  return (PositionAt(t0 + 2.0 * kDt, k) - PositionAt(t0, k)) / (2.0 * kDt);
+}
+
+void AppendPeopleAsObstacles(const std::vector<PredictedPerson>& people,
+                             Obstacles* obstacles) {
+  for (const PredictedPerson& p : people) {
+    Obstacle o = Obstacle::Circle(p.position.x(), p.position.y(), p.radius);
+    o.velocity = p.velocity;
+    o.id = p.id;
+    obstacles->push_back(o);
+  }
+}
 
 const char* ToString(PlanStatus status) {
   switch (status) {

@@ -5,6 +5,7 @@
 // knows nothing of where its inputs come from (a simulator or a robot).
 
 #include <map>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -20,6 +21,31 @@ struct Pose2d {
   Eigen::Vector2d position() const { return {x, y}; }
 };
 
+// A person near the robot with predicted futures, as a tracker and a
+// predictor give them (the planner does not know which ones).  Times are
+// seconds from the request, increasing and > 0; samples[k][j] is the
+// person's position at times[j] in the k-th sampled future (or mode), with
+// weight weights[k] (the weights sum to 1).  Without samples a person is
+// predicted at constant velocity.
+struct PredictedPerson {
+  int id = -1;
+  Eigen::Vector2d position = Eigen::Vector2d::Zero();  // now, m
+  Eigen::Vector2d velocity = Eigen::Vector2d::Zero();  // now, m/s
+  double radius = 0.3;                                 // m
+  std::vector<double> times;
+  std::vector<std::vector<Eigen::Vector2d>> samples;
+  std::vector<double> weights;
+
+  int NumSamples() const { return static_cast<int>(samples.size()); }
+  // Position at time t >= 0 in sample k: linear between `position` (t = 0)
+  // and the predicted positions, extrapolated beyond the last one with the
+  // last step's velocity; constant velocity when there are no samples (k is
+  // then ignored).
+  Eigen::Vector2d PositionAt(double t, int k = 0) const;
+  // Velocity of sample k at time t (finite differences of PositionAt).
+  Eigen::Vector2d VelocityAt(double t, int k = 0) const;
+};
+
 struct PlanRequest {
   Pose2d start;
   // The robot's current velocity (v m/s, omega rad/s).
@@ -33,7 +59,18 @@ struct PlanRequest {
   // model).
   Obstacles obstacles;
   std::vector<Eigen::Vector2d> via_points;
+  // People with their predictions.  Planners without social terms treat
+  // them as dynamic circular obstacles at constant velocity.
+  std::vector<PredictedPerson> people;
+  // The predicted future of the robot itself when the predictor was given
+  // the robot as one more agent (the paper's eq. 5); same conventions.
+  std::optional<PredictedPerson> robot_prediction;
 };
+
+// `request.people` as constant-velocity circular obstacles (Obstacle::id =
+// person id), appended to `obstacles`.
+void AppendPeopleAsObstacles(const std::vector<PredictedPerson>& people,
+                             Obstacles* obstacles);
 
 enum class PlanStatus {
   kOk,           // a collision-free band; the command follows it

@@ -41,7 +41,7 @@ bool CheckGoal(const PlanRequest& request, const TebConfig& config,
 void FinishBandResult(const TimedElasticBand& band, const TebConfig& config,
                       const Obstacles& obstacles, PlanResult* result) {
   result->trajectory = BandTrajectory(band);
-  const double clearance = MinClearance(band, config.footprint, obstacles);
+  const double clearance = BandCheckClearance(band, config, obstacles);
   if (!(clearance > 0.0)) {
     result->status = PlanStatus::kInfeasible;
     result->reason = "the optimised band collides with an obstacle";
@@ -71,7 +71,11 @@ PlanResult TebPlanner::Plan(const PlanRequest& request) {
   if (CheckGoal(request, config_, &result)) return result;
 
   optimizer_.Prepare(request);
-  optimizer_.SetObstacles(request.obstacles);
+  Obstacles obstacles = request.obstacles;
+  if (config_.include_dynamic_obstacles) {
+    AppendPeopleAsObstacles(request.people, &obstacles);
+  }
+  optimizer_.SetObstacles(obstacles);
   optimizer_.SetViaPoints(request.via_points);
   optimizer_.SetStartVelocity(request.start_v, request.start_omega);
   optimizer_.SetPreferredRotation(recovery_calls_left_ > 0 ? recovery_direction_
@@ -82,7 +86,7 @@ PlanResult TebPlanner::Plan(const PlanRequest& request) {
     result.status = PlanStatus::kFailed;
     result.reason = "solver failed: " + optimizer_.last_result().message;
   } else {
-    FinishBandResult(optimizer_.band(), config_, request.obstacles, &result);
+    FinishBandResult(optimizer_.band(), config_, obstacles, &result);
   }
   for (const auto& [name, cost] : optimizer_.last_result().cost_per_edge_type) {
     result.cost_per_edge_type[name] = cost.cost;

@@ -1,0 +1,62 @@
+#include "planners/planner_factory.h"
+
+#include <set>
+
+#include "edges/builtin_edges.h"
+#include "framework/input_error.h"
+#include "framework/yaml_util.h"
+#include "planners/teb_planner.h"
+
+namespace mpteb {
+namespace {
+
+// Top-level keys that are sections, not teb keys.
+const std::set<std::string>& SectionKeys() {
+  static const std::set<std::string> keys = {"edges"};
+  return keys;
+}
+
+}  // namespace
+
+PlannerParams ReadPlannerParams(const YAML::Node& node,
+                                const std::string& source) {
+  PlannerParams params;
+  if (!node || node.IsNull()) return params;
+  if (!node.IsMap()) {
+    throw InputError(source + ": expected a map of planner parameters");
+  }
+  const YamlMap root(node, source);
+  // The teb keys are everything but the sections.
+  YAML::Node teb_keys(YAML::NodeType::Map);
+  for (const auto& item : node) {
+    const std::string key = item.first.as<std::string>();
+    if (SectionKeys().count(key) == 0) teb_keys[key] = item.second;
+  }
+  params.teb.ApplyYaml(YamlMap(teb_keys, source));
+  if (root.Has("edges")) {
+    params.edges =
+        EdgeConfig::FromYaml(node["edges"], BuiltinEdgeRegistry(), source);
+  }
+  return params;
+}
+
+PlannerParams LoadPlannerParams(const std::string& path) {
+  if (path.empty()) return PlannerParams();
+  return ReadPlannerParams(LoadYamlFile(path), path);
+}
+
+std::vector<std::string> PlannerNames() { return {"teb"}; }
+
+std::unique_ptr<LocalPlanner> CreatePlanner(const std::string& name,
+                                            const PlannerParams& params) {
+  if (name == "teb") {
+    return std::make_unique<TebPlanner>(params.teb, &params.edges);
+  }
+  std::string known;
+  for (const std::string& n : PlannerNames()) {
+    known += (known.empty() ? "" : ", ") + n;
+  }
+  throw InputError("unknown planner '" + name + "' (known: " + known + ")");
+}
+
+}  // namespace mpteb

@@ -1,0 +1,45 @@
+#ifndef MPTEB_PLANNERS_PLANNER_FACTORY_H_
+#define MPTEB_PLANNERS_PLANNER_FACTORY_H_
+
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "framework/edge_config.h"
+#include "planners/planner.h"
+#include "planners/teb_config.h"
+#include "yaml-cpp/yaml.h"
+
+namespace mpteb {
+
+// Everything a planner parameter file sets, for every planner at once:
+//
+//   max_vel_x: 0.4         # teb_local_planner names, flat or under
+//   ...                    # TebLocalPlannerROS:, shared by teb/hteb/mpteb
+//   edges:                 # ablation switches (framework/edge_config.h)
+//     velocity: {weight_scale: 2.0}
+//
+// Each planner's own section (e.g. `dwa:`, `mpteb:`) sits beside them.
+struct PlannerParams {
+  TebConfig teb;
+  EdgeConfig edges;
+};
+
+// Parses a parameter map (a file's root); InputError naming `source` and the
+// key for anything unknown or out of range.
+PlannerParams ReadPlannerParams(const YAML::Node& node,
+                                const std::string& source);
+// ReadPlannerParams of a file; an empty path gives the defaults.
+PlannerParams LoadPlannerParams(const std::string& path);
+
+// The planner names the tool accepts, in the order they are listed.
+std::vector<std::string> PlannerNames();
+
+// A planner by name (see PlannerNames()); InputError for an unknown name,
+// listing the known ones.  `params` must outlive the planner.
+std::unique_ptr<LocalPlanner> CreatePlanner(const std::string& name,
+                                            const PlannerParams& params);
+
+}  // namespace mpteb
+
+#endif  // MPTEB_PLANNERS_PLANNER_FACTORY_H_
