@@ -38,3 +38,10 @@ if(MPTEB_BUILD_BENCHMARKS)
   target_include_directories(mpteb_bench PRIVATE ${PROJECT_SOURCE_DIR})
   target_link_libraries(mpteb_bench PRIVATE ${MPTEB_ALL_LIBS} benchmark::benchmark_main)
 endif()
+
+# Preview PNGs of the sim scenarios (experiments/scenarios/README.md).
+if(TARGET mpteb::sim)
+  add_executable(mpteb_scenario_preview scenario_preview.cc)
+  target_compile_options(mpteb_scenario_preview PRIVATE ${MPTEB_WARNINGS})
+  target_link_libraries(mpteb_scenario_preview PRIVATE mpteb::sim opencv_imgproc)
+endif()

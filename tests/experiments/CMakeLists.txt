@@ -3,3 +3,7 @@ target_compile_definitions(cli_test PRIVATE MPTEB_TOOL="$<TARGET_FILE:mpteb>")
 add_dependencies(cli_test mpteb)
 
 mpteb_add_test(scene_test SOURCES scene_test.cc DEPS mpteb::experiments_lib)
+
+if(TARGET mpteb::sim)
+  mpteb_add_test(scenarios_test SOURCES scenarios_test.cc DEPS mpteb::sim)
+endif()
