@@ -1,17 +1,25 @@
 mpteb_add_library(edges
   SOURCES
     builtin_edges.cc
+    edge_human_like.cc
+    edge_personal_space.cc
+    edge_predicted_human.cc
+    edge_priority_side.cc
     robot_footprint.cc
   HEADERS
     band_kinematics.h
     builtin_edges.h
     edge_acceleration.h
     edge_dynamic_obstacle.h
+    edge_human_like.h
     edge_inflated_obstacle.h
     edge_kinematics_car_like.h
     edge_kinematics_diff_drive.h
     edge_obstacle.h
+    edge_personal_space.h
+    edge_predicted_human.h
     edge_prefer_rot_dir.h
+    edge_priority_side.h
     edge_segment_obstacle.h
     edge_shortest_path.h
     edge_time_optimal.h

@@ -9,11 +9,15 @@
 #include "Eigen/Core"
 #include "edges/edge_acceleration.h"
 #include "edges/edge_dynamic_obstacle.h"
+#include "edges/edge_human_like.h"
 #include "edges/edge_inflated_obstacle.h"
 #include "edges/edge_kinematics_car_like.h"
 #include "edges/edge_kinematics_diff_drive.h"
 #include "edges/edge_obstacle.h"
+#include "edges/edge_personal_space.h"
+#include "edges/edge_predicted_human.h"
 #include "edges/edge_prefer_rot_dir.h"
+#include "edges/edge_priority_side.h"
 #include "edges/edge_segment_obstacle.h"
 #include "edges/edge_shortest_path.h"
 #include "edges/edge_time_optimal.h"
@@ -176,6 +180,38 @@ void RegisterBuiltinEdges(EdgeRegistry* registry) {
       registry, "penalises turning against the preferred direction",
       [](VertexPose* p1, VertexPose* p2) {
         return std::make_unique<EdgePreferRotDir>(p1, p2, true);
+      });
+  // The social edges (MP-TEB): the VertexHuman is a predicted position at
+  // the pose's time, (0, 0) by default.
+  RegisterWithFactory<EdgeHumanLike, VertexPose, VertexHuman>(
+      registry,
+      "attraction to the robot's own predicted position, dead band "
+      "tolerance: e = (1 - tol / max(|d|, tol)) d",
+      [](VertexPose* pose, VertexHuman* prediction) {
+        return std::make_unique<EdgeHumanLike>(pose, prediction,
+                                               HumanLikeParams());
+      });
+  RegisterWithFactory<EdgePredictedHuman, VertexPose, VertexHuman>(
+      registry,
+      "clearance from one person's predicted position in one sample, "
+      "weighted by the sample's probability",
+      [](VertexPose* pose, VertexHuman* human) {
+        return std::make_unique<EdgePredictedHuman>(
+            pose, human, &DefaultFootprint(), PredictedHumanParams());
+      });
+  RegisterWithFactory<EdgePrioritySide, VertexPose, VertexHuman>(
+      registry,
+      "bounded hinge keeping an oncoming person on the traffic side's "
+      "passing side (paper eq. 7)",
+      [](VertexPose* pose, VertexHuman* person) {
+        return std::make_unique<EdgePrioritySide>(pose, person,
+                                                  PrioritySideParams());
+      });
+  RegisterWithFactory<EdgePersonalSpace, VertexPose, VertexHuman>(
+      registry, "asymmetric Gaussian personal space around a person",
+      [](VertexPose* pose, VertexHuman* person) {
+        return std::make_unique<EdgePersonalSpace>(pose, person,
+                                                   PersonalSpaceParams());
       });
 }
 

@@ -3,11 +3,15 @@ mpteb_add_test(edges_test
     band_kinematics_test.cc
     edge_acceleration_test.cc
     edge_dynamic_obstacle_test.cc
+    edge_human_like_test.cc
     edge_inflated_obstacle_test.cc
     edge_kinematics_car_like_test.cc
     edge_kinematics_diff_drive_test.cc
     edge_obstacle_test.cc
+    edge_personal_space_test.cc
+    edge_predicted_human_test.cc
     edge_prefer_rot_dir_test.cc
+    edge_priority_side_test.cc
     edge_segment_obstacle_test.cc
     edge_shortest_path_test.cc
     edge_time_optimal_test.cc
