@@ -1,8 +1,10 @@
-// `mpteb plan [--scene FILE.yaml] [--planner teb] [--params FILE.yaml]
+// `mpteb plan [--scene FILE.yaml] [--planner teb|hteb] [--params FILE.yaml]
 //             [--out DIR]`: one planning call on a scene (the built-in
 // standard scene by default).  Prints status, number of poses, band
 // duration, cost per edge type and solve time; writes DIR/trajectory.csv
-// (t, x, y, theta, v, omega) and DIR/plan.png.
+// (t, x, y, theta, v, omega) and DIR/plan.png.  With hteb it also prints one
+// line per homotopy class (`class <i>: cost <c> <status> ...`, after
+// `solve time:`) and draws every class's band, the chosen one bold.
 
 #include <cstdio>
 #include <filesystem>
@@ -10,6 +12,7 @@
 #include <iostream>
 #include <memory>
 #include <string>
+#include <vector>
 
 #include "experiments/command.h"
 #include "experiments/plan_render.h"
@@ -17,6 +20,7 @@
 #include "framework/input_error.h"
 #include "framework/yaml_util.h"
 #include "planners/band_checks.h"
+#include "planners/homotopy_planner.h"
 #include "planners/teb_planner.h"
 
 namespace mpteb {
@@ -53,9 +57,21 @@ int RunPlan(const PlanOptions& options) {
   }()
                                             : LoadScene(options.scene, config);
 
-  TebPlanner planner(scene.config);
+  // Constructed here directly (not through the planner factory) because
+  // the printout needs each planner's band and, for hteb, its classes.
+  std::unique_ptr<TebPlanner> teb;
+  std::unique_ptr<HomotopyTebPlanner> hteb;
+  LocalPlanner* chosen_planner = nullptr;
+  if (options.planner == "hteb") {
+    hteb = std::make_unique<HomotopyTebPlanner>(scene.config);
+    chosen_planner = hteb.get();
+  } else {
+    teb = std::make_unique<TebPlanner>(scene.config);
+    chosen_planner = teb.get();
+  }
+  LocalPlanner& planner = *chosen_planner;
   const PlanResult result = planner.Plan(scene.request);
-  const TimedElasticBand& band = planner.band();
+  const TimedElasticBand& band = hteb ? hteb->band() : teb->band();
 
   std::printf("scene: %s\n", scene.name.c_str());
   std::printf("planner: %s\n", planner.Name());
@@ -89,13 +105,33 @@ int RunPlan(const PlanOptions& options) {
   }
   std::printf("total cost: %.6g\n", result.total_cost);
   std::printf("solve time: %.3f ms\n", result.solve_ms);
+  std::vector<RenderedBand> rendered;
+  if (hteb) {
+    std::printf("classes: %d found, %d bands\n", hteb->classes_found(),
+                static_cast<int>(hteb->candidates().size()));
+    const std::vector<CandidateBand>& candidates = hteb->candidates();
+    for (size_t i = 0; i < candidates.size(); ++i) {
+      const CandidateBand& c = candidates[i];
+      std::string notes;
+      if (c.warm_start) notes += " warm";
+      if (c.initial_plan_class) notes += " initial-plan";
+      if (c.fallback) notes += " fallback";
+      std::printf("class %d: cost %.6g %s clearance %.4f h [%s]%s\n",
+                  static_cast<int>(i), c.cost, c.Status().c_str(), c.clearance,
+                  HSignatureString(c.signature).c_str(), notes.c_str());
+      char label[96];
+      std::snprintf(label, sizeof(label), "class %d: cost %.4g %s",
+                    static_cast<int>(i), c.cost, c.Status().c_str());
+      rendered.push_back({c.trajectory, label, c.chosen});
+    }
+  }
+  if (rendered.empty()) rendered.push_back({result.trajectory, "", true});
 
   std::filesystem::create_directories(options.out);
   const std::string csv = options.out + "/trajectory.csv";
   const std::string png = options.out + "/plan.png";
   WriteTrajectory(result.trajectory, csv);
-  if (!RenderPlan(scene.request, scene.config.footprint,
-                  {{result.trajectory, "", true}}, png)) {
+  if (!RenderPlan(scene.request, scene.config.footprint, rendered, png)) {
     throw InputError(png + ": cannot write image");
   }
   std::printf("wrote: %s %s\n", csv.c_str(), png.c_str());
@@ -113,8 +149,9 @@ void AddPlanCommand(CLI::App& app, CommandAction* selected) {
       "plan", "Plan once on a scene and print the result");
   sub->add_option("--scene", options->scene,
                   "Scene YAML file (default: the built-in standard scene)");
-  sub->add_option("--planner", options->planner, "Planner")
-      ->check(CLI::IsMember({"teb"}));
+  sub->add_option("--planner", options->planner,
+                  "Planner: teb (one band) or hteb (homotopy classes)")
+      ->check(CLI::IsMember({"teb", "hteb"}));
   sub->add_option("--params", options->params,
                   "Planner parameters YAML (teb_local_planner names)");
   sub->add_option("--out", options->out,

@@ -145,7 +145,16 @@ bool RenderPlan(const PlanRequest& request, const RobotFootprint& footprint,
     }
   }
 
+  // The chosen band last, so that the alternatives never hide it; colours
+  // and label rows stay by index.
+  std::vector<size_t> order;
   for (size_t b = 0; b < bands.size(); ++b) {
+    if (!bands[b].chosen) order.push_back(b);
+  }
+  for (size_t b = 0; b < bands.size(); ++b) {
+    if (bands[b].chosen) order.push_back(b);
+  }
+  for (size_t b : order) {
     const RenderedBand& band = bands[b];
     const cv::Scalar colour = kBandColours[b % 6];
     const int thickness = band.chosen ? 3 : 1;

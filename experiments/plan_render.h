@@ -16,8 +16,8 @@ struct RenderedBand {
 };
 
 // Top-down PNG of a planning scene: obstacles (dynamic ones with their
-// velocity), start and goal, each band (the chosen one bold) with the
-// footprint at every pose.  Returns false if the file could not be written.
+// velocity), start and goal, each band in its own colour with its label
+// (the chosen one bold, drawn on top, with the footprint at every pose).  Returns false if the file could not be written.
 bool RenderPlan(const PlanRequest& request, const RobotFootprint& footprint,
                 const std::vector<RenderedBand>& bands,
                 const std::string& path);

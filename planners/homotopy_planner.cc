@@ -1,0 +1,356 @@
+#include "planners/homotopy_planner.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <limits>
+#include <utility>
+
+#include "glog/logging.h"
+#include "oneapi/tbb/parallel_for.h"
+#include "oneapi/tbb/task_arena.h"
+#include "planners/band_checks.h"
+#include "planners/teb_planner.h"
+
+namespace mpteb {
+namespace {
+
+std::vector<Eigen::Vector2d> BandPoints(const TimedElasticBand& band) {
+  std::vector<Eigen::Vector2d> points;
+  points.reserve(band.NumPoses());
+  for (const VertexPose* p : band.poses()) points.push_back(p->position());
+  return points;
+}
+
+// The request's initial plan: the global plan between start and goal, or
+// the straight line.
+std::vector<Eigen::Vector2d> InitialPlan(const PlanRequest& request) {
+  std::vector<Eigen::Vector2d> plan = {request.start.position()};
+  if (request.global_plan.size() >= 2) {
+    for (size_t i = 1; i + 1 < request.global_plan.size(); ++i) {
+      plan.push_back(request.global_plan[i].position());
+    }
+  }
+  plan.push_back(request.goal.position());
+  return plan;
+}
+
+// A visibility-graph path as a global plan (headings along the path; the
+// band overwrites inner headings anyway when
+// global_plan_overwrite_orientation).
+std::vector<Pose2d> PathPoses(const std::vector<Eigen::Vector2d>& points,
+                              const PlanRequest& request) {
+  std::vector<Pose2d> poses;
+  poses.reserve(points.size());
+  for (size_t i = 0; i < points.size(); ++i) {
+    Pose2d p{points[i].x(), points[i].y(), 0.0};
+    if (i + 1 < points.size()) {
+      const Eigen::Vector2d d = points[i + 1] - points[i];
+      if (d.norm() > 1e-9) p.theta = std::atan2(d.y(), d.x());
+    }
+    poses.push_back(p);
+  }
+  poses.front() = request.start;
+  poses.back() = request.goal;
+  return poses;
+}
+
+}  // namespace
+
+std::string CandidateBand::Status() const {
+  if (chosen) return collides ? "chosen collides" : "chosen";
+  if (!solver_ok) return "solver-failed";
+  if (collides) return "collides";
+  if (duplicate) return "duplicate";
+  return "candidate";
+}
+
+int SelectCandidate(const TebConfig& config,
+                    std::vector<CandidateBand>* candidates) {
+  CHECK(candidates != nullptr);
+  int best = -1;
+  double best_cost = std::numeric_limits<double>::infinity();
+  for (size_t i = 0; i < candidates->size(); ++i) {
+    CandidateBand& c = (*candidates)[i];
+    c.chosen = false;
+    // teb's selectBestTeb: the class in use keeps its cost times the
+    // hysteresis, else the class of the initial plan is favoured.
+    double factor = 1.0;
+    if (c.current_class) {
+      factor = config.selection_cost_hysteresis;
+    } else if (c.initial_plan_class) {
+      factor = config.selection_prefer_initial_plan;
+    }
+    c.selection_cost = c.cost * factor;
+    if (!c.solver_ok || c.collides || c.duplicate) continue;
+    const double cost = std::isfinite(c.selection_cost)
+                            ? c.selection_cost
+                            : std::numeric_limits<double>::infinity();
+    if (best < 0 || cost < best_cost) {
+      best = static_cast<int>(i);
+      best_cost = cost;
+    }
+  }
+  if (best >= 0) (*candidates)[best].chosen = true;
+  return best;
+}
+
+void MarkDuplicateClasses(std::vector<CandidateBand>* candidates) {
+  CHECK(candidates != nullptr);
+  std::vector<CandidateBand>& c = *candidates;
+  // Per class, the one to keep: usable before not, then the cheapest.
+  auto better = [](const CandidateBand& a, const CandidateBand& b) {
+    const bool ua = a.solver_ok && !a.collides;
+    const bool ub = b.solver_ok && !b.collides;
+    if (ua != ub) return ua;
+    return a.cost < b.cost;
+  };
+  for (size_t i = 0; i < c.size(); ++i) c[i].duplicate = false;
+  for (size_t i = 0; i < c.size(); ++i) {
+    for (size_t j = 0; j < c.size(); ++j) {
+      if (i == j || c[i].signature != c[j].signature) continue;
+      // Ties by index, so exactly one of each class stays.
+      if (better(c[j], c[i]) || (!better(c[i], c[j]) && j < i)) {
+        c[i].duplicate = true;
+        break;
+      }
+    }
+  }
+}
+
+HomotopyTebPlanner::HomotopyTebPlanner(const TebConfig& config,
+                                       const EdgeConfig* edge_config,
+                                       int num_threads)
+    : config_(config), edge_config_(edge_config), num_threads_(num_threads) {
+  CHECK_GE(num_threads_, 1);
+}
+
+HomotopyTebPlanner::~HomotopyTebPlanner() = default;
+
+void HomotopyTebPlanner::Reset() {
+  for (auto& optimizer : optimizers_) optimizer->Reset();
+  has_current_ = false;
+  candidates_.clear();
+  chosen_ = -1;
+  chosen_optimizer_ = -1;
+  classes_found_ = 0;
+  stall_.Clear();
+}
+
+void HomotopyTebPlanner::SetEdgeHook(TebBandOptimizer::EdgeHook hook) {
+  edge_hook_ = std::move(hook);
+}
+
+const TimedElasticBand& HomotopyTebPlanner::band() const {
+  if (chosen_optimizer_ < 0) return empty_band_;
+  return optimizers_[chosen_optimizer_]->band();
+}
+
+TebBandOptimizer* HomotopyTebPlanner::Optimizer(int i) {
+  while (static_cast<int>(optimizers_.size()) <= i) {
+    optimizers_.push_back(std::make_unique<TebBandOptimizer>(&config_));
+  }
+  return optimizers_[i].get();
+}
+
+PlanResult HomotopyTebPlanner::Plan(const PlanRequest& request) {
+  const auto start_time = std::chrono::steady_clock::now();
+  PlanResult result;
+  candidates_.clear();
+  chosen_ = -1;
+  chosen_optimizer_ = -1;
+  classes_found_ = 0;
+  auto finish_time = [&] {
+    result.solve_ms = std::chrono::duration<double, std::milli>(
+                          std::chrono::steady_clock::now() - start_time)
+                          .count();
+  };
+  if (CheckGoal(request, config_, &result)) {
+    finish_time();
+    return result;
+  }
+
+  Obstacles obstacles = request.obstacles;
+  if (config_.include_dynamic_obstacles && people_in_bands_) {
+    AppendPeopleAsObstacles(request.people, &obstacles);
+  }
+  // What the classes go around: also the people (at their current
+  // positions) when they have no terms of their own in the bands.
+  Obstacles class_obstacles = obstacles;
+  if (config_.include_dynamic_obstacles && !people_in_bands_) {
+    AppendPeopleAsObstacles(request.people, &class_obstacles);
+  }
+
+  // Candidate paths, one per class, around the inflated obstacles (dynamic
+  // ones and people at their current positions).
+  VisibilityGraphOptions graph_options;
+  graph_options.inflation =
+      config_.footprint.CircumscribedRadius() + config_.min_obstacle_dist;
+  const VisibilityGraph graph(class_obstacles, request.start.position(),
+                              request.goal.position(), graph_options);
+  const std::vector<Eigen::Vector2d>& charges = graph.charges();
+  const int max_classes =
+      config_.enable_homotopy_class_planning
+          ? std::max(1, config_.max_number_classes)
+          : 1;
+  const std::vector<ClassPath> paths = FindClassPaths(graph, max_classes);
+  classes_found_ = static_cast<int>(paths.size());
+  const HSignature initial_signature =
+      ComputeHSignature(InitialPlan(request), charges);
+
+  // Jobs: the band chosen last cycle (warm start; slot 0), then new classes
+  // until max_classes bands.
+  struct Job {
+    int optimizer = 0;
+    bool warm = false;
+    const ClassPath* path = nullptr;  // nullptr: warm or straight fallback
+  };
+  std::vector<Job> jobs;
+  HSignature warm_signature;
+  bool have_warm = false;
+  if (has_current_) {
+    TebBandOptimizer* warm = Optimizer(0);
+    warm->Prepare(request);
+    if (!warm->band().IsEmpty()) {
+      warm_signature = ComputeHSignature(BandPoints(warm->band()), charges);
+      have_warm = true;
+      jobs.push_back({0, true, nullptr});
+    }
+  }
+  for (const ClassPath& path : paths) {
+    if (static_cast<int>(jobs.size()) >= max_classes) break;
+    if (have_warm && path.signature == warm_signature) continue;
+    jobs.push_back({static_cast<int>(jobs.size()), false, &path});
+  }
+  const bool fallback = jobs.empty();
+  if (fallback) {
+    // No class around the inflated obstacles (e.g. the goal is walled in,
+    // or a gap narrower than the inflation): teb's straight line (or the
+    // global plan) as the one candidate.
+    jobs.push_back({0, false, nullptr});
+  }
+
+  // Optimise every band; one optimiser per band, so the solves share
+  // nothing but the read-only config, edge config and obstacles.
+  for (const Job& job : jobs) Optimizer(job.optimizer);
+  std::vector<char> solver_ok(jobs.size(), 0);
+  auto run_job = [&](size_t j) {
+    const Job& job = jobs[j];
+    TebBandOptimizer* optimizer = optimizers_[job.optimizer].get();
+    optimizer->SetEdgeConfig(edge_config_);
+    optimizer->SetEdgeHook(edge_hook_);
+    if (!job.warm) {
+      optimizer->Reset();
+      PlanRequest init;
+      init.start = request.start;
+      init.goal = request.goal;
+      init.global_plan = job.path != nullptr
+                             ? PathPoses(job.path->points, request)
+                             : request.global_plan;
+      optimizer->Prepare(init);
+    }
+    optimizer->SetObstacles(obstacles);
+    optimizer->SetViaPoints(request.via_points);
+    optimizer->SetStartVelocity(request.start_v, request.start_omega);
+    optimizer->SetPreferredRotation(0);
+    solver_ok[j] = optimizer->Optimize() ? 1 : 0;
+  };
+  if (num_threads_ <= 1 || jobs.size() <= 1) {
+    for (size_t j = 0; j < jobs.size(); ++j) run_job(j);
+  } else {
+    tbb::task_arena arena(num_threads_);
+    arena.execute([&] {
+      tbb::parallel_for(size_t{0}, jobs.size(), [&](size_t j) { run_job(j); });
+    });
+  }
+
+  // Read out, drop duplicates, select.
+  for (size_t j = 0; j < jobs.size(); ++j) {
+    const Job& job = jobs[j];
+    const TebBandOptimizer& optimizer = *optimizers_[job.optimizer];
+    CandidateBand c;
+    c.optimizer_index = job.optimizer;
+    c.warm_start = job.warm;
+    c.fallback = fallback;
+    if (job.path != nullptr) {
+      c.initial_path = job.path->points;
+      c.initial_signature = job.path->signature;
+    }
+    c.solver_ok = solver_ok[j] != 0;
+    c.cost = optimizer.total_cost();
+    c.trajectory = BandTrajectory(optimizer.band());
+    c.clearance = BandCheckClearance(optimizer.band(), config_, obstacles);
+    c.collides = !(c.clearance > 0.0);
+    c.signature = ComputeHSignature(BandPoints(optimizer.band()), charges);
+    c.initial_plan_class = c.signature == initial_signature;
+    candidates_.push_back(std::move(c));
+  }
+  // The class in use is the warm band's class after this cycle's solve.
+  for (CandidateBand& c : candidates_) {
+    c.current_class = have_warm && c.signature == candidates_[0].signature;
+  }
+  MarkDuplicateClasses(&candidates_);
+  chosen_ = SelectCandidate(config_, &candidates_);
+  if (chosen_ < 0) {
+    // Nothing usable: report the cheapest band that the solver finished (it
+    // collides, so the status says infeasible), else the first.
+    double best = std::numeric_limits<double>::infinity();
+    for (size_t i = 0; i < candidates_.size(); ++i) {
+      if (candidates_[i].solver_ok && candidates_[i].cost < best) {
+        best = candidates_[i].cost;
+        chosen_ = static_cast<int>(i);
+      }
+    }
+    if (chosen_ < 0) chosen_ = 0;
+    candidates_[chosen_].chosen = true;
+  }
+  const CandidateBand& chosen = candidates_[chosen_];
+  const TebBandOptimizer& optimizer = *optimizers_[chosen.optimizer_index];
+
+  if (!chosen.solver_ok) {
+    result.status = PlanStatus::kFailed;
+    result.reason = "solver failed: " + optimizer.last_result().message;
+    result.trajectory = chosen.trajectory;
+  } else {
+    FinishBandResult(optimizer.band(), config_, obstacles, &result);
+  }
+  if (fallback) {
+    const std::string why =
+        "no homotopy class around the obstacles inflated by " +
+        std::to_string(graph_options.inflation) +
+        " m; used the straight-line band";
+    result.reason = result.reason.empty() ? why : why + "; " + result.reason;
+  }
+  for (const auto& [name, cost] : optimizer.last_result().cost_per_edge_type) {
+    result.cost_per_edge_type[name] = cost.cost;
+    result.edges_per_type[name] = cost.count;
+  }
+  result.total_cost = optimizer.total_cost();
+
+  // Keep the chosen band warm in slot 0 for the next cycle.
+  if (chosen.solver_ok) {
+    const int from = chosen.optimizer_index;
+    if (from != 0) {
+      std::swap(optimizers_[0], optimizers_[from]);
+      for (CandidateBand& c : candidates_) {
+        if (c.optimizer_index == 0) {
+          c.optimizer_index = from;
+        } else if (c.optimizer_index == from) {
+          c.optimizer_index = 0;
+        }
+      }
+    }
+    chosen_optimizer_ = 0;
+    has_current_ = true;
+  } else {
+    chosen_optimizer_ = chosen.optimizer_index;
+    has_current_ = false;
+  }
+  // A warm band frozen in a local minimum survives new classes of the same
+  // signature (they are skipped): drop it when the robot stalls.
+  if (stall_.Update(config_, request, result.status)) has_current_ = false;
+  finish_time();
+  return result;
+}
+
+}  // namespace mpteb

@@ -1,0 +1,156 @@
+#ifndef MPTEB_PLANNERS_HOMOTOPY_PLANNER_H_
+#define MPTEB_PLANNERS_HOMOTOPY_PLANNER_H_
+
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "Eigen/Core"
+#include "framework/edge_config.h"
+#include "planners/band_checks.h"
+#include "planners/h_signature.h"
+#include "planners/planner.h"
+#include "planners/teb_band_optimizer.h"
+#include "planners/teb_config.h"
+#include "planners/timed_elastic_band.h"
+
+namespace mpteb {
+
+// One band of a planning cycle of the hteb planner, after optimisation.
+struct CandidateBand {
+  // Class of the optimised band (winding numbers around the obstacles'
+  // charges, see h_signature.h), and of the path it was started from.
+  HSignature signature;
+  HSignature initial_signature;
+  // The visibility-graph path it was started from; empty for the warm band
+  // and the straight-line fallback.
+  std::vector<Eigen::Vector2d> initial_path;
+  std::vector<TrajectoryPoint> trajectory;
+  // TebBandOptimizer::total_cost() of the last solve.
+  double cost = 0.0;
+  // cost times the hysteresis / prefer-initial-plan factor it was compared
+  // with (SelectCandidate).
+  double selection_cost = 0.0;
+  // BandCheckClearance (m); collides when not > 0.
+  double clearance = 0.0;
+  bool solver_ok = false;
+  bool collides = false;
+  // Another band of the same class is better (after optimisation two
+  // starts can end in one class).
+  bool duplicate = false;
+  // Started from the band chosen in the previous cycle.
+  bool warm_start = false;
+  // Same class as the warm band after its solve (the class in use).
+  bool current_class = false;
+  // Same class as the request's global plan (or, without one, the straight
+  // line).
+  bool initial_plan_class = false;
+  // No class was found; this is teb's straight-line fallback.
+  bool fallback = false;
+  bool chosen = false;
+  // Which of the planner's band optimisers holds it (internal).
+  int optimizer_index = 0;
+
+  // "chosen", "collides", "duplicate", "solver-failed" or "candidate".
+  std::string Status() const;
+};
+
+// teb's selectBestTeb on finished candidates: among those that the solver
+// finished, that do not collide and are not duplicates, the lowest of
+// cost * selection_cost_hysteresis (the class in use) or
+// cost * selection_prefer_initial_plan (the initial plan's class) or cost.
+// Sets selection_cost of every candidate and chosen of the winner; returns
+// its index, -1 when none qualifies.
+int SelectCandidate(const TebConfig& config,
+                    std::vector<CandidateBand>* candidates);
+
+// Marks duplicate every candidate whose class another one holds better
+// (collision-free before colliding, then cheaper; ties by order).
+void MarkDuplicateClasses(std::vector<CandidateBand>* candidates);
+
+// TEB with homotopy-class planning (teb_local_planner's HomotopyClassPlanner
+// without its sampled roadmap): every cycle
+//  1. the obstacles (and people, at their current positions) are inflated by
+//     footprint.CircumscribedRadius() + min_obstacle_dist and merged where
+//     they overlap; the reduced visibility graph of their corners
+//     (visibility_graph.h) gives the shortest path of each of up to
+//     max_number_classes homotopy classes (FindClassPaths, h_signature.h);
+//  2. the band chosen in the previous cycle is warm-started (teb's
+//     updateAndPrune) and counts as one of the classes; each other class
+//     initialises a new band from its path;
+//  3. all bands are optimised in parallel (TBB, one TebBandOptimizer each,
+//     `num_threads` at a time; TebConfig::num_threads is Ceres' per solve);
+//  4. bands that collide (BandCheckClearance) or ended in a class another
+//     band holds more cheaply are dropped; the cheapest of the rest wins
+//     (SelectCandidate: teb's hysteresis and initial-plan preference).
+// Without any class (e.g. a walled-in goal) the straight line is optimised
+// as teb does, and the result's reason says so; the status then follows its
+// collision check (kInfeasible when it collides).
+// With enable_homotopy_class_planning false only one class (the shortest)
+// is planned, plus the warm band.  teb's oscillation recovery is not done
+// here (see TebPlanner).
+class HomotopyTebPlanner : public LocalPlanner {
+ public:
+  explicit HomotopyTebPlanner(const TebConfig& config,
+                              const EdgeConfig* edge_config = nullptr,
+                              int num_threads = 2);
+  ~HomotopyTebPlanner() override;
+  HomotopyTebPlanner(const HomotopyTebPlanner&) = delete;
+  HomotopyTebPlanner& operator=(const HomotopyTebPlanner&) = delete;
+
+  const char* Name() const override { return "hteb"; }
+  PlanResult Plan(const PlanRequest& request) override;
+  void Reset() override;
+
+  // Adds the caller's edges to every band's graph on every outer iteration
+  // (TebBandOptimizer::SetEdgeHook).  The hook is called concurrently from
+  // up to num_threads threads, each time for a different band: it must only
+  // touch the band it is given and state that is read-only during Plan()
+  // (or synchronise its own writes).
+  void SetEdgeHook(TebBandOptimizer::EdgeHook hook);
+  // true (the default): PlanRequest::people are constant-velocity dynamic
+  // obstacles in every band and in the class search.  false: they only
+  // shape the classes (at their current positions); a caller with its own
+  // terms for people (MP-TEB, through the edge hook) sets this.
+  void SetPeopleInBands(bool in_bands) { people_in_bands_ = in_bands; }
+  // How often the stall recovery dropped the warm band (TebConfig::stall_*).
+  int stall_resets() const { return stall_.resets(); }
+
+  const TebConfig& config() const { return config_; }
+  int num_threads() const { return num_threads_; }
+  // The last cycle's bands, in the order they were planned (the warm band
+  // first, then new classes shortest path first); empty after a goal check
+  // ended the cycle.
+  const std::vector<CandidateBand>& candidates() const { return candidates_; }
+  // Index into candidates() of the band the result follows, -1 for none.
+  int chosen_index() const { return chosen_; }
+  // Classes the visibility-graph search found in the last cycle (before
+  // the warm band and the max_number_classes cut).
+  int classes_found() const { return classes_found_; }
+  // The band the last result follows (empty when there was none).
+  const TimedElasticBand& band() const;
+
+ private:
+  TebBandOptimizer* Optimizer(int i);
+
+  TebConfig config_;
+  const EdgeConfig* edge_config_;
+  int num_threads_;
+  TebBandOptimizer::EdgeHook edge_hook_;
+  bool people_in_bands_ = true;
+  StallDetector stall_;
+  // One per band; [0] holds the band chosen last cycle when has_current_.
+  // Pointers, because each optimiser keeps &config_ and its edges point at
+  // its own obstacles.
+  std::vector<std::unique_ptr<TebBandOptimizer>> optimizers_;
+  bool has_current_ = false;
+  std::vector<CandidateBand> candidates_;
+  int chosen_ = -1;
+  int chosen_optimizer_ = -1;
+  int classes_found_ = 0;
+  TimedElasticBand empty_band_;
+};
+
+}  // namespace mpteb
+
+#endif  // MPTEB_PLANNERS_HOMOTOPY_PLANNER_H_

@@ -1,0 +1,369 @@
+#include "planners/homotopy_planner.h"
+
+#include <algorithm>
+#include <atomic>
+#include <cmath>
+#include <mutex>
+#include <set>
+
+#include "experiments/scene.h"
+#include "framework/geometry.h"
+#include "gtest/gtest.h"
+#include "planners/band_checks.h"
+
+namespace mpteb {
+namespace {
+
+// Independent clearance check of a trajectory against static obstacles,
+// finer than the planner's own.
+double Clearance(const std::vector<TrajectoryPoint>& t,
+                 const RobotFootprint& footprint, const Obstacles& obstacles) {
+  double best = 1e9;
+  for (size_t i = 0; i + 1 < t.size(); ++i) {
+    for (int k = 0; k < 20; ++k) {
+      const double s = k / 20.0;
+      const double x = t[i].x + s * (t[i + 1].x - t[i].x);
+      const double y = t[i].y + s * (t[i + 1].y - t[i].y);
+      const double th =
+          t[i].theta + s * NormalizeAngle(t[i + 1].theta - t[i].theta);
+      for (const Obstacle& o : obstacles) {
+        best = std::min(best, footprint.Distance(x, y, th, o));
+      }
+    }
+  }
+  return best;
+}
+
+PlanRequest Request(const Obstacles& obstacles) {
+  PlanRequest r;
+  r.start = {0.0, 0.0, 0.0};
+  r.goal = {10.0, 0.0, 0.0};
+  r.obstacles = obstacles;
+  return r;
+}
+
+int CountChosen(const std::vector<CandidateBand>& candidates) {
+  return static_cast<int>(
+      std::count_if(candidates.begin(), candidates.end(),
+                    [](const CandidateBand& c) { return c.chosen; }));
+}
+
+void ExpectDistinctClasses(const std::vector<CandidateBand>& candidates) {
+  for (size_t i = 0; i < candidates.size(); ++i) {
+    for (size_t j = i + 1; j < candidates.size(); ++j) {
+      if (candidates[i].duplicate || candidates[j].duplicate) continue;
+      EXPECT_NE(candidates[i].signature, candidates[j].signature)
+          << i << " " << j;
+    }
+  }
+}
+
+TEST(HomotopyTebPlanner, StandardSceneIsOkAndCollisionFree) {
+  const Scene scene = StandardScene();
+  HomotopyTebPlanner planner(scene.config);
+  EXPECT_STREQ(planner.Name(), "hteb");
+  const PlanResult result = planner.Plan(scene.request);
+  ASSERT_EQ(result.status, PlanStatus::kOk) << result.reason;
+  EXPECT_GT(Clearance(result.trajectory, scene.config.footprint,
+                      scene.request.obstacles),
+            0.0);
+  EXPECT_TRUE(std::isfinite(result.v));
+  EXPECT_TRUE(std::isfinite(result.omega));
+  EXPECT_GT(result.v, 0.0);
+  EXPECT_LE(result.v, scene.config.max_vel_x);
+  EXPECT_LE(std::abs(result.omega), scene.config.max_vel_theta);
+
+  const std::vector<CandidateBand>& candidates = planner.candidates();
+  EXPECT_EQ(planner.classes_found(), scene.config.max_number_classes);
+  EXPECT_EQ(static_cast<int>(candidates.size()),
+            scene.config.max_number_classes);
+  EXPECT_EQ(CountChosen(candidates), 1);
+  ASSERT_GE(planner.chosen_index(), 0);
+  const CandidateBand& chosen = candidates[planner.chosen_index()];
+  EXPECT_TRUE(chosen.chosen);
+  EXPECT_FALSE(chosen.collides);
+  EXPECT_DOUBLE_EQ(result.total_cost, chosen.cost);
+  ASSERT_EQ(result.trajectory.size(), chosen.trajectory.size());
+  for (const CandidateBand& c : candidates) {
+    if (c.solver_ok && !c.collides && !c.duplicate) {
+      EXPECT_LE(chosen.selection_cost, c.selection_cost);
+    }
+    EXPECT_FALSE(c.initial_path.empty());
+  }
+  ExpectDistinctClasses(candidates);
+  // Started around the obstacles instead of through the slalom, the chosen
+  // band keeps much more clearance than a plain TEB band (0.26 m).
+  EXPECT_GT(MinClearance(planner.band(), scene.config.footprint,
+                         scene.request.obstacles),
+            0.4);
+}
+
+TEST(HomotopyTebPlanner, OneObstacleOnTheLineGivesTwoClassesOfSimilarCost) {
+  TebConfig config;
+  HomotopyTebPlanner planner(config);
+  const PlanResult result = planner.Plan(Request({Obstacle::Point(5.0, 0.0)}));
+  ASSERT_EQ(result.status, PlanStatus::kOk) << result.reason;
+  const std::vector<CandidateBand>& c = planner.candidates();
+  ASSERT_EQ(c.size(), 2u);
+  EXPECT_NE(c[0].signature, c[1].signature);
+  EXPECT_FALSE(c[0].collides);
+  EXPECT_FALSE(c[1].collides);
+  EXPECT_FALSE(c[0].duplicate);
+  EXPECT_FALSE(c[1].duplicate);
+  EXPECT_NEAR(c[0].cost / c[1].cost, 1.0, 0.1);
+  // One passes above, one below.
+  auto y_at_obstacle = [](const CandidateBand& band) {
+    double y = 0.0, best = 1e9;
+    for (const TrajectoryPoint& p : band.trajectory) {
+      if (std::abs(p.x - 5.0) < best) {
+        best = std::abs(p.x - 5.0);
+        y = p.y;
+      }
+    }
+    return y;
+  };
+  EXPECT_LT(y_at_obstacle(c[0]) * y_at_obstacle(c[1]), 0.0);
+}
+
+TEST(HomotopyTebPlanner, TwoObstaclesSideBySideGiveThreeClasses) {
+  TebConfig config;
+  HomotopyTebPlanner planner(config);
+  const PlanResult result = planner.Plan(
+      Request({Obstacle::Point(5.0, 1.2), Obstacle::Point(5.0, -1.2)}));
+  ASSERT_EQ(result.status, PlanStatus::kOk) << result.reason;
+  EXPECT_EQ(planner.classes_found(), 3);
+  ASSERT_EQ(planner.candidates().size(), 3u);
+  ExpectDistinctClasses(planner.candidates());
+  // Straight between them is the cheapest.
+  const CandidateBand& chosen = planner.candidates()[planner.chosen_index()];
+  for (const TrajectoryPoint& p : chosen.trajectory) {
+    EXPECT_LT(std::abs(p.y), 0.3);
+  }
+}
+
+TEST(SelectCandidate, PicksTheLowestCost) {
+  TebConfig config;
+  config.selection_cost_hysteresis = 1.0;
+  config.selection_prefer_initial_plan = 1.0;
+  std::vector<CandidateBand> c(4);
+  const double costs[] = {12.0, 9.0, 15.0, 10.0};
+  for (int i = 0; i < 4; ++i) {
+    c[i].cost = costs[i];
+    c[i].solver_ok = true;
+  }
+  EXPECT_EQ(SelectCandidate(config, &c), 1);
+  EXPECT_TRUE(c[1].chosen);
+  EXPECT_EQ(CountChosen(c), 1);
+  // Colliding, duplicate and failed bands never win.
+  c[1].collides = true;
+  EXPECT_EQ(SelectCandidate(config, &c), 3);
+  c[3].duplicate = true;
+  EXPECT_EQ(SelectCandidate(config, &c), 0);
+  c[0].solver_ok = false;
+  EXPECT_EQ(SelectCandidate(config, &c), 2);
+  c[2].collides = true;
+  EXPECT_EQ(SelectCandidate(config, &c), -1);
+  EXPECT_EQ(CountChosen(c), 0);
+}
+
+TEST(SelectCandidate, HysteresisKeepsTheCurrentClassUnlessMuchCheaper) {
+  TebConfig config;
+  config.selection_cost_hysteresis = 0.8;
+  config.selection_prefer_initial_plan = 1.0;
+  std::vector<CandidateBand> c(2);
+  for (CandidateBand& b : c) b.solver_ok = true;
+  c[0].current_class = true;
+  c[0].cost = 10.0;
+  c[1].cost = 9.0;  // 10% cheaper: not enough
+  EXPECT_EQ(SelectCandidate(config, &c), 0);
+  EXPECT_DOUBLE_EQ(c[0].selection_cost, 8.0);
+  EXPECT_DOUBLE_EQ(c[1].selection_cost, 9.0);
+  c[1].cost = 7.0;  // 30% cheaper: switch
+  EXPECT_EQ(SelectCandidate(config, &c), 1);
+  // Without hysteresis the cheaper one always wins.
+  config.selection_cost_hysteresis = 1.0;
+  c[1].cost = 9.0;
+  EXPECT_EQ(SelectCandidate(config, &c), 1);
+}
+
+TEST(SelectCandidate, PrefersTheInitialPlanClass) {
+  TebConfig config;
+  config.selection_cost_hysteresis = 1.0;
+  config.selection_prefer_initial_plan = 0.95;
+  std::vector<CandidateBand> c(2);
+  for (CandidateBand& b : c) b.solver_ok = true;
+  c[0].cost = 10.0;
+  c[1].cost = 10.3;
+  c[1].initial_plan_class = true;  // 9.785
+  EXPECT_EQ(SelectCandidate(config, &c), 1);
+  c[1].cost = 10.6;  // 10.07
+  EXPECT_EQ(SelectCandidate(config, &c), 0);
+}
+
+TEST(MarkDuplicateClasses, KeepsTheBestOfEachClass) {
+  std::vector<CandidateBand> c(4);
+  c[0].signature = {0, 1};
+  c[1].signature = {1, 1};
+  c[2].signature = {0, 1};
+  c[3].signature = {1, 1};
+  const double costs[] = {5.0, 4.0, 3.0, 6.0};
+  for (int i = 0; i < 4; ++i) {
+    c[i].cost = costs[i];
+    c[i].solver_ok = true;
+  }
+  c[1].collides = true;  // the free one of its class stays though dearer
+  MarkDuplicateClasses(&c);
+  EXPECT_TRUE(c[0].duplicate);
+  EXPECT_TRUE(c[1].duplicate);
+  EXPECT_FALSE(c[2].duplicate);
+  EXPECT_FALSE(c[3].duplicate);
+}
+
+TEST(HomotopyTebPlanner, NoObstaclesGiveOneClass) {
+  TebConfig config;
+  HomotopyTebPlanner planner(config);
+  const PlanResult result = planner.Plan(Request({}));
+  ASSERT_EQ(result.status, PlanStatus::kOk) << result.reason;
+  EXPECT_EQ(planner.classes_found(), 1);
+  ASSERT_EQ(planner.candidates().size(), 1u);
+  EXPECT_TRUE(planner.candidates()[0].chosen);
+  EXPECT_FALSE(result.trajectory.empty());
+}
+
+TEST(HomotopyTebPlanner, StartInsideAnInflatedObstacleStillPlans) {
+  TebConfig config;
+  HomotopyTebPlanner planner(config);
+  // 0.3 m from the start, min_obstacle_dist 0.5.
+  const PlanRequest request =
+      Request({Obstacle::Point(0.3, 0.3), Obstacle::Point(5.0, 0.0)});
+  const PlanResult result = planner.Plan(request);
+  EXPECT_FALSE(result.trajectory.empty());
+  EXPECT_GE(planner.classes_found(), 2);
+  EXPECT_TRUE(result.status == PlanStatus::kOk ||
+              result.status == PlanStatus::kInfeasible);
+  if (result.status != PlanStatus::kOk) {
+    EXPECT_FALSE(result.reason.empty());
+  }
+  EXPECT_EQ(result.status, PlanStatus::kOk) << result.reason;
+}
+
+TEST(HomotopyTebPlanner, GoalEqualToStart) {
+  TebConfig config;
+  HomotopyTebPlanner planner(config);
+  PlanRequest request = Request({Obstacle::Point(5.0, 0.0)});
+  request.goal = request.start;
+  PlanResult result = planner.Plan(request);
+  EXPECT_EQ(result.status, PlanStatus::kGoalReached);
+  EXPECT_EQ(result.trajectory.size(), 1u);
+  EXPECT_EQ(result.v, 0.0);
+  // Same place, turned around: a turn on the spot, never an empty result.
+  request.goal.theta = M_PI;
+  result = planner.Plan(request);
+  EXPECT_FALSE(result.trajectory.empty());
+  EXPECT_FALSE(planner.candidates().empty());
+  EXPECT_NE(result.status, PlanStatus::kFailed) << result.reason;
+  EXPECT_TRUE(std::isfinite(result.v));
+  EXPECT_TRUE(std::isfinite(result.omega));
+}
+
+// A ring of 12 obstacles 1.5 m around the goal (0.78 m apart): circles of
+// `radius` (0 for points).
+Obstacles Ring(double radius) {
+  Obstacles ring;
+  for (int k = 0; k < 12; ++k) {
+    const double a = k * 2.0 * M_PI / 12;
+    const double x = 10.0 + 1.5 * std::cos(a), y = 1.5 * std::sin(a);
+    ring.push_back(radius > 0.0 ? Obstacle::Circle(x, y, radius)
+                                : Obstacle::Point(x, y));
+  }
+  return ring;
+}
+
+TEST(HomotopyTebPlanner, WalledInGoalIsInfeasibleWithAReason) {
+  // Overlapping circles: no way in at all.
+  const Obstacles ring = Ring(0.45);
+  TebConfig config;
+  HomotopyTebPlanner planner(config);
+  const PlanResult result = planner.Plan(Request(ring));
+  EXPECT_EQ(planner.classes_found(), 0);
+  EXPECT_EQ(result.status, PlanStatus::kInfeasible);
+  EXPECT_NE(result.reason.find("no homotopy class"), std::string::npos)
+      << result.reason;
+  EXPECT_EQ(result.v, 0.0);
+  ASSERT_EQ(planner.candidates().size(), 1u);
+  EXPECT_TRUE(planner.candidates()[0].fallback);
+  EXPECT_FALSE(result.trajectory.empty());
+}
+
+TEST(HomotopyTebPlanner, GapsNarrowerThanTheInflationFallBackToTheStraightBand) {
+  // Points 0.78 m apart: the 0.5 m inflation closes the gaps, so there is no
+  // class, but the straight band squeezes through with ~0.39 m clearance.
+  TebConfig config;
+  HomotopyTebPlanner planner(config);
+  const PlanResult result = planner.Plan(Request(Ring(0.0)));
+  EXPECT_EQ(planner.classes_found(), 0);
+  ASSERT_EQ(planner.candidates().size(), 1u);
+  EXPECT_TRUE(planner.candidates()[0].fallback);
+  EXPECT_NE(result.reason.find("no homotopy class"), std::string::npos);
+  EXPECT_EQ(result.status, PlanStatus::kOk) << result.reason;
+  EXPECT_GT(Clearance(result.trajectory, config.footprint, Ring(0.0)), 0.0);
+}
+
+TEST(HomotopyTebPlanner, WarmStartKeepsTheChosenBandAsACandidate) {
+  const Scene scene = StandardScene();
+  HomotopyTebPlanner planner(scene.config);
+  ASSERT_EQ(planner.Plan(scene.request).status, PlanStatus::kOk);
+  const HSignature first = planner.candidates()[planner.chosen_index()].signature;
+  PlanRequest next = scene.request;
+  next.start = {0.1, 0.0, 0.0};
+  const PlanResult result = planner.Plan(next);
+  ASSERT_EQ(result.status, PlanStatus::kOk) << result.reason;
+  const std::vector<CandidateBand>& c = planner.candidates();
+  ASSERT_FALSE(c.empty());
+  EXPECT_TRUE(c[0].warm_start);
+  EXPECT_TRUE(c[0].current_class);
+  EXPECT_EQ(c[0].signature, first);
+  EXPECT_LE(static_cast<int>(c.size()), scene.config.max_number_classes);
+  for (size_t i = 1; i < c.size(); ++i) EXPECT_FALSE(c[i].warm_start);
+  ExpectDistinctClasses(c);
+  planner.Reset();
+  ASSERT_EQ(planner.Plan(next).status, PlanStatus::kOk);
+  EXPECT_FALSE(planner.candidates()[0].warm_start);
+}
+
+TEST(HomotopyTebPlanner, EdgeHookReachesEveryBand) {
+  const Scene scene = StandardScene();
+  HomotopyTebPlanner planner(scene.config, nullptr, 2);
+  std::mutex mutex;
+  std::set<const TimedElasticBand*> bands;
+  std::atomic<int> calls{0};
+  planner.SetEdgeHook([&](TimedElasticBand* band, double multiplier) {
+    EXPECT_GE(multiplier, 1.0);
+    ++calls;
+    std::lock_guard<std::mutex> lock(mutex);
+    bands.insert(band);
+  });
+  ASSERT_EQ(planner.Plan(scene.request).status, PlanStatus::kOk);
+  const int n = static_cast<int>(planner.candidates().size());
+  EXPECT_EQ(static_cast<int>(bands.size()), n);
+  EXPECT_EQ(calls.load(), n * scene.config.no_outer_iterations);
+}
+
+TEST(HomotopyTebPlanner, ThreadsDoNotChangeTheResult) {
+  const Scene scene = StandardScene();
+  HomotopyTebPlanner one(scene.config, nullptr, 1);
+  HomotopyTebPlanner two(scene.config, nullptr, 2);
+  const PlanResult a = one.Plan(scene.request);
+  const PlanResult b = two.Plan(scene.request);
+  EXPECT_EQ(a.status, b.status);
+  EXPECT_DOUBLE_EQ(a.total_cost, b.total_cost);
+  ASSERT_EQ(one.candidates().size(), two.candidates().size());
+  for (size_t i = 0; i < one.candidates().size(); ++i) {
+    EXPECT_DOUBLE_EQ(one.candidates()[i].cost, two.candidates()[i].cost);
+    EXPECT_EQ(one.candidates()[i].signature, two.candidates()[i].signature);
+  }
+  EXPECT_EQ(one.chosen_index(), two.chosen_index());
+}
+
+}  // namespace
+}  // namespace mpteb
