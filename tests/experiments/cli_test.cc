@@ -124,3 +124,70 @@ TEST(MptebTool, BadSceneFileIsExitCodeOne) {
 
 }  // namespace
 }  // namespace mpteb
+
+// `mpteb run` (appended; the same helpers).
+namespace mpteb {
+namespace {
+
+std::string RunFixture(const std::string& name) {
+  return std::string(MPTEB_SOURCE_DIR) + "/tests/experiments/fixtures/" + name;
+}
+
+TEST(MptebTool, RunWritesMetricsAndExitsZero) {
+  const std::string out = ::testing::TempDir() + "/mpteb_run_" +
+                          std::to_string(getpid());
+  const ToolRun run = RunTool("run --scenario " +
+                              RunFixture("empty_world.yaml") +
+                              " --planner dwa --seed 3 --out " + out);
+  EXPECT_EQ(run.exit_code, 0) << run.err;
+  EXPECT_THAT(run.out, HasSubstr("outcome: success"));
+  EXPECT_THAT(run.out, HasSubstr("path_length_m"));
+  FILE* json = fopen((out + "/metrics.json").c_str(), "r");
+  ASSERT_NE(json, nullptr);
+  fclose(json);
+  FILE* csv = fopen((out + "/trajectory.csv").c_str(), "r");
+  ASSERT_NE(csv, nullptr);
+  char header[64] = {0};
+  ASSERT_NE(fgets(header, sizeof(header), csv), nullptr);
+  fclose(csv);
+  EXPECT_STREQ(header, "t,x,y,theta,v,omega\n");
+}
+
+TEST(MptebTool, RunWrongArgumentsAreExitCodeTwo) {
+  const std::string scenario = RunFixture("empty_world.yaml");
+  for (const std::string& args :
+       {std::string("run"), "run --scenario " + scenario,
+        "run --scenario " + scenario + " --out /tmp/x --planner nosuch",
+        "run --scenario " + scenario + " --out /tmp/x --perception lidar",
+        "run --scenario " + scenario + " --out /tmp/x --seed -1"}) {
+    const ToolRun run = RunTool(args);
+    EXPECT_EQ(run.exit_code, 2) << args;
+    EXPECT_EQ(CountLines(run.err), 1) << args << ": " << run.err;
+    EXPECT_THAT(run.err, HasSubstr("mpteb: error:")) << args;
+  }
+}
+
+TEST(MptebTool, RunBadScenarioFileIsExitCodeOne) {
+  const std::string path = ::testing::TempDir() + "/bad_scenario_" +
+                           std::to_string(getpid()) + ".yaml";
+  FILE* f = fopen(path.c_str(), "w");
+  ASSERT_NE(f, nullptr);
+  fputs("robot: {start: [0, 0, 0], goal: [3, 0], max_vel: 1}\n", f);
+  fclose(f);
+  const ToolRun run = RunTool("run --scenario " + path + " --out " +
+                              ::testing::TempDir() + "/mpteb_run_bad");
+  EXPECT_EQ(run.exit_code, 1);
+  EXPECT_EQ(CountLines(run.err), 1) << run.err;
+  EXPECT_THAT(run.err, HasSubstr("key 'robot.max_vel'"));
+  const ToolRun missing =
+      RunTool("run --scenario /nonexistent.yaml --out /tmp/x");
+  EXPECT_EQ(missing.exit_code, 1);
+  EXPECT_THAT(missing.err, HasSubstr("/nonexistent.yaml: cannot open file"));
+  const ToolRun params = RunTool(
+      "run --scenario " + RunFixture("empty_world.yaml") +
+      " --out /tmp/x --params /nonexistent_params.yaml");
+  EXPECT_EQ(params.exit_code, 1);
+}
+
+}  // namespace
+}  // namespace mpteb

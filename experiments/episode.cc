@@ -1,0 +1,610 @@
+#include "experiments/episode.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <limits>
+#include <map>
+#include <memory>
+
+#include "framework/input_error.h"
+#include "framework/yaml_util.h"
+#include "glog/logging.h"
+#include "planners/planner_factory.h"
+#include "predictors/oracle_predictor.h"
+#include "predictors/predictor.h"
+#include "predictors/predictor_factory.h"
+#include "sim/people.h"
+#include "sim/render.h"
+#include "sim/route_planner.h"
+#include "sim/scenario.h"
+#include "sim/simulator.h"
+
+namespace mpteb {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+// The robot's id as an agent of the predictor's scene (people's ids are
+// >= 0 in the simulator and >= 1 from the tracker).
+constexpr int kRobotAgentId = -1;
+// The released model the predictors README measures best on average among
+// the pooling (interaction-aware) models; the paper used 20VP-20.
+constexpr char kDefaultSganModel[] = "sgan-20vp-20_zara1_12_model.json";
+// Tracks are matched to true people within this distance for the oracle
+// under simulated perception (track ids are the tracker's, not people's).
+constexpr double kOracleMatchDistance = 1.0;  // m
+
+double Milliseconds(Clock::time_point since) {
+  return std::chrono::duration<double, std::milli>(Clock::now() - since)
+      .count();
+}
+
+bool HasKeyAnywhere(const YAML::Node& params, const std::string& key) {
+  if (!params || !params.IsMap()) return false;
+  if (params[key]) return true;
+  const YAML::Node ros = params["TebLocalPlannerROS"];
+  return ros && ros.IsMap() && ros[key];
+}
+
+sim::Scenario LoadEpisodeScenario(const EpisodeOptions& options) {
+  constexpr uint64_t kMaxSeed = 2147483647;
+  if (options.seed > kMaxSeed) {
+    throw InputError("seed " + std::to_string(options.seed) +
+                     " out of range [0, 2147483647]");
+  }
+  YAML::Node root = LoadYamlFile(options.scenario_file);
+  // The seed goes in before parsing: a random crowd is placed while parsing.
+  if (root.IsMap() && (!root["simulation"] || root["simulation"].IsMap())) {
+    root["simulation"]["seed"] = static_cast<long long>(options.seed);
+  }
+  const std::string base_dir =
+      std::filesystem::path(options.scenario_file).parent_path().string();
+  sim::Scenario scenario =
+      sim::ParseScenario(root, options.scenario_file, base_dir);
+  if (options.perception == "gt") {
+    scenario.perception.mode = sim::PerceptionOptions::Mode::kGroundTruth;
+  } else if (options.perception == "sim") {
+    scenario.perception.mode = sim::PerceptionOptions::Mode::kSimulated;
+  } else {
+    throw InputError("perception '" + options.perception +
+                     "': expected gt or sim");
+  }
+  sim::ValidateScenario(scenario);
+  if (!scenario.goal) {
+    throw InputError(options.scenario_file +
+                     ": key 'robot.goal': an episode needs a goal");
+  }
+  return scenario;
+}
+
+// The predictor named on the command line; *oracle is set for "oracle".
+std::unique_ptr<Predictor> MakePredictor(const std::string& spec,
+                                         OraclePredictor** oracle) {
+  *oracle = nullptr;
+  if (spec == "cv" || spec == "linear") return CreatePredictor(spec);
+  if (spec == "oracle") {
+    auto predictor = std::make_unique<OraclePredictor>();
+    *oracle = predictor.get();
+    return predictor;
+  }
+  std::string path = spec;
+  if (spec == "sgan") {
+    if (!HaveSocialGan()) {
+      throw InputError(
+          "predictor 'sgan' needs a build with libtorch (MPTEB_WITH_TORCH=ON); "
+          "this build has cv, linear and oracle");
+    }
+    path = DefaultSganModelDirectory() + "/" + kDefaultSganModel;
+  }
+  if (!std::filesystem::is_regular_file(path)) {
+    throw InputError(path +
+                     ": no such predictor model file (predictors: cv, linear, "
+                     "sgan, oracle or a Social GAN model file)");
+  }
+  return CreatePredictor(path);
+}
+
+// Ground-truth futures for the oracle predictor.  sim::Crowd cannot be
+// copied, so every cycle a fresh crowd is built from the scenario and
+// replayed from the start with the robot states the log recorded: the
+// social force model is deterministic given its seeds and the robot's
+// states, so the replay reproduces the simulator's crowd exactly (checked;
+// on a mismatch, e.g. a door changed, it falls back for the rest of the
+// episode to constant velocity of the true state).  It is then run on for
+// kPredLen * kPredictionStep seconds with the robot keeping its current
+// (v, omega): the people's true reaction to that robot, their true noise.
+// Cost: the replay grows with the episode (0.1-1 s per 30 s episode).
+class CrowdOracle {
+ public:
+  explicit CrowdOracle(const sim::Simulator* sim) : sim_(sim) {}
+
+  // Future positions by person id.
+  std::map<int, std::vector<Eigen::Vector2d>> Futures() {
+    const sim::Scenario& sc = sim_->scenario();
+    const sim::EpisodeLog& log = sim_->log();
+    const double dt = sc.simulation.dt;
+    const int now_step = log.num_steps() - 1;
+    std::map<int, std::vector<Eigen::Vector2d>> futures;
+    if (exact_) {
+      sim::Crowd crowd(&sim_->world(), sc.people, sc.social_force,
+                       sc.simulation.population_seed,
+                       sc.simulation.behaviour_seed);
+      auto agent_of = [&sc](const sim::RobotState& r) {
+        sim::RobotAgent agent;
+        agent.position = r.position();
+        agent.velocity = r.velocity();
+        agent.radius = sc.robot.radius;
+        return agent;
+      };
+      for (int i = 0; i < now_step; ++i) {
+        const sim::RobotAgent agent = agent_of(log.robot[i]);
+        crowd.Step(log.times[i], dt, &agent);
+      }
+      const std::vector<sim::Person>& truth = sim_->people();
+      for (size_t j = 0; j < truth.size() && exact_; ++j) {
+        if ((crowd.people()[j].position - truth[j].position).norm() > 1e-9) {
+          exact_ = false;
+          LOG(WARNING) << "oracle: the crowd replay diverged at t = "
+                       << sim_->time()
+                       << " s; constant velocity of the true state from now";
+        }
+      }
+      if (exact_) {
+        sim::RobotState r = sim_->robot();
+        int next_sample = 0;
+        for (int k = 1; next_sample < kPredLen; ++k) {
+          const sim::RobotAgent agent = agent_of(r);
+          crowd.Step((now_step + k - 1) * dt, dt, &agent);
+          r = sim::IntegrateArc(r, r.v, r.omega, dt);
+          while (next_sample < kPredLen &&
+                 k * dt >= (next_sample + 1) * kPredictionStep - 1e-9) {
+            for (const sim::Person& p : crowd.people()) {
+              futures[p.id].push_back(p.position);
+            }
+            ++next_sample;
+          }
+        }
+        return futures;
+      }
+    }
+    for (const sim::Person& p : sim_->people()) {
+      for (int j = 0; j < kPredLen; ++j) {
+        futures[p.id].push_back(p.position +
+                                p.velocity * (j + 1) * kPredictionStep);
+      }
+    }
+    return futures;
+  }
+
+ private:
+  const sim::Simulator* sim_;
+  bool exact_ = true;
+};
+
+// A track's history as the predictor wants it (0.4 s apart, resampled when
+// the scenario's history period differs).
+AgentHistory TrackHistory(const sim::Track& track, double period) {
+  AgentHistory h;
+  h.id = track.id;
+  h.positions = track.history;
+  if (h.positions.empty()) h.positions.push_back(track.position);
+  const int n = static_cast<int>(h.positions.size());
+  for (int k = 0; k < n; ++k)
+    h.stamps.push_back(track.stamp - (n - 1 - k) * period);
+  if (std::abs(period - kPredictionStep) > 0.01 * kPredictionStep && n > 1) {
+    h = ResampleHistory(h, kObsLen);
+  }
+  return h;
+}
+
+// The robot's own past from the log, 0.4 s apart, the last one now.
+AgentHistory RobotHistory(const sim::EpisodeLog& log, double dt) {
+  AgentHistory h;
+  h.id = kRobotAgentId;
+  const int now = log.num_steps() - 1;
+  const int stride =
+      std::max(1, static_cast<int>(std::lround(kPredictionStep / dt)));
+  for (int k = kObsLen - 1; k >= 0; --k) {
+    const int row = now - k * stride;
+    if (row < 0) continue;
+    h.positions.push_back(log.robot[row].position());
+    h.stamps.push_back(log.times[row]);
+  }
+  return h;
+}
+
+// A forecast as a PredictedPerson with times relative to `now`.
+PredictedPerson ToPredictedPerson(const AgentForecast& forecast, int id,
+                                  const Eigen::Vector2d& position,
+                                  const Eigen::Vector2d& velocity,
+                                  double radius, double now) {
+  PredictedPerson p;
+  p.id = id;
+  p.position = position;
+  p.velocity = velocity;
+  p.radius = radius;
+  // A coasting track's stamps may lag; times must be > 0.
+  int first = 0;
+  while (first < static_cast<int>(forecast.stamps.size()) &&
+         forecast.stamps[first] - now <= 1e-6) {
+    ++first;
+  }
+  const int n = static_cast<int>(forecast.stamps.size()) - first;
+  if (n <= 0 || forecast.samples.empty()) return p;
+  for (int j = first; j < first + n; ++j)
+    p.times.push_back(forecast.stamps[j] - now);
+  for (const PredTrack& sample : forecast.samples) {
+    std::vector<Eigen::Vector2d> points;
+    for (int j = first; j < first + n; ++j) points.push_back(sample.col(j));
+    p.samples.push_back(std::move(points));
+  }
+  p.weights.assign(p.samples.size(), 1.0 / p.samples.size());
+  return p;
+}
+
+std::string JsonNumber(double x) {
+  if (!std::isfinite(x)) return "null";
+  char buffer[64];
+  std::snprintf(buffer, sizeof(buffer), "%.10g", x);
+  return buffer;
+}
+
+void WriteMetricsJson(const EpisodeResult& result, const std::string& path) {
+  std::ofstream out(path);
+  if (!out) throw InputError(path + ": cannot write file");
+  out << "{\n  \"planner\": \"" << result.planner << "\",\n  \"scenario\": \""
+      << result.scenario << "\",\n  \"seed\": " << result.seed;
+  for (const auto& [name, value] : result.metrics) {
+    out << ",\n  \"" << name << "\": " << JsonNumber(value);
+  }
+  out << "\n}\n";
+}
+
+void WriteTrajectoryCsv(const sim::EpisodeLog& log, const std::string& path) {
+  std::ofstream out(path);
+  if (!out) throw InputError(path + ": cannot write file");
+  out << "t,x,y,theta,v,omega";
+  for (int id : log.person_ids) out << ",p" << id << "_x,p" << id << "_y";
+  out << "\n";
+  out.precision(9);
+  for (int s = 0; s < log.num_steps(); ++s) {
+    const sim::RobotState& r = log.robot[s];
+    out << log.times[s] << "," << r.x << "," << r.y << "," << r.theta << ","
+        << r.v << "," << r.omega;
+    for (int i = 0; i < log.num_people(); ++i) {
+      const Eigen::Vector2d& p = log.PersonPosition(s, i);
+      out << "," << p.x() << "," << p.y();
+    }
+    out << "\n";
+  }
+}
+
+}  // namespace
+
+double EpisodeResult::Metric(const std::string& name) const {
+  for (const auto& [n, value] : metrics) {
+    if (n == name) return value;
+  }
+  LOG(FATAL) << "unknown metric '" << name << "'";
+  return 0.0;
+}
+
+bool IsTimingMetric(const std::string& name) {
+  return name.size() >= 3 && name.compare(name.size() - 3, 3, "_ms") == 0;
+}
+
+// The robot's global route, as move_base's global planner gives it to a
+// local planner in ROS: A* on the static map from start to goal keeping the
+// robot's radius (plus 5 cm) from walls and preferring 0.5 m more, thinned
+// to points about 0.5 m apart.  Without a route (none found) the straight
+// line.
+std::vector<Eigen::Vector2d> GlobalRoute(const sim::World& world,
+                                         const Eigen::Vector2d& start,
+                                         const Eigen::Vector2d& goal,
+                                         double radius) {
+  sim::Bounds bounds = world.bounds();
+  bounds.Extend(start);
+  bounds.Extend(goal);
+  bounds.min -= Eigen::Vector2d::Constant(1.0);
+  bounds.max += Eigen::Vector2d::Constant(1.0);
+  const sim::RoutePlanner planner(world, bounds, 0.05);
+  std::vector<Eigen::Vector2d> cells;
+  if (!planner.Plan(start, goal, radius + 0.05, radius + 0.5, &cells) ||
+      cells.size() < 2) {
+    return {start, goal};
+  }
+  std::vector<Eigen::Vector2d> route = {cells.front()};
+  for (size_t i = 1; i + 1 < cells.size(); ++i) {
+    if ((cells[i] - route.back()).norm() >= 0.5) route.push_back(cells[i]);
+  }
+  route.push_back(goal);
+  route.front() = start;
+  return route;
+}
+
+// The rest of the route from the robot on: the route point closest to the
+// robot at or after `*next` (which only moves forward) onwards, with
+// headings along the path.
+std::vector<Pose2d> RemainingRoute(const std::vector<Eigen::Vector2d>& route,
+                                   const Pose2d& robot, size_t* next) {
+  size_t best = *next;
+  double best_distance = std::numeric_limits<double>::infinity();
+  for (size_t i = *next; i < route.size(); ++i) {
+    const double d = (route[i] - robot.position()).norm();
+    if (d < best_distance) {
+      best_distance = d;
+      best = i;
+    }
+  }
+  *next = best;
+  std::vector<Pose2d> plan = {robot};
+  for (size_t i = best + 1; i < route.size(); ++i) {
+    const Eigen::Vector2d d = route[i] - plan.back().position();
+    plan.push_back({route[i].x(), route[i].y(), std::atan2(d.y(), d.x())});
+  }
+  if (plan.size() < 2) plan.push_back(plan.front());
+  return plan;
+}
+
+EpisodeResult RunEpisode(const EpisodeOptions& options) {
+  if (options.num_samples < 1 || options.num_samples > 1000) {
+    throw InputError("num_samples " + std::to_string(options.num_samples) +
+                     " out of range [1, 1000]");
+  }
+  // Everything that can be wrong with the input is checked before the
+  // episode starts.
+  sim::Scenario scenario = LoadEpisodeScenario(options);
+  PlannerParams params =
+      ReadPlannerParams(options.params, options.params_source);
+  // The planner must know the robot it drives: the scenario's radius unless
+  // the parameters give a footprint.
+  if (!HasKeyAnywhere(options.params, "footprint_model")) {
+    params.teb.footprint = RobotFootprint::Circular(scenario.robot.radius);
+  }
+  // DWA's dynamic window spans one control period.
+  const YAML::Node dwa_section =
+      options.params && options.params.IsMap() ? options.params["dwa"]
+                                               : YAML::Node();
+  if (!(dwa_section && dwa_section.IsMap() && dwa_section["sim_period"])) {
+    params.dwa.sim_period = scenario.simulation.control_period;
+  }
+  std::unique_ptr<LocalPlanner> planner =
+      CreatePlanner(options.planner, params);
+  OraclePredictor* oracle = nullptr;
+  std::unique_ptr<Predictor> predictor =
+      MakePredictor(options.predictor, &oracle);
+
+  EpisodeResult result;
+  result.planner = options.planner;
+  result.scenario =
+      std::filesystem::path(options.scenario_file).stem().string();
+  result.seed = options.seed;
+  result.max_vel_x = params.teb.max_vel_x;
+  result.max_vel_x_backwards = params.teb.max_vel_x_backwards;
+  result.max_vel_theta = params.teb.max_vel_theta;
+
+  const Eigen::Vector2d goal = *scenario.goal;
+  const Eigen::Vector2d start(scenario.robot_start.x, scenario.robot_start.y);
+  // The scenario's goal has no yaw: arrive facing along start -> goal.
+  const double goal_theta =
+      (goal - start).norm() > 1e-9
+          ? std::atan2(goal.y() - start.y(), goal.x() - start.x())
+          : scenario.robot_start.theta;
+  const double sensor_range = scenario.lidar.range_max;
+  const double history_period = scenario.perception.tracker.history_period;
+  const double person_radius = scenario.perception.lidar.person_radius;
+  const bool ground_truth =
+      scenario.perception.mode == sim::PerceptionOptions::Mode::kGroundTruth;
+
+  sim::Simulator sim(std::move(scenario));
+  planner->Reset();
+  CrowdOracle crowd_oracle(&sim);
+  std::map<int, double> true_radius;
+  for (const sim::Person& p : sim.people()) true_radius[p.id] = p.radius;
+
+  // What episode.png shows dashed: the plan and predictions of the cycle of
+  // closest approach to anyone (the last cycle without people).
+  std::vector<sim::PredictedPath> shown;
+  double closest = std::numeric_limits<double>::infinity();
+
+  const std::vector<Eigen::Vector2d> route =
+      GlobalRoute(sim.world(), start, goal, sim.scenario().robot.radius);
+  size_t route_next = 0;
+
+  int cycle = 0;
+  while (!sim.done()) {
+    const double now = sim.time();
+    const sim::RobotState robot = sim.robot();
+    const std::vector<sim::Track>& tracks = sim.tracks();
+
+    PredictorInput input;
+    for (const sim::Track& t : tracks) {
+      input.people.push_back(TrackHistory(t, history_period));
+    }
+    input.robot = RobotHistory(sim.log(), sim.scenario().simulation.dt);
+    const auto prediction_start = Clock::now();
+    if (oracle != nullptr) {
+      const std::map<int, std::vector<Eigen::Vector2d>> truth =
+          crowd_oracle.Futures();
+      std::map<int, std::vector<Eigen::Vector2d>> futures;
+      for (const sim::Track& t : tracks) {
+        int person = t.id;
+        if (!ground_truth) {
+          // Simulated perception: the nearest true person.
+          person = -1;
+          double best = kOracleMatchDistance;
+          for (const sim::Person& p : sim.people()) {
+            const double d = (p.position - t.position).norm();
+            if (d < best) {
+              best = d;
+              person = p.id;
+            }
+          }
+        }
+        const auto it = truth.find(person);
+        if (it != truth.end()) futures[t.id] = it->second;
+      }
+      oracle->SetFutures(futures);
+    }
+    const PredictorOutput forecast = predictor->Predict(
+        input, options.num_samples, MixSeed(options.seed, cycle));
+    const double prediction_ms = Milliseconds(prediction_start);
+
+    PlanRequest request;
+    request.start = {robot.x, robot.y, robot.theta};
+    request.start_v = robot.v;
+    request.start_omega = robot.omega;
+    request.goal = {goal.x(), goal.y(), goal_theta};
+    request.global_plan = RemainingRoute(route, request.start, &route_next);
+    request.global_plan.back() = request.goal;
+    for (const Obstacle& o : sim.world().obstacles()) {
+      if (o.Distance(robot.position()) <= sensor_range) {
+        request.obstacles.push_back(o);
+      }
+    }
+    for (size_t i = 0; i < tracks.size(); ++i) {
+      const sim::Track& t = tracks[i];
+      const auto r = true_radius.find(t.id);
+      const double radius =
+          ground_truth && r != true_radius.end() ? r->second : person_radius;
+      request.people.push_back(ToPredictedPerson(
+          forecast.people[i], t.id, t.position, t.velocity, radius, now));
+    }
+    if (forecast.robot) {
+      request.robot_prediction =
+          ToPredictedPerson(*forecast.robot, kRobotAgentId, robot.position(),
+                            robot.velocity(), sim.scenario().robot.radius, now);
+    }
+
+    const auto planning_start = Clock::now();
+    const PlanResult plan = planner->Plan(request);
+    const double planning_ms = Milliseconds(planning_start);
+    CHECK(std::isfinite(plan.v) && std::isfinite(plan.omega))
+        << planner->Name() << " gave a non-finite command";
+
+    CycleRecord record;
+    record.t = now;
+    record.pose = request.start;
+    record.v = robot.v;
+    record.omega = robot.omega;
+    record.status = plan.status;
+    record.cmd_v = plan.v;
+    record.cmd_omega = plan.omega;
+    record.planning_ms = planning_ms;
+    record.prediction_ms = prediction_ms;
+    record.num_people = static_cast<int>(tracks.size());
+    result.cycles.push_back(record);
+
+    if (options.render && !options.out_dir.empty()) {
+      double nearest = std::numeric_limits<double>::infinity();
+      for (const sim::Person& p : sim.people()) {
+        nearest = std::min(nearest, (p.position - robot.position()).norm());
+      }
+      if (nearest <= closest || sim.people().empty()) {
+        closest = nearest;
+        shown.clear();
+        sim::PredictedPath path;
+        for (const TrajectoryPoint& q : plan.trajectory) {
+          path.points.emplace_back(q.x, q.y);
+        }
+        shown.push_back(std::move(path));
+        for (const PredictedPerson& p : request.people) {
+          if (p.samples.empty()) continue;
+          sim::PredictedPath predicted;
+          predicted.id = p.id;
+          predicted.points.push_back(p.position);
+          for (const Eigen::Vector2d& q : p.samples[0])
+            predicted.points.push_back(q);
+          shown.push_back(std::move(predicted));
+        }
+      }
+    }
+
+    sim.Step(plan.v, plan.omega);
+    ++cycle;
+  }
+
+  // Metrics.
+  const sim::EpisodeMetrics m = sim.Metrics();
+  const sim::EpisodeLog& log = sim.log();
+  const bool people = log.num_people() > 0;
+  int ok = 0, goal_reached = 0, infeasible = 0, failed = 0;
+  double planning_sum = 0.0, planning_max = 0.0;
+  double prediction_sum = 0.0, prediction_max = 0.0;
+  for (const CycleRecord& c : result.cycles) {
+    ok += c.status == PlanStatus::kOk;
+    goal_reached += c.status == PlanStatus::kGoalReached;
+    infeasible += c.status == PlanStatus::kInfeasible;
+    failed += c.status == PlanStatus::kFailed;
+    planning_sum += c.planning_ms;
+    planning_max = std::max(planning_max, c.planning_ms);
+    prediction_sum += c.prediction_ms;
+    prediction_max = std::max(prediction_max, c.prediction_ms);
+  }
+  const double cycles = static_cast<double>(result.cycles.size());
+  double radius_sum = 0.0;
+  for (double r : log.person_radii) radius_sum += r;
+  result.metrics = {
+      {"success", m.success ? 1.0 : 0.0},
+      {"reached_goal", m.reached_goal ? 1.0 : 0.0},
+      {"timeout", m.timeout ? 1.0 : 0.0},
+      {"collisions",
+       static_cast<double>(m.collisions_robot_on_person +
+                           m.collisions_person_on_robot + m.collisions_world)},
+      {"collisions_robot_on_person",
+       static_cast<double>(m.collisions_robot_on_person)},
+      {"collisions_person_on_robot",
+       static_cast<double>(m.collisions_person_on_robot)},
+      {"collisions_world", static_cast<double>(m.collisions_world)},
+      {"total_time_s", m.time_to_goal},
+      {"duration_s", m.duration},
+      {"path_length_m", m.path_length},
+      {"min_hr_center_m", people ? m.min_distance_centre : kNaN},
+      {"min_hr_surface_m", people ? m.min_distance_surface : kNaN},
+      {"mean_hr_center_m", people ? m.mean_distance_centre : kNaN},
+      {"intimate_intrusions", static_cast<double>(m.intimate_intrusions)},
+      {"intimate_time_s", m.intimate_time},
+      {"personal_intrusions", static_cast<double>(m.personal_intrusions)},
+      {"personal_time_s", m.personal_time},
+      {"social_intrusions", static_cast<double>(m.social_intrusions)},
+      {"social_time_s", m.social_time},
+      {"path_irregularity_rad", m.path_irregularity},
+      {"linear_jerk", m.mean_linear_jerk},
+      {"angular_jerk", m.mean_angular_jerk},
+      {"time_not_moving_s", m.time_not_moving},
+      {"robot_radius_m", log.robot_radius},
+      {"person_radius_m", people ? radius_sum / log.num_people() : kNaN},
+      {"num_people", static_cast<double>(log.num_people())},
+      {"cycles", cycles},
+      {"cycles_ok", static_cast<double>(ok)},
+      {"cycles_goal_reached", static_cast<double>(goal_reached)},
+      {"cycles_infeasible", static_cast<double>(infeasible)},
+      {"cycles_failed", static_cast<double>(failed)},
+      {"mean_planning_ms", cycles > 0 ? planning_sum / cycles : 0.0},
+      {"max_planning_ms", planning_max},
+      {"mean_prediction_ms", cycles > 0 ? prediction_sum / cycles : 0.0},
+      {"max_prediction_ms", prediction_max},
+  };
+
+  if (!options.out_dir.empty()) {
+    std::error_code error;
+    std::filesystem::create_directories(options.out_dir, error);
+    if (error) {
+      throw InputError(options.out_dir + ": cannot create directory (" +
+                       error.message() + ")");
+    }
+    WriteMetricsJson(result, options.out_dir + "/metrics.json");
+    WriteTrajectoryCsv(log, options.out_dir + "/trajectory.csv");
+    if (options.render) {
+      sim::WritePng(options.out_dir + "/episode.png",
+                    sim::RenderEpisode(sim.world(), log, shown));
+    }
+  }
+  return result;
+}
+
+}  // namespace mpteb

@@ -1,0 +1,74 @@
+#ifndef MPTEB_EXPERIMENTS_EPISODE_H_
+#define MPTEB_EXPERIMENTS_EPISODE_H_
+
+// One closed-loop episode: simulator -> perception (tracks) -> predictor ->
+// planner -> command, at the scenario's control period.  `mpteb run` is a
+// thin wrapper; `mpteb experiment` runs many of these.
+
+#include <cstdint>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "planners/planner.h"
+#include "yaml-cpp/yaml.h"
+
+namespace mpteb {
+
+struct EpisodeOptions {
+  std::string scenario_file;    // sim scenario YAML (sim/README.md)
+  std::string planner = "teb";  // PlannerNames()
+  // Replaces the scenario's simulation.seed (population, behaviour and
+  // sensor seeds derive from it; explicit ones in the file still win).
+  uint64_t seed = 0;
+  std::string perception = "gt";  // gt | sim
+  // cv | linear | sgan | oracle | path to a Social GAN model file.
+  std::string predictor = "cv";
+  int num_samples = 3;  // K futures per person, equal weights
+  YAML::Node params;    // ReadPlannerParams root; null: defaults
+  std::string params_source = "params";  // file name for messages
+  bool render = false;                   // write out_dir/episode.png
+  std::string out_dir;                   // empty: write nothing
+};
+
+// What one control cycle did (EpisodeResult::cycles).
+struct CycleRecord {
+  double t = 0.0;      // s, simulation time of the plan
+  Pose2d pose;         // robot at that time
+  double v = 0.0;      // robot's velocity then, m/s
+  double omega = 0.0;  // rad/s
+  PlanStatus status = PlanStatus::kFailed;
+  double cmd_v = 0.0;          // the command sent, m/s
+  double cmd_omega = 0.0;      // rad/s
+  double planning_ms = 0.0;    // wall time of Plan()
+  double prediction_ms = 0.0;  // wall time of the predictor
+  int num_people = 0;          // tracks given to the planner
+};
+
+struct EpisodeResult {
+  // Metric name -> value, in a fixed order (the columns of runs.csv and the
+  // keys of metrics.json; experiments/README.md lists them with units).
+  // NaN where a metric is undefined (distances to people without people).
+  std::vector<std::pair<std::string, double>> metrics;
+  double Metric(const std::string& name) const;  // CHECK-fails on unknown
+  std::string planner, scenario;                 // scenario = file stem
+  uint64_t seed = 0;
+  // Every control cycle, in order (for checks such as "every command was
+  // within the limits"); the planner's limits are the three fields below.
+  std::vector<CycleRecord> cycles;
+  double max_vel_x = 0.0;  // the planner's limits, from the params
+  double max_vel_x_backwards = 0.0;
+  double max_vel_theta = 0.0;
+};
+
+// Metrics that measure wall time (they differ between runs of the same
+// seed): the names ending in "_ms".
+bool IsTimingMetric(const std::string& name);
+
+// Runs one episode; InputError on bad input (scenario file, parameters,
+// planner or predictor name, seed out of range).
+EpisodeResult RunEpisode(const EpisodeOptions& options);
+
+}  // namespace mpteb
+
+#endif  // MPTEB_EXPERIMENTS_EPISODE_H_

@@ -1,0 +1,96 @@
+// `mpteb run --scenario FILE.yaml --planner NAME --seed N --out DIR
+//            [--perception gt|sim] [--predictor cv|linear|sgan|oracle|FILE]
+//            [--samples K] [--params FILE.yaml] [--render]`: one closed-loop
+// episode (experiments/episode.h).  Prints a summary and every metric;
+// writes DIR/metrics.json, DIR/trajectory.csv and, with --render,
+// DIR/episode.png.  Exit code 0 when the episode ran, whatever its outcome
+// (the outcome is in the metrics).
+
+#include <cmath>
+#include <cstdio>
+#include <memory>
+#include <string>
+
+#include "experiments/command.h"
+#include "experiments/episode.h"
+#include "framework/yaml_util.h"
+#include "planners/planner_factory.h"
+
+namespace mpteb {
+namespace {
+
+struct RunOptions {
+  EpisodeOptions episode;
+  std::string params_file;
+};
+
+int RunRun(RunOptions options) {
+  if (!options.params_file.empty()) {
+    options.episode.params = LoadYamlFile(options.params_file);
+    options.episode.params_source = options.params_file;
+  }
+  const EpisodeResult result = RunEpisode(options.episode);
+  const auto& o = options.episode;
+  const char* outcome = result.Metric("success") > 0.0      ? "success"
+                        : result.Metric("collisions") > 0.0 ? "collision"
+                        : result.Metric("timeout") > 0.0    ? "timeout"
+                                                            : "stopped";
+  std::printf(
+      "episode: scenario %s, planner %s, seed %llu, perception %s, "
+      "predictor %s\n",
+      result.scenario.c_str(), result.planner.c_str(),
+      static_cast<unsigned long long>(result.seed), o.perception.c_str(),
+      o.predictor.c_str());
+  std::printf(
+      "outcome: %s after %.2f s, path %.2f m, min H-R distance "
+      "%.3f m centre / %.3f m surface, planning %.2f ms mean\n",
+      outcome, result.Metric("total_time_s"), result.Metric("path_length_m"),
+      result.Metric("min_hr_center_m"), result.Metric("min_hr_surface_m"),
+      result.Metric("mean_planning_ms"));
+  std::printf("metrics:\n");
+  for (const auto& [name, value] : result.metrics) {
+    std::printf("  %-28s %.6g\n", name.c_str(), value);
+  }
+  if (!o.out_dir.empty()) {
+    std::printf("wrote: %s/metrics.json %s/trajectory.csv%s%s%s\n",
+                o.out_dir.c_str(), o.out_dir.c_str(), o.render ? " " : "",
+                o.render ? o.out_dir.c_str() : "",
+                o.render ? "/episode.png" : "");
+  }
+  return 0;
+}
+
+}  // namespace
+
+void AddRunCommand(CLI::App& app, CommandAction* selected) {
+  auto options = std::make_shared<RunOptions>();
+  EpisodeOptions& e = options->episode;
+  CLI::App* sub =
+      app.add_subcommand("run", "Run one closed-loop episode in the simulator");
+  sub->add_option("--scenario", e.scenario_file,
+                  "Scenario YAML (sim/README.md)")
+      ->required();
+  sub->add_option("--planner", e.planner, "Planner")
+      ->check(CLI::IsMember(PlannerNames()));
+  sub->add_option("--seed", e.seed, "Seed (replaces simulation.seed)")
+      ->check(CLI::Range(0ull, 2147483647ull));
+  sub->add_option("--out", e.out_dir,
+                  "Output directory (metrics.json, trajectory.csv, "
+                  "episode.png)")
+      ->required();
+  sub->add_option("--perception", e.perception,
+                  "gt (ground-truth tracks) or sim (sensors + tracker)")
+      ->check(CLI::IsMember({"gt", "sim"}));
+  sub->add_option("--predictor", e.predictor,
+                  "cv, linear, sgan, oracle or a Social GAN model file");
+  sub->add_option("--samples", e.num_samples, "Predicted futures per person")
+      ->check(CLI::Range(1, 1000));
+  sub->add_option("--params", options->params_file,
+                  "Planner parameters YAML (teb names, dwa: section, ...)");
+  sub->add_flag("--render", e.render, "Also write episode.png");
+  sub->callback([options, selected] {
+    *selected = [options] { return RunRun(*options); };
+  });
+}
+
+}  // namespace mpteb

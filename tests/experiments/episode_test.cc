@@ -1,0 +1,188 @@
+#include "experiments/episode.h"
+
+#include <cmath>
+#include <fstream>
+#include <sstream>
+#include <string>
+
+#include "framework/input_error.h"
+#include "gmock/gmock.h"
+#include "gtest/gtest.h"
+#include "planners/planner_factory.h"
+#include "predictors/predictor_factory.h"
+
+namespace mpteb {
+namespace {
+
+using ::testing::HasSubstr;
+
+std::string Fixture(const std::string& name) {
+  return std::string(MPTEB_SOURCE_DIR) + "/tests/experiments/fixtures/" + name;
+}
+
+EpisodeOptions Options(const std::string& scenario, const std::string& planner,
+                       uint64_t seed = 1) {
+  EpisodeOptions o;
+  o.scenario_file = Fixture(scenario);
+  o.planner = planner;
+  o.seed = seed;
+  return o;
+}
+
+std::string ErrorOf(const EpisodeOptions& options) {
+  try {
+    RunEpisode(options);
+  } catch (const InputError& e) {
+    return e.what();
+  }
+  return "";
+}
+
+TEST(Episode, DwaReachesTheGoalInAnEmptyWorld) {
+  const EpisodeResult r = RunEpisode(Options("empty_world.yaml", "dwa"));
+  EXPECT_EQ(r.Metric("success"), 1.0);
+  EXPECT_EQ(r.Metric("collisions"), 0.0);
+  EXPECT_EQ(r.Metric("timeout"), 0.0);
+  // 4 m minus the 0.2 m goal tolerance, nearly straight.
+  EXPECT_NEAR(r.Metric("path_length_m"), 3.8, 0.1);
+  EXPECT_LT(r.Metric("total_time_s"), 15.0);
+  EXPECT_TRUE(std::isnan(r.Metric("min_hr_center_m")));
+  EXPECT_EQ(r.Metric("num_people"), 0.0);
+  EXPECT_EQ(r.Metric("cycles"), static_cast<double>(r.cycles.size()));
+  EXPECT_EQ(r.Metric("cycles_infeasible") + r.Metric("cycles_failed"), 0.0);
+  EXPECT_EQ(r.planner, "dwa");
+  EXPECT_EQ(r.scenario, "empty_world");
+}
+
+TEST(Episode, TebPassesAnOncomingPerson) {
+  const EpisodeResult r = RunEpisode(Options("oncoming.yaml", "teb"));
+  EXPECT_EQ(r.Metric("success"), 1.0);
+  EXPECT_EQ(r.Metric("collisions"), 0.0);
+  EXPECT_GT(r.Metric("min_hr_surface_m"), 0.2);
+  EXPECT_NEAR(r.Metric("min_hr_surface_m"),
+              r.Metric("min_hr_center_m") - r.Metric("robot_radius_m") -
+                  r.Metric("person_radius_m"),
+              1e-9);
+  EXPECT_GT(r.Metric("mean_planning_ms"), 0.0);
+  EXPECT_GE(r.Metric("max_planning_ms"), r.Metric("mean_planning_ms"));
+}
+
+// Every command of every cycle is finite and within the planner's limits.
+void ExpectCommandsWithinLimits(const EpisodeResult& r) {
+  ASSERT_FALSE(r.cycles.empty());
+  for (const CycleRecord& c : r.cycles) {
+    ASSERT_TRUE(std::isfinite(c.cmd_v) && std::isfinite(c.cmd_omega))
+        << r.planner << " t " << c.t;
+    EXPECT_LE(c.cmd_v, r.max_vel_x + 1e-9) << r.planner << " t " << c.t;
+    EXPECT_GE(c.cmd_v, -r.max_vel_x_backwards - 1e-9)
+        << r.planner << " t " << c.t;
+    EXPECT_LE(std::abs(c.cmd_omega), r.max_vel_theta + 1e-9)
+        << r.planner << " t " << c.t;
+    if (c.status != PlanStatus::kOk) {
+      EXPECT_EQ(c.cmd_v, 0.0);
+      EXPECT_EQ(c.cmd_omega, 0.0);
+    }
+  }
+}
+
+TEST(Episode, EveryPlannersCommandsStayWithinTheLimitsInACrowd) {
+  for (const std::string& planner : PlannerNames()) {
+    for (uint64_t seed : {1, 2}) {
+      SCOPED_TRACE(planner + " seed " + std::to_string(seed));
+      const EpisodeResult r = RunEpisode(Options("crowd.yaml", planner, seed));
+      EXPECT_EQ(r.Metric("num_people"), 4.0);
+      ExpectCommandsWithinLimits(r);
+    }
+  }
+}
+
+TEST(Episode, SimulatedPerceptionAndOracleRun) {
+  EpisodeOptions o = Options("crowd.yaml", "dwa", 3);
+  o.perception = "sim";
+  o.predictor = "oracle";
+  const EpisodeResult r = RunEpisode(o);
+  ExpectCommandsWithinLimits(r);
+  EXPECT_GT(r.Metric("cycles"), 30.0);
+}
+
+std::vector<std::pair<std::string, double>> NonTiming(const EpisodeResult& r) {
+  std::vector<std::pair<std::string, double>> out;
+  for (const auto& m : r.metrics) {
+    if (!IsTimingMetric(m.first)) out.push_back(m);
+  }
+  return out;
+}
+
+TEST(Episode, SameSeedSameMetrics) {
+  for (const std::string planner : {"dwa", "teb"}) {
+    const EpisodeResult a = RunEpisode(Options("crowd.yaml", planner, 5));
+    const EpisodeResult b = RunEpisode(Options("crowd.yaml", planner, 5));
+    const auto ma = NonTiming(a), mb = NonTiming(b);
+    ASSERT_EQ(ma.size(), mb.size());
+    for (size_t i = 0; i < ma.size(); ++i) {
+      EXPECT_EQ(ma[i].first, mb[i].first);
+      // NaN == NaN for this purpose.
+      if (std::isnan(ma[i].second) && std::isnan(mb[i].second)) continue;
+      EXPECT_EQ(ma[i].second, mb[i].second) << planner << " " << ma[i].first;
+    }
+    EXPECT_TRUE(IsTimingMetric("mean_planning_ms"));
+    EXPECT_FALSE(IsTimingMetric("path_length_m"));
+  }
+}
+
+TEST(Episode, DifferentSeedsDiffer) {
+  const EpisodeResult a = RunEpisode(Options("crowd.yaml", "dwa", 1));
+  const EpisodeResult b = RunEpisode(Options("crowd.yaml", "dwa", 2));
+  // A different random crowd: the closest approach is not the same.
+  EXPECT_NE(a.Metric("mean_hr_center_m"), b.Metric("mean_hr_center_m"));
+}
+
+TEST(Episode, WritesMetricsTrajectoryAndPicture) {
+  EpisodeOptions o = Options("oncoming.yaml", "dwa");
+  o.out_dir = ::testing::TempDir() + "/episode_test_out";
+  o.render = true;
+  const EpisodeResult r = RunEpisode(o);
+  std::ifstream json(o.out_dir + "/metrics.json");
+  ASSERT_TRUE(json.good());
+  std::stringstream text;
+  text << json.rdbuf();
+  for (const auto& [name, value] : r.metrics) {
+    EXPECT_THAT(text.str(), HasSubstr("\"" + name + "\": ")) << name;
+  }
+  EXPECT_THAT(text.str(), HasSubstr("\"planner\": \"dwa\""));
+  std::ifstream csv(o.out_dir + "/trajectory.csv");
+  std::string header;
+  std::getline(csv, header);
+  EXPECT_EQ(header, "t,x,y,theta,v,omega,p1_x,p1_y");
+  std::ifstream png(o.out_dir + "/episode.png", std::ios::binary);
+  char magic[4] = {0};
+  png.read(magic, 4);
+  EXPECT_EQ(std::string(magic + 1, 3), "PNG");
+}
+
+TEST(Episode, BadInputIsAnInputError) {
+  EXPECT_THAT(ErrorOf(Options("empty_world.yaml", "nosuch")),
+              HasSubstr("unknown planner 'nosuch'"));
+  EXPECT_THAT(ErrorOf(Options("missing.yaml", "dwa")),
+              HasSubstr("missing.yaml: cannot open file"));
+  EpisodeOptions o = Options("empty_world.yaml", "dwa");
+  o.predictor = "nosuch";
+  EXPECT_THAT(ErrorOf(o), HasSubstr("nosuch: no such predictor model file"));
+  o = Options("empty_world.yaml", "dwa");
+  o.perception = "lidar";
+  EXPECT_THAT(ErrorOf(o), HasSubstr("expected gt or sim"));
+  o = Options("empty_world.yaml", "dwa");
+  o.params = YAML::Load("{dwa: {vx_sample: 3}}");
+  o.params_source = "p.yaml";
+  EXPECT_THAT(ErrorOf(o), HasSubstr("p.yaml: key 'dwa.vx_sample'"));
+  o = Options("empty_world.yaml", "dwa", 1ull << 40);
+  EXPECT_THAT(ErrorOf(o), HasSubstr("out of range"));
+  if (!HaveSocialGan()) {
+    o = Options("empty_world.yaml", "dwa");
+    o.predictor = "sgan";
+    EXPECT_THAT(ErrorOf(o), HasSubstr("libtorch"));
+  }
+}
+
+}  // namespace
+}  // namespace mpteb
