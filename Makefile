@@ -21,8 +21,10 @@ build: configure
 	cmake --build $(BUILD_DIR) -j$(JOBS)
 
 # The main job on the built-in default.
+# The main job: the paper's Table 1 (4 scenarios x dwa, teb, mpteb x 10
+# seeds) into out/table1/.
 run: build
-	./$(BUILD_DIR)/experiments/mpteb plan
+	./$(BUILD_DIR)/experiments/mpteb table --out out/table1 --jobs $(JOBS)
 
 test: build
 	cd $(BUILD_DIR) && ctest --output-on-failure -j$(JOBS)

@@ -11,9 +11,26 @@ target_link_libraries(mpteb_experiments_lib
   PUBLIC mpteb::planners mpteb::edges mpteb::vertices mpteb::framework
   PRIVATE opencv_core opencv_imgproc opencv_imgcodecs)
 
+# One closed-loop episode (episode.h): simulator, predictors and planners
+# wired together, for `mpteb run`, `mpteb experiment` and the tests.
+if(TARGET mpteb::sim AND TARGET mpteb::predictors)
+  # experiment.cc and table1.cc: grids of episodes (`mpteb experiment`,
+  # `mpteb merge`, `mpteb table`).
+  add_library(mpteb_episode episode.cc experiment.cc table1.cc)
+  add_library(mpteb::episode ALIAS mpteb_episode)
+  target_compile_options(mpteb_episode PRIVATE ${MPTEB_WARNINGS})
+  target_compile_definitions(mpteb_episode PRIVATE
+    MPTEB_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  target_include_directories(mpteb_episode PUBLIC ${PROJECT_SOURCE_DIR})
+  target_link_libraries(mpteb_episode
+    PUBLIC mpteb::planners mpteb::sim mpteb::predictors mpteb::framework
+           yaml-cpp
+    PRIVATE opencv_core opencv_imgproc opencv_imgcodecs)
+endif()
+
 # The tool and the benchmarks link every layer that is built.
 set(MPTEB_ALL_LIBS "")
-foreach(lib experiments_lib planners sim predictors edges vertices framework)
+foreach(lib episode experiments_lib planners sim predictors edges vertices framework)
   if(TARGET mpteb::${lib})
     list(APPEND MPTEB_ALL_LIBS mpteb::${lib})
   endif()
@@ -21,10 +38,15 @@ endforeach()
 
 add_executable(mpteb
   mpteb_main.cc
-  pending_commands.cc
   plan_command.cc
   predict_command.cc
 )
+if(TARGET mpteb::episode)
+  target_sources(mpteb PRIVATE experiment_command.cc run_command.cc)
+else()
+  # A build without the simulator or the predictors has no closed loop.
+  target_sources(mpteb PRIVATE pending_commands.cc)
+endif()
 target_compile_options(mpteb PRIVATE ${MPTEB_WARNINGS})
 target_include_directories(mpteb PRIVATE ${PROJECT_SOURCE_DIR})
 target_link_libraries(mpteb PRIVATE ${MPTEB_ALL_LIBS} CLI11::CLI11)

@@ -1,7 +1,7 @@
-// Subcommands whose issues have not landed yet.  They exist so that the
-// command-line surface is fixed from the start; each one says plainly that
-// it is not available and exits with code 2.  Each moves to its own
-// <name>_command.cc when it is built.
+// The closed-loop subcommands in a build without the simulator or the
+// predictors (MPTEB_SKIP_FOLDERS): they exist so that the command-line
+// surface is the same, and each says plainly that it is not available in
+// this build and exits with code 2.
 
 #include <iostream>
 #include <string>
@@ -13,11 +13,14 @@ namespace {
 
 void AddPending(CLI::App& app, const std::string& name,
                 const std::string& description, CommandAction* selected) {
-  CLI::App* sub = app.add_subcommand(name, description + " (not available yet)");
+  CLI::App* sub = app.add_subcommand(
+      name, description + " (not in this build: needs sim/ and predictors/)");
   sub->allow_extras();
   sub->callback([name, selected] {
     *selected = [name] {
-      std::cerr << "mpteb " << name << ": not available yet in this version"
+      std::cerr << "mpteb " << name
+                << ": not available in this build (built without the "
+                   "simulator or the predictors)"
                 << std::endl;
       return 2;
     };

@@ -304,4 +304,21 @@ void OscillationDetector::Clear() {
   omega_.clear();
 }
 
+bool StallDetector::Update(const TebConfig& config, const PlanRequest& request,
+                           PlanStatus status) {
+  if (!config.stall_recovery || status == PlanStatus::kGoalReached) {
+    calls_ = 0;
+    return false;
+  }
+  // The robot's own motion decides: a command it cannot follow (e.g.
+  // reversing on a robot that cannot) stalls it as surely as a zero one.
+  const bool still = std::abs(request.start_v) < config.stall_v_eps &&
+                     std::abs(request.start_omega) < config.stall_v_eps;
+  calls_ = still ? calls_ + 1 : 0;
+  if (calls_ < config.stall_recovery_cycles) return false;
+  calls_ = 0;
+  ++resets_;
+  return true;
+}
+
 }  // namespace mpteb

@@ -57,6 +57,22 @@ int RetimeBand(const TebConfig& config, double start_v, double start_omega,
 void FirstSegmentCommand(const TimedElasticBand& band,
                          const TebConfig& config, double* v, double* omega);
 
+// mpteb's stall recovery (TebConfig::stall_*): counts calls in a row in
+// which the robot itself does not move although the goal is not reached;
+// Update() returns true when the planner should drop its band(s) and start
+// cold (then the count restarts).
+class StallDetector {
+ public:
+  bool Update(const TebConfig& config, const PlanRequest& request,
+              PlanStatus status);
+  void Clear() { calls_ = 0; }
+  int resets() const { return resets_; }
+
+ private:
+  int calls_ = 0;
+  int resets_ = 0;
+};
+
 // teb's oscillation detector: over the last commands, the mean normalised
 // linear and angular velocities are both small while omega changes sign
 // more than once.

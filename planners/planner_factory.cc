@@ -5,6 +5,9 @@
 #include "edges/builtin_edges.h"
 #include "framework/input_error.h"
 #include "framework/yaml_util.h"
+#include "planners/dwa_planner.h"
+#include "planners/homotopy_planner.h"
+#include "planners/mpteb_planner.h"
 #include "planners/teb_planner.h"
 
 namespace mpteb {
@@ -12,7 +15,7 @@ namespace {
 
 // Top-level keys that are sections, not teb keys.
 const std::set<std::string>& SectionKeys() {
-  static const std::set<std::string> keys = {"edges"};
+  static const std::set<std::string> keys = {"edges", "dwa", "mpteb"};
   return keys;
 }
 
@@ -37,6 +40,8 @@ PlannerParams ReadPlannerParams(const YAML::Node& node,
     params.edges =
         EdgeConfig::FromYaml(node["edges"], BuiltinEdgeRegistry(), source);
   }
+  if (root.Has("dwa")) params.dwa.ApplyYaml(root.GetMap("dwa"));
+  if (root.Has("mpteb")) params.mpteb.ApplyYaml(root.GetMap("mpteb"));
   return params;
 }
 
@@ -45,12 +50,22 @@ PlannerParams LoadPlannerParams(const std::string& path) {
   return ReadPlannerParams(LoadYamlFile(path), path);
 }
 
-std::vector<std::string> PlannerNames() { return {"teb"}; }
+std::vector<std::string> PlannerNames() { return {"dwa", "teb", "hteb", "mpteb"}; }
 
 std::unique_ptr<LocalPlanner> CreatePlanner(const std::string& name,
                                             const PlannerParams& params) {
+  if (name == "dwa") {
+    return std::make_unique<DwaPlanner>(params.teb, params.dwa);
+  }
   if (name == "teb") {
     return std::make_unique<TebPlanner>(params.teb, &params.edges);
+  }
+  if (name == "hteb") {
+    return std::make_unique<HomotopyTebPlanner>(params.teb, &params.edges);
+  }
+  if (name == "mpteb") {
+    return std::make_unique<MptebPlanner>(params.teb, params.mpteb,
+                                          &params.edges);
   }
   std::string known;
   for (const std::string& n : PlannerNames()) {

@@ -6,6 +6,8 @@
 #include <vector>
 
 #include "framework/edge_config.h"
+#include "planners/dwa_config.h"
+#include "planners/mpteb_config.h"
 #include "planners/planner.h"
 #include "planners/teb_config.h"
 #include "yaml-cpp/yaml.h"
@@ -23,6 +25,8 @@ namespace mpteb {
 struct PlannerParams {
   TebConfig teb;
   EdgeConfig edges;
+  DwaConfig dwa;      // the `dwa:` section
+  MptebConfig mpteb;  // the `mpteb:` section
 };
 
 // Parses a parameter map (a file's root); InputError naming `source` and the

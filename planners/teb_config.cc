@@ -102,6 +102,10 @@ const std::vector<Field>& Fields() {
       {"num_threads", &TebConfig::num_threads, 1, 256},
       {"optimization_verbose", &TebConfig::optimization_verbose},
       {"retime_band", &TebConfig::retime_band},
+      {"stall_recovery", &TebConfig::stall_recovery},
+      {"stall_v_eps", &TebConfig::stall_v_eps, 0, 100},
+      {"stall_recovery_cycles", &TebConfig::stall_recovery_cycles, 1,
+       1000000},
       {"segment_obstacle_edges", &TebConfig::segment_obstacle_edges},
   };
   return *fields;

@@ -99,6 +99,18 @@ struct TebConfig {
   // teb.  Off reproduces teb's raw band.
   bool retime_band = true;
 
+  // Stall recovery (mpteb's own): a warm-started band can freeze in a local
+  // minimum (measured: after waiting for a person, a band with a loop and
+  // an overshoot whose first segment commands ~0 m/s, unchanged for 40 s).
+  // After stall_recovery_cycles calls in a row in which the robot's own
+  // velocity (PlanRequest::start_v, start_omega) stays below stall_v_eps
+  // (m/s, rad/s) without reaching the goal, the band is dropped and the
+  // next call starts cold (a robot waiting for a person re-plans cold then,
+  // which is harmless).
+  bool stall_recovery = true;
+  double stall_v_eps = 0.02;
+  int stall_recovery_cycles = 10;
+
   // Solver (mpteb's own; not in teb).
   std::string solver = "levenberg_marquardt";  // or "dogleg"
   int num_threads = 1;

@@ -63,6 +63,7 @@ void TebPlanner::Reset() {
   oscillation_.Clear();
   recovery_calls_left_ = 0;
   recovery_direction_ = 0;
+  stall_.Clear();
 }
 
 PlanResult TebPlanner::Plan(const PlanRequest& request) {
@@ -109,6 +110,7 @@ PlanResult TebPlanner::Plan(const PlanRequest& request) {
       oscillation_.Clear();
     }
   }
+  if (stall_.Update(config_, request, result.status)) optimizer_.Reset();
   result.solve_ms = std::chrono::duration<double, std::milli>(
                         std::chrono::steady_clock::now() - start_time)
                         .count();

@@ -24,6 +24,8 @@ class TebPlanner : public LocalPlanner {
   const TebConfig& config() const { return config_; }
   const TimedElasticBand& band() const { return optimizer_.band(); }
   TebBandOptimizer* band_optimizer() { return &optimizer_; }
+  // How often the stall recovery dropped the band (TebConfig::stall_*).
+  int stall_resets() const { return stall_.resets(); }
 
  private:
   TebConfig config_;
@@ -31,6 +33,7 @@ class TebPlanner : public LocalPlanner {
   OscillationDetector oscillation_;
   int recovery_calls_left_ = 0;
   int recovery_direction_ = 0;
+  StallDetector stall_;
 };
 
 // Fills everything of a result that comes from a finished band: status by

@@ -24,6 +24,15 @@ class VertexHuman : public Vertex<2> {
 
   const char* TypeName() const override { return kTypeName; }
 
+  // Reuses the vertex for another prediction (planners keep a pool of them
+  // per graph instead of growing it on every rebuild).
+  void Set(double x, double y, int person_id, double time, int sample = 0) {
+    estimate_ = {x, y};
+    person_id_ = person_id;
+    time_ = time;
+    sample_ = sample;
+  }
+
   double x() const { return estimate_[0]; }
   double y() const { return estimate_[1]; }
   Eigen::Vector2d position() const { return {estimate_[0], estimate_[1]}; }

@@ -36,6 +36,7 @@ robot:
   radius: 0.2
   max_v: 1.0
   max_omega: 0.5
+  min_v: -0.2  # reverses at up to 0.2 m/s, as teb's max_vel_x_backwards
 crowd:
   count: 20
   area: [1.0, -4.5, 11.5, 4.5]

@@ -34,6 +34,7 @@ robot:
   radius: 0.2
   max_v: 1.0
   max_omega: 0.5
+  min_v: -0.2  # reverses at up to 0.2 m/s, as teb's max_vel_x_backwards
 people:
   - {id: 1, start: [2.0, -0.2], goal: [11.0, -0.2], desired_speed: 0.5}
 lidar:

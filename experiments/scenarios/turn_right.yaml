@@ -48,6 +48,7 @@ robot:
   radius: 0.2
   max_v: 1.0
   max_omega: 0.5
+  min_v: -0.2  # reverses at up to 0.2 m/s, as teb's max_vel_x_backwards
 people:
   - {id: 1, start: [5.0, -7.5], waypoints: [[5.0, 0.3]], goal: [-1.0, 0.3],
      desired_speed: 1.0}

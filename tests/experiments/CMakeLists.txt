@@ -7,3 +7,11 @@ mpteb_add_test(scene_test SOURCES scene_test.cc DEPS mpteb::experiments_lib)
 if(TARGET mpteb::sim)
   mpteb_add_test(scenarios_test SOURCES scenarios_test.cc DEPS mpteb::sim)
 endif()
+
+if(TARGET mpteb::episode)
+  mpteb_add_test(episode_test SOURCES episode_test.cc DEPS mpteb::episode)
+endif()
+
+if(TARGET mpteb::episode)
+  mpteb_add_test(experiment_test SOURCES experiment_test.cc DEPS mpteb::episode)
+endif()

@@ -5,3 +5,17 @@ mpteb_add_test(planners_test
     teb_planner_test.cc
     timed_elastic_band_test.cc
   DEPS mpteb::experiments_lib mpteb::planners)
+
+mpteb_add_test(dwa_test SOURCES dwa_planner_test.cc DEPS mpteb::planners)
+
+mpteb_add_test(mpteb_test
+  SOURCES
+    mpteb_planner_test.cc
+  DEPS mpteb::planners)
+
+# hteb: the visibility graph, the class search and the planner.
+mpteb_add_test(homotopy_test
+  SOURCES
+    homotopy_planner_test.cc
+    visibility_graph_test.cc
+  DEPS mpteb::experiments_lib mpteb::planners)

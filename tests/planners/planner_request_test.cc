@@ -134,6 +134,46 @@ TEST(BandCheckClearance, MovingObstaclesOnlyNearTheStart) {
             0.0);
 }
 
+// A robot that does not move while the goal is not reached (a frozen band,
+// or a command it cannot follow) makes the planner drop its band after
+// stall_recovery_cycles calls.
+TEST(StallDetector, DropsTheBandWhenTheRobotDoesNotMove) {
+  TebConfig config;
+  config.stall_recovery_cycles = 4;
+  TebPlanner planner(config);
+  PlanRequest request;
+  request.goal = {5.0, 0.0, 0.0};
+  for (int i = 0; i < 3; ++i) planner.Plan(request);
+  EXPECT_EQ(planner.stall_resets(), 0);
+  EXPECT_FALSE(planner.band().IsEmpty());
+  planner.Plan(request);
+  EXPECT_EQ(planner.stall_resets(), 1);
+  EXPECT_TRUE(planner.band().IsEmpty());  // the next call starts cold
+  // Moving restarts the count.
+  request.start_v = 0.3;
+  for (int i = 0; i < 8; ++i) planner.Plan(request);
+  EXPECT_EQ(planner.stall_resets(), 1);
+
+  config.stall_recovery = false;
+  TebPlanner off(config);
+  request.start_v = 0.0;
+  for (int i = 0; i < 8; ++i) off.Plan(request);
+  EXPECT_EQ(off.stall_resets(), 0);
+}
+
+TEST(StallDetector, NotAtTheGoal) {
+  TebConfig config;
+  config.stall_recovery_cycles = 2;
+  StallDetector stall;
+  PlanRequest request;
+  for (int i = 0; i < 5; ++i) {
+    EXPECT_FALSE(stall.Update(config, request, PlanStatus::kGoalReached));
+  }
+  EXPECT_FALSE(stall.Update(config, request, PlanStatus::kInfeasible));
+  EXPECT_TRUE(stall.Update(config, request, PlanStatus::kInfeasible));
+  EXPECT_EQ(stall.resets(), 1);
+}
+
 TEST(PlannerFactory, MakesEveryListedPlannerAndRejectsOthers) {
   const PlannerParams params;
   for (const std::string& name : PlannerNames()) {

@@ -1,0 +1,114 @@
+// MP-TEB benchmarks.  BM_MptebCycle is issue 7's: one planning cycle of the
+// mpteb planner in the TEB standard scene with 5 predicted people, 3
+// sampled futures each.  A cycle in the closed loop warm-starts from the
+// previous band, so BM_MptebCycle times warm cycles (the planner has planned
+// the request before); BM_MptebCycleCold a new planner's first call.  The
+// TEB baselines of the same run: BM_TebCycle (warm, people as
+// constant-velocity obstacles) and BM_TebStandardScene (bench_teb.cc).
+
+#include <cmath>
+#include <memory>
+#include <random>
+
+#include "benchmark/benchmark.h"
+#include "experiments/scene.h"
+#include "planners/mpteb_planner.h"
+#include "planners/teb_planner.h"
+
+namespace mpteb {
+namespace {
+
+// Five people around the standard scene's corridor, walking at 0.6-1.2 m/s,
+// each with 3 futures of 12 positions 0.4 s apart whose headings fan out by
+// +-10 degrees (as a sampling predictor gives them).
+std::vector<PredictedPerson> FivePeople() {
+  std::mt19937 rng(11);
+  std::uniform_real_distribution<double> x(2.0, 9.0), y(-2.5, 2.5),
+      heading(-3.14159, 3.14159), speed(0.6, 1.2);
+  std::vector<PredictedPerson> people;
+  for (int i = 0; i < 5; ++i) {
+    PredictedPerson p;
+    p.id = i;
+    p.position = {x(rng), y(rng)};
+    const double h = heading(rng);
+    const double s = speed(rng);
+    p.velocity = {s * std::cos(h), s * std::sin(h)};
+    for (int j = 1; j <= 12; ++j) p.times.push_back(0.4 * j);
+    for (int k = 0; k < 3; ++k) {
+      const double hk = h + (k - 1) * 10.0 * 3.14159 / 180.0;
+      std::vector<Eigen::Vector2d> sample;
+      for (double t : p.times) {
+        sample.push_back(p.position +
+                         t * s * Eigen::Vector2d(std::cos(hk), std::sin(hk)));
+      }
+      p.samples.push_back(sample);
+      p.weights.push_back(1.0 / 3.0);
+    }
+    people.push_back(p);
+  }
+  return people;
+}
+
+PlanRequest CrowdedStandardScene(const Scene& scene) {
+  PlanRequest request = scene.request;
+  request.people = FivePeople();
+  return request;
+}
+
+void ReportResult(benchmark::State& state, const PlanResult& result) {
+  state.counters["ok"] = result.status == PlanStatus::kOk ? 1.0 : 0.0;
+  state.counters["poses"] = static_cast<double>(result.trajectory.size());
+  int social = 0;
+  for (const char* name : {"human_like", "predicted_human", "priority_side",
+                           "personal_space"}) {
+    auto it = result.edges_per_type.find(name);
+    if (it != result.edges_per_type.end()) social += it->second;
+  }
+  state.counters["social_edges"] = social;
+}
+
+void BM_MptebCycle(benchmark::State& state) {
+  const Scene scene = StandardScene();
+  const PlanRequest request = CrowdedStandardScene(scene);
+  MptebPlanner planner(scene.config, MptebConfig());
+  PlanResult result = planner.Plan(request);  // the previous cycle
+  for (auto _ : state) {
+    result = planner.Plan(request);
+    benchmark::DoNotOptimize(result.trajectory.data());
+  }
+  ReportResult(state, result);
+}
+BENCHMARK(BM_MptebCycle)->Unit(benchmark::kMillisecond);
+
+void BM_MptebCycleCold(benchmark::State& state) {
+  const Scene scene = StandardScene();
+  const PlanRequest request = CrowdedStandardScene(scene);
+  PlanResult result;
+  std::unique_ptr<MptebPlanner> planner;
+  for (auto _ : state) {
+    state.PauseTiming();
+    planner = std::make_unique<MptebPlanner>(scene.config, MptebConfig());
+    state.ResumeTiming();
+    result = planner->Plan(request);
+    benchmark::DoNotOptimize(result.trajectory.data());
+  }
+  ReportResult(state, result);
+}
+BENCHMARK(BM_MptebCycleCold)->Unit(benchmark::kMillisecond);
+
+// TEB on the same request: people as constant-velocity dynamic obstacles.
+void BM_TebCycle(benchmark::State& state) {
+  const Scene scene = StandardScene();
+  const PlanRequest request = CrowdedStandardScene(scene);
+  TebPlanner planner(scene.config);
+  PlanResult result = planner.Plan(request);
+  for (auto _ : state) {
+    result = planner.Plan(request);
+    benchmark::DoNotOptimize(result.trajectory.data());
+  }
+  ReportResult(state, result);
+}
+BENCHMARK(BM_TebCycle)->Unit(benchmark::kMillisecond);
+
+}  // namespace
+}  // namespace mpteb

@@ -1,0 +1,656 @@
+#include "experiments/experiment.h"
+
+#include <algorithm>
+#include <atomic>
+#include <cmath>
+#include <cstdio>
+#include <exception>
+#include <filesystem>
+#include <fstream>
+#include <iomanip>
+#include <map>
+#include <mutex>
+#include <set>
+#include <sstream>
+#include <thread>
+
+#include "experiments/episode.h"
+#include "framework/input_error.h"
+#include "framework/yaml_util.h"
+#include "glog/logging.h"
+
+#ifndef MPTEB_SOURCE_DIR
+#error "MPTEB_SOURCE_DIR must be defined by the build"
+#endif
+
+namespace mpteb {
+namespace {
+
+namespace fs = std::filesystem;
+
+std::vector<std::string> GetStrings(const YamlMap& map, const std::string& key,
+                                    const std::vector<std::string>& fallback) {
+  if (!map.Has(key)) return fallback;
+  const YAML::Node node = map.node()[key];
+  std::vector<std::string> out;
+  if (node.IsScalar()) {
+    out.push_back(node.as<std::string>());
+  } else if (node.IsSequence() && node.size() > 0) {
+    for (const YAML::Node& item : node) {
+      if (!item.IsScalar()) map.Fail(key, "expected a list of names");
+      out.push_back(item.as<std::string>());
+    }
+  } else {
+    map.Fail(key, "expected a name or a non-empty list of names");
+  }
+  return out;
+}
+
+// Deep merge: maps merge key by key, anything else replaces.
+YAML::Node Merge(const YAML::Node& base, const YAML::Node& over) {
+  if (!over || over.IsNull()) return YAML::Clone(base);
+  if (!base || base.IsNull() || !base.IsMap() || !over.IsMap()) {
+    return YAML::Clone(over);
+  }
+  YAML::Node out = YAML::Clone(base);
+  for (const auto& item : over) {
+    const std::string key = item.first.as<std::string>();
+    out[key] = Merge(out[key], item.second);
+  }
+  return out;
+}
+
+// A params value: an inline map or a file name relative to `base`.
+YAML::Node ReadParams(const YamlMap& map, const std::string& key,
+                      const std::string& base) {
+  if (!map.Has(key)) return YAML::Node();
+  const YAML::Node node = map.node()[key];
+  if (node.IsMap()) return YAML::Clone(node);
+  if (node.IsScalar()) {
+    fs::path file = node.as<std::string>();
+    if (file.is_relative()) file = fs::path(base) / file;
+    return LoadYamlFile(file.string());
+  }
+  map.Fail(key, "expected a map of planner parameters or a file name");
+}
+
+std::string ResolveScenario(const YamlMap& map, const std::string& name,
+                            const std::string& base) {
+  std::vector<fs::path> tries;
+  fs::path given = name;
+  if (given.is_absolute()) {
+    tries.push_back(given);
+  } else {
+    tries.push_back(fs::path(base) / given);
+    tries.push_back(fs::path(DefaultScenarioDirectory()) / given);
+  }
+  const size_t count = tries.size();
+  for (size_t i = 0; i < count; ++i) {
+    if (tries[i].extension() != ".yaml") {
+      tries.push_back(fs::path(tries[i].string() + ".yaml"));
+    }
+  }
+  for (const fs::path& p : tries) {
+    if (fs::is_regular_file(p)) return p.lexically_normal().string();
+  }
+  map.Fail("scenarios", "no scenario file '" + name + "' (looked in " + base +
+                            " and " + DefaultScenarioDirectory() + ")");
+}
+
+// YAML with map keys sorted, so that equal parameters hash equally.
+void Canonical(const YAML::Node& node, std::ostream& out) {
+  if (!node || node.IsNull()) {
+    out << "~";
+  } else if (node.IsScalar()) {
+    out << node.Scalar().size() << ":" << node.Scalar();
+  } else if (node.IsSequence()) {
+    out << "[";
+    for (const YAML::Node& item : node) {
+      Canonical(item, out);
+      out << ",";
+    }
+    out << "]";
+  } else {
+    std::map<std::string, YAML::Node> sorted;
+    for (const auto& item : node) {
+      sorted[item.first.as<std::string>()] = item.second;
+    }
+    out << "{";
+    for (const auto& [key, value] : sorted) {
+      out << key.size() << ":" << key << "=";
+      Canonical(value, out);
+      out << ",";
+    }
+    out << "}";
+  }
+}
+
+uint64_t Fnv1a(const std::string& bytes, uint64_t hash = 1469598103934665603ULL) {
+  for (unsigned char c : bytes) {
+    hash ^= c;
+    hash *= 1099511628211ULL;
+  }
+  return hash;
+}
+
+std::string ReadFileBytes(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw InputError(path + ": cannot read file");
+  std::ostringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+// CSV fields here never hold commas or quotes (names are checked).
+std::vector<std::string> SplitCsv(const std::string& line) {
+  std::vector<std::string> out;
+  std::string field;
+  std::istringstream s(line);
+  while (std::getline(s, field, ',')) out.push_back(field);
+  if (!line.empty() && line.back() == ',') out.push_back("");
+  return out;
+}
+
+std::string FormatNumber(double v) {
+  if (std::isnan(v)) return "nan";
+  std::ostringstream s;
+  s << std::setprecision(10) << v;
+  return s.str();
+}
+
+const std::vector<std::string>& KeyColumns() {
+  static const std::vector<std::string> columns = {
+      "run",        "scenario", "planner", "variant",    "predictor",
+      "perception", "seed",     "config_hash"};
+  return columns;
+}
+
+void CheckName(const YamlMap& map, const std::string& key,
+               const std::string& name) {
+  if (name.empty() ||
+      name.find_first_of(",\"\n\r|") != std::string::npos) {
+    map.Fail(key, "name '" + name +
+                      "' must be non-empty and free of , \" | and newlines");
+  }
+}
+
+}  // namespace
+
+std::string DefaultScenarioDirectory() {
+  return std::string(MPTEB_SOURCE_DIR) + "/experiments/scenarios";
+}
+
+ExperimentSpec ParseExperiment(const YAML::Node& node,
+                               const std::string& source,
+                               const std::string& base_directory) {
+  if (!node.IsMap()) throw InputError(source + ": expected a map");
+  const YamlMap map(node, source);
+  map.CheckKeys({"name", "scenarios", "planners", "seeds", "predictors",
+                 "perceptions", "num_samples", "params", "variants"});
+  ExperimentSpec spec;
+  spec.source = source;
+  spec.name = map.GetString("name", fs::path(source).stem().string());
+  CheckName(map, "name", spec.name);
+  if (!map.Has("scenarios")) map.Fail("scenarios", "required");
+  for (const std::string& s : GetStrings(map, "scenarios", {})) {
+    spec.scenario_files.push_back(ResolveScenario(map, s, base_directory));
+  }
+  if (!map.Has("planners")) map.Fail("planners", "required");
+  spec.planners = GetStrings(map, "planners", {});
+  for (const std::string& p : spec.planners) CheckName(map, "planners", p);
+
+  if (!map.Has("seeds")) map.Fail("seeds", "required");
+  const YAML::Node seeds = node["seeds"];
+  if (seeds.IsMap()) {
+    const YamlMap s = map.GetMap("seeds");
+    s.CheckKeys({"first", "count"});
+    const int first = s.GetInt("first", 0, 0, 2147483647);
+    const int count = s.GetInt("count", 1, 100000);
+    for (int i = 0; i < count; ++i) {
+      spec.seeds.push_back(static_cast<uint64_t>(first) + i);
+    }
+  } else {
+    const std::vector<double> values = map.GetDoubles("seeds", -1);
+    for (double v : values) {
+      if (v < 0 || v > 2147483647.0 || v != std::floor(v)) {
+        map.Fail("seeds", "seeds must be whole numbers in [0, 2147483647]");
+      }
+      spec.seeds.push_back(static_cast<uint64_t>(v));
+    }
+  }
+  if (spec.seeds.empty()) map.Fail("seeds", "at least one seed");
+  spec.predictors = GetStrings(map, "predictors", spec.predictors);
+  spec.perceptions = GetStrings(map, "perceptions", spec.perceptions);
+  for (const std::string& p : spec.perceptions) {
+    if (p != "gt" && p != "sim") map.Fail("perceptions", "gt or sim, not " + p);
+  }
+  spec.num_samples = map.GetInt("num_samples", spec.num_samples, 1, 100);
+  spec.params = ReadParams(map, "params", base_directory);
+
+  if (map.Has("variants")) {
+    spec.variants.clear();
+    std::set<std::string> names;
+    for (const YamlMap& v : map.GetMapSequence("variants")) {
+      v.CheckKeys({"name", "params", "planners", "predictor", "perception"});
+      ExperimentVariant variant;
+      variant.name = v.GetString("name");
+      CheckName(v, "name", variant.name);
+      if (!names.insert(variant.name).second) {
+        v.Fail("name", "duplicate variant name '" + variant.name + "'");
+      }
+      variant.params = ReadParams(v, "params", base_directory);
+      variant.planners = GetStrings(v, "planners", {});
+      variant.predictor = v.GetString("predictor", "");
+      variant.perception = v.GetEnum("perception", {"", "gt", "sim"}, "");
+      spec.variants.push_back(variant);
+    }
+    if (spec.variants.empty()) map.Fail("variants", "at least one variant");
+  }
+  return spec;
+}
+
+ExperimentSpec LoadExperiment(const std::string& path) {
+  const YAML::Node node = LoadYamlFile(path);
+  std::string base = fs::path(path).parent_path().string();
+  if (base.empty()) base = ".";
+  return ParseExperiment(node, path, base);
+}
+
+std::string RunSpec::CellKey() const {
+  return scenario + "|" + variant + "|" + planner + "|" + predictor + "|" +
+         perception;
+}
+
+std::string RunRow::CellKey() const {
+  return scenario + "|" + variant + "|" + planner + "|" + predictor + "|" +
+         perception;
+}
+
+std::string ConfigHash(const RunSpec& run, int num_samples) {
+  std::ostringstream s;
+  s << ReadFileBytes(run.scenario_file) << "\n"
+    << run.planner << "\n"
+    << run.predictor << "\n"
+    << run.perception << "\n"
+    << num_samples << "\n";
+  Canonical(run.params, s);
+  char hex[17];
+  std::snprintf(hex, sizeof(hex), "%016llx",
+                static_cast<unsigned long long>(Fnv1a(s.str())));
+  return hex;
+}
+
+std::vector<RunSpec> ExpandGrid(const ExperimentSpec& spec) {
+  std::vector<RunSpec> runs;
+  for (const std::string& file : spec.scenario_files) {
+    for (const ExperimentVariant& variant : spec.variants) {
+      const YAML::Node params = Merge(spec.params, variant.params);
+      for (const std::string& planner : spec.planners) {
+        if (!variant.planners.empty() &&
+            std::find(variant.planners.begin(), variant.planners.end(),
+                      planner) == variant.planners.end()) {
+          continue;
+        }
+        const std::vector<std::string> predictors =
+            variant.predictor.empty()
+                ? spec.predictors
+                : std::vector<std::string>{variant.predictor};
+        const std::vector<std::string> perceptions =
+            variant.perception.empty()
+                ? spec.perceptions
+                : std::vector<std::string>{variant.perception};
+        for (const std::string& predictor : predictors) {
+          for (const std::string& perception : perceptions) {
+            RunSpec base;
+            base.scenario_file = file;
+            base.scenario = fs::path(file).stem().string();
+            base.planner = planner;
+            base.variant = variant.name;
+            base.predictor = predictor;
+            base.perception = perception;
+            base.params = params;
+            base.config_hash = ConfigHash(base, spec.num_samples);
+            for (uint64_t seed : spec.seeds) {
+              RunSpec run = base;
+              run.seed = seed;
+              run.render = seed == spec.seeds.front();
+              run.index = static_cast<int>(runs.size());
+              runs.push_back(run);
+            }
+          }
+        }
+      }
+    }
+  }
+  return runs;
+}
+
+std::vector<RunSpec> SelectShard(const std::vector<RunSpec>& runs, int shard,
+                                 int num_shards) {
+  CHECK_GE(num_shards, 1);
+  CHECK_GE(shard, 0);
+  CHECK_LT(shard, num_shards);
+  std::vector<RunSpec> out;
+  for (const RunSpec& r : runs) {
+    if (r.index % num_shards == shard) out.push_back(r);
+  }
+  return out;
+}
+
+RunTable RunExperiment(const std::vector<RunSpec>& runs, int num_samples,
+                       int jobs, const std::string& runs_directory,
+                       const std::function<void(int, int)>& progress) {
+  CHECK_GE(jobs, 1);
+  std::vector<EpisodeResult> results(runs.size());
+  std::atomic<size_t> next{0};
+  std::atomic<int> done{0};
+  std::mutex mutex;  // progress and the first error
+  std::exception_ptr error;
+  auto worker = [&] {
+    for (;;) {
+      const size_t i = next.fetch_add(1);
+      if (i >= runs.size()) return;
+      {
+        std::lock_guard<std::mutex> lock(mutex);
+        if (error) return;
+      }
+      const RunSpec& run = runs[i];
+      EpisodeOptions options;
+      options.scenario_file = run.scenario_file;
+      options.planner = run.planner;
+      options.seed = run.seed;
+      options.perception = run.perception;
+      options.predictor = run.predictor;
+      options.params = run.params;
+      options.params_source = run.scenario + "/" + run.variant + " params";
+      options.num_samples = num_samples;
+      if (!runs_directory.empty()) {
+        options.out_dir = (fs::path(runs_directory) / run.scenario /
+                           run.variant / run.planner /
+                           ("seed_" + std::to_string(run.seed)))
+                              .string();
+        if (run.predictor != "cv" || run.perception != "gt") {
+          options.out_dir += "_" + run.predictor + "_" + run.perception;
+        }
+        options.render = run.render;
+      }
+      try {
+        results[i] = RunEpisode(options);
+      } catch (...) {
+        std::lock_guard<std::mutex> lock(mutex);
+        if (!error) error = std::current_exception();
+        return;
+      }
+      const int finished = ++done;
+      if (progress) {
+        std::lock_guard<std::mutex> lock(mutex);
+        progress(finished, static_cast<int>(runs.size()));
+      }
+    }
+  };
+  std::vector<std::thread> threads;
+  const int count = std::min<int>(jobs, std::max<size_t>(runs.size(), 1));
+  for (int j = 0; j < count; ++j) threads.emplace_back(worker);
+  for (std::thread& t : threads) t.join();
+  if (error) std::rethrow_exception(error);
+
+  RunTable table;
+  for (size_t i = 0; i < runs.size(); ++i) {
+    const RunSpec& run = runs[i];
+    const EpisodeResult& result = results[i];
+    std::vector<std::string> names;
+    for (const auto& [name, value] : result.metrics) names.push_back(name);
+    if (i == 0) {
+      table.metric_names = names;
+    } else if (names != table.metric_names) {
+      // Planners report the same metrics; a difference is a bug.
+      LOG(FATAL) << "episode " << run.index << " reports other metrics";
+    }
+    RunRow row;
+    row.index = run.index;
+    row.scenario = run.scenario;
+    row.planner = run.planner;
+    row.variant = run.variant;
+    row.predictor = run.predictor;
+    row.perception = run.perception;
+    row.seed = run.seed;
+    row.config_hash = run.config_hash;
+    for (const auto& [name, value] : result.metrics) {
+      row.metrics.push_back(value);
+    }
+    table.rows.push_back(row);
+  }
+  return table;
+}
+
+void WriteRunsCsv(const RunTable& table, const std::string& path) {
+  std::ofstream out(path);
+  if (!out) throw InputError(path + ": cannot write file");
+  for (size_t i = 0; i < KeyColumns().size(); ++i) {
+    out << (i ? "," : "") << KeyColumns()[i];
+  }
+  for (const std::string& m : table.metric_names) out << "," << m;
+  out << "\n";
+  for (const RunRow& r : table.rows) {
+    out << r.index << "," << r.scenario << "," << r.planner << ","
+        << r.variant << "," << r.predictor << "," << r.perception << ","
+        << r.seed << "," << r.config_hash;
+    for (double v : r.metrics) out << "," << FormatNumber(v);
+    out << "\n";
+  }
+  if (!out) throw InputError(path + ": write failed");
+}
+
+RunTable ReadRunsCsv(const std::string& path) {
+  std::ifstream in(path);
+  if (!in) throw InputError(path + ": cannot read file");
+  std::string line;
+  if (!std::getline(in, line)) throw InputError(path + ": empty file");
+  const std::vector<std::string> header = SplitCsv(line);
+  const size_t keys = KeyColumns().size();
+  if (header.size() < keys ||
+      !std::equal(KeyColumns().begin(), KeyColumns().end(), header.begin())) {
+    throw InputError(path + ": line 1: not a runs.csv header (expected it to "
+                            "start with run,scenario,planner,...)");
+  }
+  RunTable table;
+  table.metric_names.assign(header.begin() + keys, header.end());
+  int line_number = 1;
+  while (std::getline(in, line)) {
+    ++line_number;
+    if (line.empty()) continue;
+    const std::vector<std::string> f = SplitCsv(line);
+    const std::string where = path + ": line " + std::to_string(line_number);
+    if (f.size() != header.size()) {
+      throw InputError(where + ": " + std::to_string(f.size()) +
+                       " fields, the header has " +
+                       std::to_string(header.size()));
+    }
+    RunRow row;
+    try {
+      row.index = std::stoi(f[0]);
+      row.seed = std::stoull(f[6]);
+      for (size_t i = keys; i < f.size(); ++i) {
+        row.metrics.push_back(f[i] == "nan" ? NAN : std::stod(f[i]));
+      }
+    } catch (const std::exception&) {
+      throw InputError(where + ": a number does not parse");
+    }
+    row.scenario = f[1];
+    row.planner = f[2];
+    row.variant = f[3];
+    row.predictor = f[4];
+    row.perception = f[5];
+    row.config_hash = f[7];
+    table.rows.push_back(row);
+  }
+  std::sort(table.rows.begin(), table.rows.end(),
+            [](const RunRow& a, const RunRow& b) { return a.index < b.index; });
+  return table;
+}
+
+RunTable MergeRunTables(
+    const std::vector<std::pair<std::string, RunTable>>& tables) {
+  RunTable merged;
+  if (tables.empty()) return merged;
+  merged.metric_names = tables[0].second.metric_names;
+  std::map<int, std::pair<RunRow, std::string>> rows;
+  for (const auto& [source, table] : tables) {
+    if (table.metric_names != merged.metric_names) {
+      throw InputError(source + ": its metric columns differ from " +
+                       tables[0].first + "'s");
+    }
+    for (const RunRow& row : table.rows) {
+      auto [it, inserted] = rows.emplace(row.index, std::make_pair(row, source));
+      if (inserted) continue;
+      const RunRow& other = it->second.first;
+      bool same = other.CellKey() == row.CellKey() && other.seed == row.seed &&
+                  other.config_hash == row.config_hash;
+      if (same) {
+        for (size_t i = 0; i < row.metrics.size(); ++i) {
+          same = same && (row.metrics[i] == other.metrics[i] ||
+                          (std::isnan(row.metrics[i]) &&
+                           std::isnan(other.metrics[i])) ||
+                          merged.metric_names[i].find("_ms") !=
+                              std::string::npos);
+        }
+      }
+      if (!same) {
+        throw InputError(source + ": run " + std::to_string(row.index) +
+                         " differs from the same run in " + it->second.second);
+      }
+    }
+  }
+  for (const auto& [index, row] : rows) merged.rows.push_back(row.first);
+  return merged;
+}
+
+double StudentT95(int dof) {
+  static const double kTable[] = {
+      0.0,   12.706, 4.303, 3.182, 2.776, 2.571, 2.447, 2.365, 2.306, 2.262,
+      2.228, 2.201,  2.179, 2.160, 2.145, 2.131, 2.120, 2.110, 2.101, 2.093,
+      2.086, 2.080,  2.074, 2.069, 2.064, 2.060, 2.056, 2.052, 2.048, 2.045,
+      2.042};
+  if (dof <= 0) return 0.0;
+  if (dof <= 30) return kTable[dof];
+  if (dof <= 60) return 2.000;
+  if (dof <= 120) return 1.980;
+  return 1.960;
+}
+
+std::vector<CellSummary> Summarize(const RunTable& table) {
+  std::vector<CellSummary> cells;
+  std::map<std::string, std::vector<const RunRow*>> rows_of;
+  for (const RunRow& row : table.rows) {
+    auto& list = rows_of[row.CellKey()];
+    if (list.empty()) {
+      CellSummary cell;
+      cell.scenario = row.scenario;
+      cell.planner = row.planner;
+      cell.variant = row.variant;
+      cell.predictor = row.predictor;
+      cell.perception = row.perception;
+      cells.push_back(cell);
+    }
+    list.push_back(&row);
+  }
+  for (CellSummary& cell : cells) {
+    const std::string key = cell.scenario + "|" + cell.variant + "|" +
+                            cell.planner + "|" + cell.predictor + "|" +
+                            cell.perception;
+    const std::vector<const RunRow*>& rows = rows_of[key];
+    cell.runs = static_cast<int>(rows.size());
+    for (size_t m = 0; m < table.metric_names.size(); ++m) {
+      MetricSummary s;
+      double sum = 0.0;
+      for (const RunRow* r : rows) sum += r->metrics[m];
+      s.mean = sum / rows.size();
+      if (rows.size() > 1) {
+        double squares = 0.0;
+        for (const RunRow* r : rows) {
+          squares += (r->metrics[m] - s.mean) * (r->metrics[m] - s.mean);
+        }
+        s.std = std::sqrt(squares / (rows.size() - 1));
+        s.ci95 = StudentT95(static_cast<int>(rows.size()) - 1) * s.std /
+                 std::sqrt(static_cast<double>(rows.size()));
+      }
+      cell.metrics.push_back(s);
+    }
+  }
+  return cells;
+}
+
+void WriteSummaryCsv(const RunTable& table,
+                     const std::vector<CellSummary>& cells,
+                     const std::string& path) {
+  std::ofstream out(path);
+  if (!out) throw InputError(path + ": cannot write file");
+  out << "scenario,planner,variant,predictor,perception,runs";
+  for (const std::string& m : table.metric_names) {
+    out << "," << m << "_mean," << m << "_std," << m << "_ci95";
+  }
+  out << "\n";
+  for (const CellSummary& c : cells) {
+    out << c.scenario << "," << c.planner << "," << c.variant << ","
+        << c.predictor << "," << c.perception << "," << c.runs;
+    for (const MetricSummary& s : c.metrics) {
+      out << "," << FormatNumber(s.mean) << "," << FormatNumber(s.std) << ","
+          << FormatNumber(s.ci95);
+    }
+    out << "\n";
+  }
+  if (!out) throw InputError(path + ": write failed");
+}
+
+void WriteSummaryMarkdown(const RunTable& table,
+                          const std::vector<CellSummary>& cells,
+                          const std::string& title, const std::string& path) {
+  std::ofstream out(path);
+  if (!out) throw InputError(path + ": cannot write file");
+  static const std::vector<std::string> kMain = {
+      "success",          "collisions",       "timeout",
+      "path_length_m",    "total_time_s",     "min_hr_center_m",
+      "min_hr_surface_m", "personal_time_s",  "mean_planning_ms"};
+  std::vector<size_t> shown;
+  for (const std::string& m : kMain) {
+    auto it = std::find(table.metric_names.begin(), table.metric_names.end(), m);
+    if (it != table.metric_names.end()) {
+      shown.push_back(it - table.metric_names.begin());
+    }
+  }
+  out << "# " << title << "\n\n"
+      << "Mean ± sample standard deviation [95% interval of the mean, "
+         "Student t] over the runs of each cell; every metric of every run "
+         "is in runs.csv, every aggregate in summary.csv.\n\n"
+      << "| scenario | planner | variant | predictor | perception | runs |";
+  for (size_t m : shown) out << " " << table.metric_names[m] << " |";
+  out << "\n|---|---|---|---|---|---|";
+  for (size_t i = 0; i < shown.size(); ++i) out << "---|";
+  out << "\n";
+  char buffer[128];
+  for (const CellSummary& c : cells) {
+    out << "| " << c.scenario << " | " << c.planner << " | " << c.variant
+        << " | " << c.predictor << " | " << c.perception << " | " << c.runs
+        << " |";
+    for (size_t m : shown) {
+      const MetricSummary& s = c.metrics[m];
+      std::snprintf(buffer, sizeof(buffer), " %.3g ± %.2g [%.3g, %.3g] |",
+                    s.mean, s.std, s.mean - s.ci95, s.mean + s.ci95);
+      out << buffer;
+    }
+    out << "\n";
+  }
+  if (!out) throw InputError(path + ": write failed");
+}
+
+void WriteExperimentOutputs(const RunTable& table, const std::string& title,
+                            const std::string& directory) {
+  fs::create_directories(directory);
+  const std::vector<CellSummary> cells = Summarize(table);
+  WriteRunsCsv(table, (fs::path(directory) / "runs.csv").string());
+  WriteSummaryCsv(table, cells, (fs::path(directory) / "summary.csv").string());
+  WriteSummaryMarkdown(table, cells, title,
+                       (fs::path(directory) / "summary.md").string());
+}
+
+}  // namespace mpteb

@@ -1,0 +1,77 @@
+#ifndef MPTEB_PLANNERS_MPTEB_CONFIG_H_
+#define MPTEB_PLANNERS_MPTEB_CONFIG_H_
+
+#include <set>
+#include <string>
+
+#include "framework/yaml_util.h"
+
+namespace mpteb {
+
+// The MP-TEB planner's own parameters: the social terms of the paper's
+// eq. 8, V~(B) = V(B) + delta_mp * (e_hum-like + e_dyn-obs - e_pri), read as
+// least-squares terms (see each edge's header), plus mpteb's personal-space
+// term.  The TEB part is TebConfig.  In a parameter file they sit under
+// `mpteb:`.  Every weight multiplies delta_mp; a weight of 0 leaves its edges
+// out of the graph (as does `edges: {<name>: {enabled: false}}`).
+struct MptebConfig {
+  // Underlying band planner: "hteb" (homotopy classes, the paper's eqs.
+  // 3-4, as teb_local_planner's default) or "teb" (one band).  Measured in
+  // a scripted head-on encounter (the person does not react): on one band
+  // the social terms cannot move the band sideways within teb's 4 x 5
+  // iterations (closest approach 0.03 m, the traffic side without effect);
+  // with the homotopy classes around the person the priority term picks
+  // the side (0.49 m, the side following traffic_side).
+  std::string base_planner = "hteb";
+  // Scale of every social term (eq. 8).
+  double delta_mp = 1.0;
+
+  // Eq. 5, EdgeHumanLike: attraction to the robot's own predicted path.
+  double weight_human_like = 0.5;
+  double human_like_tolerance = 0.3;  // m, free deviation
+  // No attraction to a predicted path shorter than this (m over the
+  // prediction's 4.8 s): a robot at rest is predicted to stay put.
+  double human_like_min_path = 1.0;
+
+  // EdgePredictedHuman: clearance from each person's predicted positions
+  // (eq. 6's intent with time-indexed predictions).  Multiplied by teb's
+  // weight_adapt_factor per outer iteration, like obstacles.
+  double weight_predicted_human = 50.0;
+  double weight_predicted_human_inflation = 0.5;
+  double min_human_dist = 0.5;        // m, robot surface to person surface
+  double human_inflation_dist = 1.0;  // m
+
+  // Eq. 7, EdgePrioritySide: keep oncoming people on the non-priority side.
+  double weight_priority_side = 2.0;
+  std::string traffic_side = "right";  // right: the robot keeps right
+  double priority_margin = 0.8;        // m
+  double priority_range = 4.0;         // m
+  double priority_oncoming_angle_deg = 60.0;
+
+  // EdgePersonalSpace (beyond the paper): asymmetric Gaussian proxemics.
+  // Off by default, so that `mpteb` is the paper's eq. 8; measured on
+  // multi_persons (seed 1, weight 1): +6.9 s to the goal and 0.12 m less
+  // minimum distance, the band dawdling in the Gaussian's tail.
+  double weight_personal_space = 0.0;
+  double personal_space_sigma_front = 1.2;  // m
+  double personal_space_sigma_rear = 0.6;   // m
+  double personal_space_sigma_side = 0.6;   // m
+
+  // People farther than this from the robot now are left out.
+  double people_range = 6.0;  // m
+  // Social edges only on band poses up to this time from now.
+  double social_horizon = 6.0;  // s
+  // At most this many of each person's predicted samples (the first ones).
+  int max_samples = 3;
+
+  // Overrides the fields named in `map` (the `mpteb:` section); InputError
+  // for an unknown key (with the nearest known one) or a value out of range.
+  void ApplyYaml(const YamlMap& map);
+  static std::set<std::string> KnownKeys();
+  // +1 for right-hand traffic, -1 for left.
+  int Side() const { return traffic_side == "left" ? -1 : 1; }
+};
+
+}  // namespace mpteb
+
+#endif  // MPTEB_PLANNERS_MPTEB_CONFIG_H_

@@ -1,0 +1,351 @@
+#include "planners/mpteb_planner.h"
+
+#include <algorithm>
+#include <atomic>
+#include <chrono>
+#include <cmath>
+#include <limits>
+
+#include "edges/edge_human_like.h"
+#include "edges/edge_personal_space.h"
+#include "edges/edge_predicted_human.h"
+#include "edges/edge_priority_side.h"
+#include "glog/logging.h"
+#include "planners/band_checks.h"
+#include "planners/homotopy_planner.h"
+#include "planners/teb_planner.h"
+#include "vertices/vertex_human.h"
+
+namespace mpteb {
+namespace {
+
+bool Enabled(const SocialContext& c, const char* name, double weight) {
+  return weight > 0.0 && c.mpteb->delta_mp > 0.0 &&
+         (c.edges == nullptr || c.edges->Enabled(name));
+}
+
+// Hands out the graph's VertexHuman vertices in turn, adding new ones only
+// when the pool is used up.
+class HumanPool {
+ public:
+  explicit HumanPool(Graph* graph) : graph_(graph) {
+    for (const auto& v : graph->vertices()) {
+      if (auto* h = dynamic_cast<VertexHuman*>(v.get())) free_.push_back(h);
+    }
+  }
+  VertexHuman* Get(const Eigen::Vector2d& p, int id, double time,
+                   int sample = 0) {
+    if (next_ < free_.size()) {
+      VertexHuman* h = free_[next_++];
+      h->Set(p.x(), p.y(), id, time, sample);
+      return h;
+    }
+    return graph_->AddVertex<VertexHuman>(p.x(), p.y(), id, time, sample);
+  }
+
+ private:
+  Graph* graph_;
+  std::vector<VertexHuman*> free_;
+  size_t next_ = 0;
+};
+
+// Weighted mean over the first `count` samples (constant velocity without
+// samples).
+Eigen::Vector2d MeanPosition(const PredictedPerson& p, double t, int count) {
+  if (p.NumSamples() == 0) return p.PositionAt(t);
+  Eigen::Vector2d sum = Eigen::Vector2d::Zero();
+  double weight = 0.0;
+  for (int k = 0; k < count; ++k) {
+    sum += p.weights[k] * p.PositionAt(t, k);
+    weight += p.weights[k];
+  }
+  if (weight <= 0.0) {
+    sum.setZero();
+    for (int k = 0; k < count; ++k) sum += p.PositionAt(t, k);
+    return sum / count;
+  }
+  return sum / weight;
+}
+
+Eigen::Vector2d MeanVelocity(const PredictedPerson& p, double t, int count) {
+  constexpr double kDt = 0.05;
+  const double t0 = std::max(t - kDt, 0.0);
+  return (MeanPosition(p, t0 + 2.0 * kDt, count) - MeanPosition(p, t0, count)) /
+         (2.0 * kDt);
+}
+
+int SamplesUsed(const PredictedPerson& p, const MptebConfig& c) {
+  return std::min(std::max(p.NumSamples(), 1), c.max_samples);
+}
+
+// The robot's predicted path as a polyline: its position now, then the
+// mean of its samples at every predicted time.
+std::vector<Eigen::Vector2d> PredictedPath(const PredictedPerson& r,
+                                           int samples) {
+  std::vector<Eigen::Vector2d> path = {r.position};
+  for (double t : r.times) path.push_back(MeanPosition(r, t, samples));
+  if (r.times.empty()) path.push_back(r.position + r.velocity * 5.0);
+  return path;
+}
+
+// Closest point of `path` to p; false when it is the path's last point
+// (the pose lies beyond the prediction, which then says nothing).
+bool ProjectOnPath(const std::vector<Eigen::Vector2d>& path,
+                   const Eigen::Vector2d& p, Eigen::Vector2d* closest) {
+  double best = std::numeric_limits<double>::infinity();
+  bool at_end = false;
+  for (size_t j = 0; j + 1 < path.size(); ++j) {
+    const Eigen::Vector2d a = path[j];
+    const Eigen::Vector2d ab = path[j + 1] - a;
+    const double length2 = ab.squaredNorm();
+    const double s =
+        length2 > 1e-12 ? std::clamp((p - a).dot(ab) / length2, 0.0, 1.0)
+                        : 0.0;
+    const Eigen::Vector2d q = a + s * ab;
+    const double d = (q - p).squaredNorm();
+    if (d < best) {
+      best = d;
+      *closest = q;
+      at_end = j + 2 == path.size() && s >= 1.0;
+    }
+  }
+  return std::isfinite(best) && !at_end;
+}
+
+}  // namespace
+
+SocialEdgeCounts AddSocialEdges(const SocialContext& context,
+                                TimedElasticBand* band,
+                                double weight_multiplier) {
+  CHECK(context.teb != nullptr && context.mpteb != nullptr);
+  const MptebConfig& c = *context.mpteb;
+  const TebConfig& teb = *context.teb;
+  SocialEdgeCounts counts;
+  const int n = band->NumPoses();
+  if (n < 3) return counts;
+  Graph* graph = band->graph();
+  HumanPool pool(graph);
+
+  const bool human_like = context.robot_prediction.has_value() &&
+                          Enabled(context, EdgeHumanLike::kName,
+                                  c.weight_human_like);
+  const bool predicted = Enabled(context, EdgePredictedHuman::kName,
+                                 c.weight_predicted_human +
+                                     c.weight_predicted_human_inflation);
+  const bool priority = Enabled(context, EdgePrioritySide::kName,
+                                c.weight_priority_side);
+  const bool personal = Enabled(context, EdgePersonalSpace::kName,
+                                c.weight_personal_space);
+  if (!human_like && context.people.empty()) return counts;
+
+  HumanLikeParams human_like_params;
+  human_like_params.tolerance = c.human_like_tolerance;
+  PrioritySideParams priority_params;
+  priority_params.side = c.Side();
+  priority_params.margin = c.priority_margin;
+  priority_params.range = c.priority_range;
+  priority_params.oncoming_angle_deg = c.priority_oncoming_angle_deg;
+  const double reach = teb.footprint.CircumscribedRadius();
+  const double personal_cutoff = 3.0 * c.personal_space_sigma_front;
+  std::vector<Eigen::Vector2d> robot_path =
+      human_like ? PredictedPath(*context.robot_prediction,
+                                 SamplesUsed(*context.robot_prediction, c))
+                 : std::vector<Eigen::Vector2d>();
+  // A prediction that barely moves (a robot at rest is predicted to stay)
+  // says where the robot is, not where to go: it would hold the band at
+  // the start.
+  double path_length = 0.0;
+  for (size_t j = 1; j < robot_path.size(); ++j) {
+    path_length += (robot_path[j] - robot_path[j - 1]).norm();
+  }
+  if (path_length < c.human_like_min_path) robot_path.clear();
+
+  double time = 0.0;
+  for (int i = 1; i + 1 < n; ++i) {
+    time += band->time_diff(i - 1)->dt();
+    if (time > c.social_horizon) break;
+    VertexPose* pose = band->pose(i);
+    const Eigen::Vector2d p = pose->position();
+
+    Eigen::Vector2d on_path;
+    if (!robot_path.empty() && ProjectOnPath(robot_path, p, &on_path)) {
+      VertexHuman* h = pool.Get(on_path, context.robot_prediction->id, time);
+      graph->AddEdge<EdgeHumanLike>(pose, h, human_like_params)
+          ->SetWeight(c.delta_mp * c.weight_human_like);
+      ++counts.human_like;
+    }
+    // The robot's velocity along the band here, for the priority gating.
+    const VertexPose* next = band->pose(i + 1);
+    const double dt = std::max(band->time_diff(i)->dt(), 1e-3);
+    const Eigen::Vector2d robot_velocity = (next->position() - p) / dt;
+
+    for (const PredictedPerson& person : context.people) {
+      const int samples = SamplesUsed(person, c);
+      if (predicted) {
+        double total = 0.0;
+        for (int k = 0; k < samples; ++k) {
+          total += person.NumSamples() ? person.weights[k] : 1.0;
+        }
+        for (int k = 0; k < samples; ++k) {
+          const Eigen::Vector2d q = person.PositionAt(time, k);
+          if ((q - p).norm() >
+              c.human_inflation_dist + person.radius + reach + 1.0) {
+            continue;
+          }
+          PredictedHumanParams params;
+          params.min_human_dist = c.min_human_dist;
+          params.human_inflation_dist = c.human_inflation_dist;
+          params.penalty_epsilon = teb.penalty_epsilon;
+          params.person_radius = person.radius;
+          const double w = person.NumSamples() ? person.weights[k] : 1.0;
+          params.sample_weight = total > 0.0 ? w / total : 1.0 / samples;
+          VertexHuman* h = pool.Get(q, person.id, time, k);
+          graph
+              ->AddEdge<EdgePredictedHuman>(pose, h, &teb.footprint, params)
+              ->SetWeights({c.delta_mp * c.weight_predicted_human *
+                                weight_multiplier,
+                            c.delta_mp * c.weight_predicted_human_inflation});
+          ++counts.predicted_human;
+        }
+      }
+      if (!priority && !personal) continue;
+      const Eigen::Vector2d mean = MeanPosition(person, time, samples);
+      const Eigen::Vector2d velocity = MeanVelocity(person, time, samples);
+      if (priority &&
+          PriorityApplies(Eigen::Vector3d(p.x(), p.y(), pose->theta()),
+                          robot_velocity, mean, velocity, priority_params)) {
+        VertexHuman* h = pool.Get(mean, person.id, time);
+        graph->AddEdge<EdgePrioritySide>(pose, h, priority_params)
+            ->SetWeight(c.delta_mp * c.weight_priority_side);
+        ++counts.priority_side;
+      }
+      if (personal && (mean - p).norm() < personal_cutoff) {
+        PersonalSpaceParams params;
+        params.sigma_front = c.personal_space_sigma_front;
+        params.sigma_rear = c.personal_space_sigma_rear;
+        params.sigma_side = c.personal_space_sigma_side;
+        params.heading = PersonalSpaceHeading(mean, velocity, p);
+        VertexHuman* h = pool.Get(mean, person.id, time);
+        graph->AddEdge<EdgePersonalSpace>(pose, h, params)
+            ->SetWeight(c.delta_mp * c.weight_personal_space);
+        ++counts.personal_space;
+      }
+    }
+  }
+  return counts;
+}
+
+struct MptebPlanner::Counts {
+  std::atomic<int> human_like{0};
+  std::atomic<int> predicted_human{0};
+  std::atomic<int> priority_side{0};
+  std::atomic<int> personal_space{0};
+};
+
+MptebPlanner::MptebPlanner(const TebConfig& teb, const MptebConfig& mpteb,
+                           const EdgeConfig* edges)
+    : teb_(teb), mpteb_(mpteb), edges_(edges), counts_(new Counts) {
+  context_.teb = &teb_;
+  context_.mpteb = &mpteb_;
+  context_.edges = edges_;
+  // Called for every outer iteration of every band; the last iteration's
+  // counts stay.
+  TebBandOptimizer::EdgeHook hook = [this](TimedElasticBand* band,
+                                           double multiplier) {
+    const SocialEdgeCounts c = AddSocialEdges(context_, band, multiplier);
+    counts_->human_like = c.human_like;
+    counts_->predicted_human = c.predicted_human;
+    counts_->priority_side = c.priority_side;
+    counts_->personal_space = c.personal_space;
+  };
+  if (mpteb_.base_planner == "hteb") {
+    auto homotopy = std::make_unique<HomotopyTebPlanner>(teb_, edges_);
+    homotopy->SetEdgeHook(hook);
+    homotopy->SetPeopleInBands(!PredictedHumanEnabled());
+    base_ = std::move(homotopy);
+  } else {
+    auto single = std::make_unique<TebPlanner>(teb_, edges_);
+    single->band_optimizer()->SetEdgeHook(hook);
+    base_ = std::move(single);
+  }
+}
+
+MptebPlanner::~MptebPlanner() = default;
+
+void MptebPlanner::Reset() { base_->Reset(); }
+
+SocialEdgeCounts MptebPlanner::last_counts() const {
+  SocialEdgeCounts c;
+  c.human_like = counts_->human_like;
+  c.predicted_human = counts_->predicted_human;
+  c.priority_side = counts_->priority_side;
+  c.personal_space = counts_->personal_space;
+  return c;
+}
+
+bool MptebPlanner::PredictedHumanEnabled() const {
+  return Enabled(context_, EdgePredictedHuman::kName,
+                 mpteb_.weight_predicted_human +
+                     mpteb_.weight_predicted_human_inflation);
+}
+
+PlanResult MptebPlanner::Plan(const PlanRequest& request) {
+  const auto start_time = std::chrono::steady_clock::now();
+  PlanResult result;
+  const std::string invalid = ValidateRequest(request);
+  if (!invalid.empty()) {
+    result.status = PlanStatus::kFailed;
+    result.reason = invalid;
+    return result;
+  }
+  context_.people.clear();
+  for (const PredictedPerson& p : request.people) {
+    if ((p.position - request.start.position()).norm() <= mpteb_.people_range) {
+      context_.people.push_back(p);
+    }
+  }
+  context_.robot_prediction = request.robot_prediction;
+
+  PlanRequest inner = request;
+  inner.robot_prediction.reset();
+  // The teb base would turn people into constant-velocity obstacle edges:
+  // it gets them only when the predicted-human edges are off.  The hteb
+  // base uses them for its classes either way (SetPeopleInBands).
+  inner.people = context_.people;
+  if (mpteb_.base_planner != "hteb" && PredictedHumanEnabled()) {
+    inner.people.clear();
+  }
+  result = base_->Plan(inner);
+
+  // The base planner did not see the people: check the start of the band
+  // against every predicted sample.
+  if (result.status == PlanStatus::kOk && PredictedHumanEnabled()) {
+    const int poses = std::min<int>(std::max(teb_.feasibility_check_no_poses, 2),
+                                    result.trajectory.size());
+    double clearance = std::numeric_limits<double>::infinity();
+    for (int i = 0; i < poses; ++i) {
+      const TrajectoryPoint& t = result.trajectory[i];
+      for (const PredictedPerson& p : context_.people) {
+        for (int k = 0; k < SamplesUsed(p, mpteb_); ++k) {
+          const Eigen::Vector2d q = p.PositionAt(t.t, k);
+          clearance = std::min(
+              clearance, teb_.footprint.Distance(
+                             t.x, t.y, t.theta,
+                             Obstacle::Circle(q.x(), q.y(), p.radius)));
+        }
+      }
+    }
+    if (!(clearance > 0.0)) {
+      result.status = PlanStatus::kInfeasible;
+      result.reason = "the band's first poses collide with a predicted person";
+      result.v = 0.0;
+      result.omega = 0.0;
+    }
+  }
+  result.solve_ms = std::chrono::duration<double, std::milli>(
+                        std::chrono::steady_clock::now() - start_time)
+                        .count();
+  return result;
+}
+
+}  // namespace mpteb

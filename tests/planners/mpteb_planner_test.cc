@@ -1,0 +1,259 @@
+#include "planners/mpteb_planner.h"
+
+#include <cmath>
+#include <random>
+
+#include "edges/builtin_edges.h"
+#include "framework/input_error.h"
+#include "gtest/gtest.h"
+#include "planners/planner_factory.h"
+#include "planners/teb_planner.h"
+#include "vertices/vertex_human.h"
+
+namespace mpteb {
+namespace {
+
+// A person predicted at constant velocity, as samples (so the edges use
+// the time-indexed path, not the constant-velocity fallback).
+PredictedPerson Walker(int id, Eigen::Vector2d position,
+                       Eigen::Vector2d velocity) {
+  PredictedPerson p;
+  p.id = id;
+  p.position = position;
+  p.velocity = velocity;
+  for (int j = 1; j <= 12; ++j) {
+    p.times.push_back(0.4 * j);
+  }
+  std::vector<Eigen::Vector2d> sample;
+  for (double t : p.times) sample.push_back(position + velocity * t);
+  p.samples = {sample};
+  p.weights = {1.0};
+  return p;
+}
+
+// Robot at the origin heading +x to (8, 0); a person 5 m ahead walking
+// straight at it.
+PlanRequest HeadOn() {
+  PlanRequest request;
+  request.start = {0.0, 0.0, 0.0};
+  request.goal = {8.0, 0.0, 0.0};
+  request.people = {Walker(1, {5.0, 0.0}, {-0.8, 0.0})};
+  return request;
+}
+
+TebConfig Robot() {
+  TebConfig c;
+  c.max_vel_x = 1.0;
+  c.max_vel_theta = 0.5;
+  c.footprint = RobotFootprint::Circular(0.2);
+  return c;
+}
+
+// A planner is called at 10 Hz and warm-starts from its previous band: a
+// few calls on the same request give the solver the iterations a cold
+// start lacks (teb's 4 x 5 per call).
+PlanResult PlanCycles(LocalPlanner* planner, const PlanRequest& request,
+                      int cycles = 5) {
+  PlanResult result;
+  for (int i = 0; i < cycles; ++i) result = planner->Plan(request);
+  return result;
+}
+
+// The person's lateral offset in the robot's frame at the band sample
+// closest to them (> 0: on the robot's left), and that distance.
+void ClosestApproach(const PlanResult& r, const PredictedPerson& p,
+                     double* lateral, double* distance) {
+  *distance = 1e9;
+  for (const TrajectoryPoint& t : r.trajectory) {
+    const Eigen::Vector2d q = p.PositionAt(t.t);
+    const double d = (q - Eigen::Vector2d(t.x, t.y)).norm();
+    if (d < *distance) {
+      *distance = d;
+      *lateral = std::cos(t.theta) * (q.y() - t.y) -
+                 std::sin(t.theta) * (q.x() - t.x);
+    }
+  }
+}
+
+TEST(MptebPlanner, PassesAnOncomingPersonOnThePrioritySide) {
+  MptebConfig right;
+  MptebPlanner planner(Robot(), right);
+  const PlanRequest request = HeadOn();
+  const PlanResult result = PlanCycles(&planner, request);
+  ASSERT_EQ(result.status, PlanStatus::kOk) << result.reason;
+  double lateral = 0.0;
+  double distance = 0.0;
+  ClosestApproach(result, request.people[0], &lateral, &distance);
+  // Right-hand traffic: the robot keeps right, the person passes on its left.
+  // (Measured 0.17 m after 5 cycles: lateral moves of a band converge slowly
+  // under teb's 4 x 5 iterations; the closed loop keeps replanning.)
+  EXPECT_GT(lateral, 0.1);
+  EXPECT_GT(planner.last_counts().priority_side, 0);
+
+  MptebConfig left = right;
+  left.traffic_side = "left";
+  MptebPlanner mirrored(Robot(), left);
+  const PlanResult other = PlanCycles(&mirrored, request);
+  ASSERT_EQ(other.status, PlanStatus::kOk) << other.reason;
+  ClosestApproach(other, request.people[0], &lateral, &distance);
+  EXPECT_LT(lateral, -0.1);
+}
+
+TEST(MptebPlanner, KeepsMoreDistanceThanTebWithoutSocialEdges) {
+  const PlanRequest request = HeadOn();
+  TebPlanner teb(Robot());
+  const PlanResult plain = PlanCycles(&teb, request);
+  MptebPlanner mpteb(Robot(), MptebConfig());
+  const PlanResult social = PlanCycles(&mpteb, request);
+  ASSERT_EQ(plain.status, PlanStatus::kOk) << plain.reason;
+  ASSERT_EQ(social.status, PlanStatus::kOk) << social.reason;
+  double lateral = 0.0;
+  double plain_distance = 0.0;
+  double social_distance = 0.0;
+  ClosestApproach(plain, request.people[0], &lateral, &plain_distance);
+  ClosestApproach(social, request.people[0], &lateral, &social_distance);
+  EXPECT_GT(social_distance, plain_distance + 0.1)
+      << "teb " << plain_distance << " mpteb " << social_distance;
+  // The social terms show in the cost breakdown.
+  EXPECT_GT(social.cost_per_edge_type.count("predicted_human"), 0u);
+  EXPECT_EQ(plain.cost_per_edge_type.count("predicted_human"), 0u);
+}
+
+TEST(MptebPlanner, LeavesOutPeopleBeyondTheRange) {
+  MptebConfig config;
+  config.people_range = 3.0;
+  MptebPlanner planner(Robot(), config);
+  PlanRequest request = HeadOn();  // the person is 5 m away
+  const PlanResult result = planner.Plan(request);
+  ASSERT_EQ(result.status, PlanStatus::kOk) << result.reason;
+  EXPECT_EQ(planner.context().people.size(), 0u);
+  EXPECT_EQ(planner.last_counts().predicted_human, 0);
+  EXPECT_EQ(planner.last_counts().priority_side, 0);
+  EXPECT_EQ(planner.last_counts().personal_space, 0);
+}
+
+TEST(MptebPlanner, FollowsTheRobotsOwnPrediction) {
+  // The robot's predicted path bends to y = 1; with a strong human-like
+  // weight the band follows it, without it the band stays straight.
+  PlanRequest request;
+  request.goal = {6.0, 0.0, 0.0};
+  PredictedPerson robot = Walker(-1, {0.0, 0.0}, {0.8, 0.0});
+  for (size_t j = 0; j < robot.times.size(); ++j) {
+    robot.samples[0][j].y() = std::min(1.0, 0.5 * robot.times[j]);
+  }
+  request.robot_prediction = robot;
+  MptebConfig config;
+  config.weight_human_like = 20.0;
+  MptebPlanner follow(Robot(), config);
+  const PlanResult bent = PlanCycles(&follow, request);
+  ASSERT_EQ(bent.status, PlanStatus::kOk) << bent.reason;
+  EXPECT_GT(follow.last_counts().human_like, 0);
+  double max_y = 0.0;
+  for (const TrajectoryPoint& t : bent.trajectory) max_y = std::max(max_y, t.y);
+  EXPECT_GT(max_y, 0.1);  // measured 0.13 after 5 cycles
+
+  config.weight_human_like = 0.0;
+  MptebPlanner ignore(Robot(), config);
+  const PlanResult straight = PlanCycles(&ignore, request);
+  ASSERT_EQ(straight.status, PlanStatus::kOk) << straight.reason;
+  EXPECT_EQ(ignore.last_counts().human_like, 0);
+  double max_straight = 0.0;
+  for (const TrajectoryPoint& t : straight.trajectory) {
+    max_straight = std::max(max_straight, std::abs(t.y));
+  }
+  EXPECT_LT(max_straight, 0.05);
+}
+
+TEST(MptebPlanner, WithoutPredictedHumanPeopleBecomeDynamicObstacles) {
+  EdgeConfig edges;
+  edges.Set("predicted_human", {false, 1.0});
+  MptebPlanner planner(Robot(), MptebConfig(), &edges);
+  const PlanResult result = planner.Plan(HeadOn());
+  ASSERT_EQ(result.status, PlanStatus::kOk) << result.reason;
+  EXPECT_EQ(planner.last_counts().predicted_human, 0);
+  EXPECT_GT(result.cost_per_edge_type.count("dynamic_obstacle"), 0u);
+}
+
+TEST(MptebPlanner, GraphDoesNotGrowOverCycles) {
+  MptebConfig single;
+  single.base_planner = "teb";
+  MptebPlanner planner(Robot(), single);
+  PlanRequest request = HeadOn();
+  request.people.push_back(Walker(2, {4.0, 1.5}, {-0.5, 0.0}));
+  auto* teb = dynamic_cast<TebPlanner*>(planner.base());
+  ASSERT_NE(teb, nullptr);
+  auto humans = [&] {
+    int count = 0;
+    for (const auto& v :
+         teb->band_optimizer()->mutable_band()->graph()->vertices()) {
+      count += dynamic_cast<const VertexHuman*>(v.get()) != nullptr;
+    }
+    return count;
+  };
+  planner.Plan(request);
+  const int first = humans();
+  EXPECT_GT(first, 0);
+  for (int i = 0; i < 5; ++i) planner.Plan(request);
+  EXPECT_LE(humans(), first + first / 2);
+}
+
+TEST(MptebPlanner, StopsWhenAPersonIsOnTheFirstPoses) {
+  MptebPlanner planner(Robot(), MptebConfig());
+  PlanRequest request;
+  request.goal = {6.0, 0.0, 0.0};
+  request.people = {Walker(1, {0.35, 0.0}, {0.0, 0.0})};
+  const PlanResult result = planner.Plan(request);
+  EXPECT_NE(result.status, PlanStatus::kOk);
+  EXPECT_EQ(result.v, 0.0);
+  EXPECT_EQ(result.omega, 0.0);
+}
+
+TEST(MptebPlanner, CommandsAreFiniteAndWithinLimitsInRandomCrowds) {
+  std::mt19937 rng(7);
+  std::uniform_real_distribution<double> xy(-1.0, 7.0);
+  std::uniform_real_distribution<double> speed(-1.2, 1.2);
+  const TebConfig robot = Robot();
+  MptebPlanner planner(robot, MptebConfig());
+  for (int trial = 0; trial < 30; ++trial) {
+    PlanRequest request;
+    request.goal = {6.0, 0.0, 0.0};
+    for (int i = 0; i < 5; ++i) {
+      request.people.push_back(
+          Walker(i, {xy(rng), xy(rng) - 3.0}, {speed(rng), speed(rng)}));
+    }
+    const PlanResult r = planner.Plan(request);
+    EXPECT_TRUE(std::isfinite(r.v) && std::isfinite(r.omega));
+    EXPECT_LE(r.v, robot.max_vel_x);
+    EXPECT_GE(r.v, -robot.max_vel_x_backwards);
+    EXPECT_LE(std::abs(r.omega), robot.max_vel_theta);
+    EXPECT_NE(r.status, PlanStatus::kFailed) << r.reason;
+  }
+}
+
+TEST(MptebConfig, ReadsTheMptebSectionAndRejectsBadKeys) {
+  const PlannerParams params = ReadPlannerParams(
+      YAML::Load("mpteb: {delta_mp: 2.0, traffic_side: left}\n"), "p.yaml");
+  EXPECT_DOUBLE_EQ(params.mpteb.delta_mp, 2.0);
+  EXPECT_EQ(params.mpteb.Side(), -1);
+  auto message = [](const std::string& yaml) {
+    try {
+      ReadPlannerParams(YAML::Load(yaml), "p.yaml");
+    } catch (const InputError& e) {
+      return std::string(e.what());
+    }
+    return std::string("no error");
+  };
+  const std::string unknown = message("mpteb: {delta_np: 1.0}\n");
+  EXPECT_NE(unknown.find("mpteb.delta_np"), std::string::npos) << unknown;
+  EXPECT_NE(unknown.find("delta_mp"), std::string::npos) << unknown;
+  const std::string range = message("mpteb: {delta_mp: -1.0}\n");
+  EXPECT_NE(range.find("mpteb.delta_mp"), std::string::npos) << range;
+  const std::string side = message("mpteb: {traffic_side: up}\n");
+  EXPECT_NE(side.find("right"), std::string::npos) << side;
+  const std::string order =
+      message("mpteb: {min_human_dist: 2.0, human_inflation_dist: 1.0}\n");
+  EXPECT_NE(order.find("human_inflation_dist"), std::string::npos) << order;
+}
+
+}  // namespace
+}  // namespace mpteb
