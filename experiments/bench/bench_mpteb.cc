@@ -67,10 +67,10 @@ void ReportResult(benchmark::State& state, const PlanResult& result) {
   state.counters["social_edges"] = social;
 }
 
-void BM_MptebCycle(benchmark::State& state) {
+void RunWarmCycles(benchmark::State& state, const MptebConfig& config) {
   const Scene scene = StandardScene();
   const PlanRequest request = CrowdedStandardScene(scene);
-  MptebPlanner planner(scene.config, MptebConfig());
+  MptebPlanner planner(scene.config, config);
   PlanResult result = planner.Plan(request);  // the previous cycle
   for (auto _ : state) {
     result = planner.Plan(request);
@@ -78,7 +78,20 @@ void BM_MptebCycle(benchmark::State& state) {
   }
   ReportResult(state, result);
 }
+
+// The default: on the hteb base (up to 5 classes, 2 threads).
+void BM_MptebCycle(benchmark::State& state) {
+  RunWarmCycles(state, MptebConfig());
+}
 BENCHMARK(BM_MptebCycle)->Unit(benchmark::kMillisecond);
+
+// On one band (base_planner teb): what the social terms cost by themselves.
+void BM_MptebCycleOneBand(benchmark::State& state) {
+  MptebConfig config;
+  config.base_planner = "teb";
+  RunWarmCycles(state, config);
+}
+BENCHMARK(BM_MptebCycleOneBand)->Unit(benchmark::kMillisecond);
 
 void BM_MptebCycleCold(benchmark::State& state) {
   const Scene scene = StandardScene();
