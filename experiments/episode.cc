@@ -56,7 +56,8 @@ sim::Scenario LoadEpisodeScenario(const EpisodeOptions& options) {
     throw InputError("seed " + std::to_string(options.seed) +
                      " out of range [0, 2147483647]");
   }
-  YAML::Node root = LoadYamlFile(options.scenario_file);
+  YAML::Node root =
+      MergeYaml(LoadYamlFile(options.scenario_file), options.scenario_overrides);
   // The seed goes in before parsing: a random crowd is placed while parsing.
   if (root.IsMap() && (!root["simulation"] || root["simulation"].IsMap())) {
     root["simulation"]["seed"] = static_cast<long long>(options.seed);

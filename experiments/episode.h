@@ -26,6 +26,10 @@ struct EpisodeOptions {
   std::string predictor = "cv";
   int num_samples = 3;  // K futures per person, equal weights
   YAML::Node params;    // ReadPlannerParams root; null: defaults
+  // Merged into the scenario file's root before it is parsed (maps key by
+  // key, framework/yaml_util.h MergeYaml), e.g. {social_force:
+  // {react_to_robot: false}}; errors name the scenario file.
+  YAML::Node scenario_overrides;
   std::string params_source = "params";  // file name for messages
   bool render = false;                   // write out_dir/episode.png
   std::string out_dir;                   // empty: write nothing

@@ -46,20 +46,6 @@ std::vector<std::string> GetStrings(const YamlMap& map, const std::string& key,
   return out;
 }
 
-// Deep merge: maps merge key by key, anything else replaces.
-YAML::Node Merge(const YAML::Node& base, const YAML::Node& over) {
-  if (!over || over.IsNull()) return YAML::Clone(base);
-  if (!base || base.IsNull() || !base.IsMap() || !over.IsMap()) {
-    return YAML::Clone(over);
-  }
-  YAML::Node out = YAML::Clone(base);
-  for (const auto& item : over) {
-    const std::string key = item.first.as<std::string>();
-    out[key] = Merge(out[key], item.second);
-  }
-  return out;
-}
-
 // A params value: an inline map or a file name relative to `base`.
 YAML::Node ReadParams(const YamlMap& map, const std::string& key,
                       const std::string& base) {
@@ -231,7 +217,8 @@ ExperimentSpec ParseExperiment(const YAML::Node& node,
     spec.variants.clear();
     std::set<std::string> names;
     for (const YamlMap& v : map.GetMapSequence("variants")) {
-      v.CheckKeys({"name", "params", "planners", "predictor", "perception"});
+      v.CheckKeys({"name", "params", "scenario", "planners", "predictor",
+                   "perception"});
       ExperimentVariant variant;
       variant.name = v.GetString("name");
       CheckName(v, "name", variant.name);
@@ -239,6 +226,12 @@ ExperimentSpec ParseExperiment(const YAML::Node& node,
         v.Fail("name", "duplicate variant name '" + variant.name + "'");
       }
       variant.params = ReadParams(v, "params", base_directory);
+      if (v.Has("scenario")) {
+        if (!v.node()["scenario"].IsMap()) {
+          v.Fail("scenario", "expected a map of scenario keys to override");
+        }
+        variant.scenario = YAML::Clone(v.node()["scenario"]);
+      }
       variant.planners = GetStrings(v, "planners", {});
       variant.predictor = v.GetString("predictor", "");
       variant.perception = v.GetEnum("perception", {"", "gt", "sim"}, "");
@@ -274,6 +267,8 @@ std::string ConfigHash(const RunSpec& run, int num_samples) {
     << run.perception << "\n"
     << num_samples << "\n";
   Canonical(run.params, s);
+  s << "\n";
+  Canonical(run.scenario_overrides, s);
   char hex[17];
   std::snprintf(hex, sizeof(hex), "%016llx",
                 static_cast<unsigned long long>(Fnv1a(s.str())));
@@ -284,7 +279,7 @@ std::vector<RunSpec> ExpandGrid(const ExperimentSpec& spec) {
   std::vector<RunSpec> runs;
   for (const std::string& file : spec.scenario_files) {
     for (const ExperimentVariant& variant : spec.variants) {
-      const YAML::Node params = Merge(spec.params, variant.params);
+      const YAML::Node params = MergeYaml(spec.params, variant.params);
       for (const std::string& planner : spec.planners) {
         if (!variant.planners.empty() &&
             std::find(variant.planners.begin(), variant.planners.end(),
@@ -309,6 +304,7 @@ std::vector<RunSpec> ExpandGrid(const ExperimentSpec& spec) {
             base.predictor = predictor;
             base.perception = perception;
             base.params = params;
+            base.scenario_overrides = variant.scenario;
             base.config_hash = ConfigHash(base, spec.num_samples);
             for (uint64_t seed : spec.seeds) {
               RunSpec run = base;
@@ -362,6 +358,7 @@ RunTable RunExperiment(const std::vector<RunSpec>& runs, int num_samples,
       options.perception = run.perception;
       options.predictor = run.predictor;
       options.params = run.params;
+      options.scenario_overrides = run.scenario_overrides;
       options.params_source = run.scenario + "/" + run.variant + " params";
       options.num_samples = num_samples;
       if (!runs_directory.empty()) {

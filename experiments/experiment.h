@@ -22,6 +22,7 @@ namespace mpteb {
 struct ExperimentVariant {
   std::string name = "default";
   YAML::Node params;                  // merged into the base params
+  YAML::Node scenario;                // merged into every scenario file
   std::vector<std::string> planners;  // empty: every planner
   std::string predictor;              // empty: the experiment's list
   std::string perception;             // empty: the experiment's list
@@ -56,6 +57,7 @@ std::string DefaultScenarioDirectory();
 //     - {name: full}
 //     - {name: no_priority, planners: [mpteb],
 //        params: {edges: {priority_side: {enabled: false}}}}
+//     - {name: scripted, scenario: {social_force: {react_to_robot: false}}}
 // A scenario is a path relative to the experiment file, or the name of a
 // file in DefaultScenarioDirectory() (".yaml" may be left out).
 // InputError naming the file and key for anything else.
@@ -75,6 +77,7 @@ struct RunSpec {
   std::string perception;
   uint64_t seed = 0;
   YAML::Node params;        // merged parameters
+  YAML::Node scenario_overrides;  // the variant's scenario keys
   std::string config_hash;  // 16 hex digits, see ConfigHash
   // Draw episode.png (the first seed of every cell, when episode files are
   // written).
@@ -92,8 +95,8 @@ std::vector<RunSpec> SelectShard(const std::vector<RunSpec>& runs, int shard,
                                  int num_shards);
 
 // FNV-1a (64 bit) of everything that defines an episode but its seed: the
-// scenario file's bytes, planner, predictor, perception, sample count and
-// the merged parameters (emitted as YAML with sorted keys).
+// scenario file's bytes, planner, predictor, perception, sample count, the
+// merged parameters and the scenario overrides (emitted with sorted keys).
 std::string ConfigHash(const RunSpec& run, int num_samples);
 
 // One row of runs.csv.

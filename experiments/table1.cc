@@ -81,11 +81,12 @@ const std::vector<Column>& Columns() {
       {"intimate_time_s_mean", "intimate_time_s", Column::kMean},
       {"personal_time_s_mean", "personal_time_s", Column::kMean},
       {"social_time_s_mean", "social_time_s", Column::kMean},
-      {"path_irregularity_mean", "path_irregularity", Column::kMean},
+      {"path_irregularity_rad_mean", "path_irregularity_rad", Column::kMean},
       {"linear_jerk_mean", "linear_jerk", Column::kMean},
       {"angular_jerk_mean", "angular_jerk", Column::kMean},
       {"mean_planning_ms_mean", "mean_planning_ms", Column::kMean},
-      {"max_planning_ms_max", "max_planning_ms", Column::kMean},
+      {"max_planning_ms_mean", "max_planning_ms", Column::kMean},
+      {"cycles_infeasible_mean", "cycles_infeasible", Column::kMean},
   };
   return columns;
 }

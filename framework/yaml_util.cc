@@ -243,4 +243,17 @@ std::string NearestName(const std::string& name,
   return best_distance <= limit ? best : std::string();
 }
 
+YAML::Node MergeYaml(const YAML::Node& base, const YAML::Node& over) {
+  if (!over || over.IsNull()) return YAML::Clone(base);
+  if (!base || base.IsNull() || !base.IsMap() || !over.IsMap()) {
+    return YAML::Clone(over);
+  }
+  YAML::Node out = YAML::Clone(base);
+  for (const auto& item : over) {
+    const std::string key = item.first.as<std::string>();
+    out[key] = MergeYaml(out[key], item.second);
+  }
+  return out;
+}
+
 }  // namespace mpteb

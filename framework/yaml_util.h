@@ -79,6 +79,11 @@ class YamlMap {
   std::string path_;
 };
 
+// `over` merged into a copy of `base`: maps merge key by key (recursively),
+// anything else in `over` replaces what `base` has.  A null `over` gives a
+// copy of `base`.
+YAML::Node MergeYaml(const YAML::Node& base, const YAML::Node& over);
+
 // The known name closest to `name` in edit distance, or "" when none is
 // reasonably close.  Used for "did you mean" hints.
 std::string NearestName(const std::string& name,

@@ -161,7 +161,7 @@ bool DwaPlanner::Simulate(const PlanRequest& request,
   return true;
 }
 
-double DwaPlanner::Score(const PlanRequest& request,
+double DwaPlanner::Score(const PlanRequest& /*request*/,
                          const Rollout& rollout) const {
   const TrajectoryPoint& end = rollout.points.back();
   const Eigen::Vector2d end_p(end.x, end.y);

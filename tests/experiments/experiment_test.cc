@@ -1,4 +1,5 @@
 #include "experiments/experiment.h"
+#include "experiments/table1.h"
 
 #include <cmath>
 #include <filesystem>
@@ -55,6 +56,40 @@ TEST(Experiment, ExpandsTheGridScenarioMajor) {
   EXPECT_EQ(runs[0].config_hash, runs[1].config_hash);
   EXPECT_NE(runs[2].config_hash, runs[4].config_hash);
   EXPECT_EQ(runs[0].config_hash.size(), 16u);
+}
+
+TEST(Experiment, VariantsOverrideScenarioKeys) {
+  const ExperimentSpec spec = ParseExperiment(
+      YAML::Load("scenarios: [reverse_direction]\nplanners: [teb]\n"
+                 "seeds: [1]\nvariants:\n  - {name: reactive}\n"
+                 "  - {name: scripted, scenario: {social_force: "
+                 "{react_to_robot: false}}}\n"),
+      "e.yaml", Scenarios());
+  const std::vector<RunSpec> runs = ExpandGrid(spec);
+  ASSERT_EQ(runs.size(), 2u);
+  EXPECT_TRUE(runs[0].scenario_overrides.IsNull());
+  EXPECT_FALSE(
+      runs[1].scenario_overrides["social_force"]["react_to_robot"].as<bool>());
+  EXPECT_NE(runs[0].config_hash, runs[1].config_hash);
+  EXPECT_NE(Message("scenarios: [corridor]\nplanners: [teb]\nseeds: [1]\n"
+                    "variants: [{name: a, scenario: 3}]\n")
+                .find("scenario"),
+            std::string::npos);
+}
+
+// The committed ablation files stay loadable.
+TEST(Experiment, EveryAblationFileLoads) {
+  const fs::path dir =
+      fs::path(DefaultScenarioDirectory()).parent_path() / "ablations";
+  int files = 0;
+  for (const auto& entry : fs::directory_iterator(dir)) {
+    if (entry.path().extension() != ".yaml") continue;
+    SCOPED_TRACE(entry.path().string());
+    const ExperimentSpec spec = LoadExperiment(entry.path().string());
+    EXPECT_GE(ExpandGrid(spec).size(), 20u);
+    ++files;
+  }
+  EXPECT_GE(files, 5);
 }
 
 TEST(Experiment, ShardsPartitionTheGrid) {
@@ -161,6 +196,53 @@ TEST(Experiment, RunsCsvRoundTripsAndShardsMerge) {
 
   std::ofstream((dir / "bad.csv").string()) << "run,scenario\n1,2\n";
   EXPECT_THROW(ReadRunsCsv((dir / "bad.csv").string()), InputError);
+  fs::remove_all(dir);
+}
+
+// table1.csv's first columns are a contract other tools read.
+TEST(Table1, CsvHasTheIssuesColumnsAndThePapersFigures) {
+  RunTable t;
+  t.metric_names = {"success", "collisions", "timeout", "path_length_m",
+                    "total_time_s", "min_hr_center_m", "min_hr_surface_m"};
+  for (int i = 0; i < 3; ++i) {
+    RunRow r;
+    r.index = i;
+    r.scenario = "corridor";
+    r.planner = "mpteb";
+    r.variant = "default";
+    r.predictor = "cv";
+    r.perception = "sim";
+    r.seed = i + 1;
+    r.metrics = {i < 2 ? 1.0 : 0.0, i == 2 ? 1.0 : 0.0, 0.0, 7.0 + i,
+                 20.0,      0.8,     0.3 + 0.1 * i};
+    t.rows.push_back(r);
+  }
+  const fs::path dir = fs::temp_directory_path() / "mpteb_table1_test";
+  fs::remove_all(dir);
+  WriteTable1(t, dir.string());
+  std::ifstream in((dir / "table1.csv").string());
+  std::string header, row;
+  std::getline(in, header);
+  std::getline(in, row);
+  EXPECT_EQ(header.rfind(
+                "scenario,planner,runs,success_rate,collisions,"
+                "path_length_m_mean,path_length_m_std,total_time_s_mean,"
+                "total_time_s_std,min_hr_center_m_mean,min_hr_surface_m_mean,"
+                "min_hr_surface_m_std,",
+                0),
+            0u)
+      << header;
+  // 3 runs, 2 successes, 1 collision in total, lengths 7, 8, 9.
+  EXPECT_EQ(row.rfind("corridor,mpteb,3,0.666667,1,8,1,20,0,0.8,0.4,0.1,", 0),
+            0u)
+      << row;
+  std::ifstream md((dir / "table1.md").string());
+  const std::string text(std::istreambuf_iterator<char>(md), {});
+  EXPECT_NE(text.find("(7.11)"), std::string::npos);  // the paper's length
+  double length = 0, time = 0, min_hr = 0;
+  EXPECT_TRUE(PaperTable1("turn_right", "teb", &length, &time, &min_hr));
+  EXPECT_DOUBLE_EQ(min_hr, 0.29);
+  EXPECT_FALSE(PaperTable1("turn_right", "hteb", &length, &time, &min_hr));
   fs::remove_all(dir);
 }
 

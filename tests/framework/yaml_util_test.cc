@@ -93,5 +93,22 @@ TEST(NearestName, OnlySuggestsPlausibleTypos) {
   EXPECT_EQ(NearestName("q", {"velocity", "acceleration"}), "");
 }
 
+TEST(MergeYaml, MergesMapsAndReplacesTheRest) {
+  const YAML::Node base =
+      YAML::Load("a: 1\nb: {c: 2, d: [1, 2]}\ne: {f: 3}\n");
+  const YAML::Node over = YAML::Load("b: {c: 5, d: [9]}\ng: 7\n");
+  const YAML::Node merged = MergeYaml(base, over);
+  EXPECT_EQ(merged["a"].as<int>(), 1);
+  EXPECT_EQ(merged["b"]["c"].as<int>(), 5);
+  ASSERT_EQ(merged["b"]["d"].size(), 1u);
+  EXPECT_EQ(merged["b"]["d"][0].as<int>(), 9);
+  EXPECT_EQ(merged["e"]["f"].as<int>(), 3);
+  EXPECT_EQ(merged["g"].as<int>(), 7);
+  // The inputs are untouched.
+  EXPECT_EQ(base["b"]["c"].as<int>(), 2);
+  EXPECT_FALSE(base["g"]);
+  EXPECT_EQ(MergeYaml(base, YAML::Node())["a"].as<int>(), 1);
+}
+
 }  // namespace
 }  // namespace mpteb
