@@ -160,6 +160,15 @@ void CheckName(const YamlMap& map, const std::string& key,
   }
 }
 
+// The cell of an episode: everything but the seed.  Names never hold '|'
+// (CheckName).
+std::string CellKeyOf(const std::string& scenario, const std::string& variant,
+                      const std::string& planner, const std::string& predictor,
+                      const std::string& perception) {
+  return scenario + "|" + variant + "|" + planner + "|" + predictor + "|" +
+         perception;
+}
+
 }  // namespace
 
 std::string DefaultScenarioDirectory() {
@@ -250,13 +259,11 @@ ExperimentSpec LoadExperiment(const std::string& path) {
 }
 
 std::string RunSpec::CellKey() const {
-  return scenario + "|" + variant + "|" + planner + "|" + predictor + "|" +
-         perception;
+  return CellKeyOf(scenario, variant, planner, predictor, perception);
 }
 
 std::string RunRow::CellKey() const {
-  return scenario + "|" + variant + "|" + planner + "|" + predictor + "|" +
-         perception;
+  return CellKeyOf(scenario, variant, planner, predictor, perception);
 }
 
 std::string ConfigHash(const RunSpec& run, int num_samples) {
@@ -552,10 +559,9 @@ std::vector<CellSummary> Summarize(const RunTable& table) {
     list.push_back(&row);
   }
   for (CellSummary& cell : cells) {
-    const std::string key = cell.scenario + "|" + cell.variant + "|" +
-                            cell.planner + "|" + cell.predictor + "|" +
-                            cell.perception;
-    const std::vector<const RunRow*>& rows = rows_of[key];
+    const std::vector<const RunRow*>& rows =
+        rows_of[CellKeyOf(cell.scenario, cell.variant, cell.planner,
+                          cell.predictor, cell.perception)];
     cell.runs = static_cast<int>(rows.size());
     for (size_t m = 0; m < table.metric_names.size(); ++m) {
       MetricSummary s;

@@ -45,6 +45,19 @@ double Closest(double lo, double hi, double target) {
 
 }  // namespace
 
+double DwaPlanner::MinVelocity() const {
+  return config_.allow_backwards ? -robot_.max_vel_x_backwards : 0.0;
+}
+
+void DwaPlanner::DynamicWindow(const PlanRequest& request, double* v_lo,
+                               double* v_hi, double* w_lo,
+                               double* w_hi) const {
+  Window(request.start_v, robot_.acc_lim_x, config_.sim_period, MinVelocity(),
+         robot_.max_vel_x, v_lo, v_hi);
+  Window(request.start_omega, robot_.acc_lim_theta, config_.sim_period,
+         -robot_.max_vel_theta, robot_.max_vel_theta, w_lo, w_hi);
+}
+
 struct DwaPlanner::Rollout {
   double v = 0.0;
   double omega = 0.0;
@@ -195,14 +208,8 @@ PlanResult DwaPlanner::RotateInPlace(const PlanRequest& request,
                                      const Obstacles& obstacles,
                                      double target_theta) const {
   PlanResult result;
-  const double period = config_.sim_period;
-  const double v_min =
-      config_.allow_backwards ? -robot_.max_vel_x_backwards : 0.0;
   double v_lo, v_hi, w_lo, w_hi;
-  Window(request.start_v, robot_.acc_lim_x, period, v_min, robot_.max_vel_x,
-         &v_lo, &v_hi);
-  Window(request.start_omega, robot_.acc_lim_theta, period,
-         -robot_.max_vel_theta, robot_.max_vel_theta, &w_lo, &w_hi);
+  DynamicWindow(request, &v_lo, &v_hi, &w_lo, &w_hi);
   const double error = NormalizeAngle(target_theta - request.start.theta);
   // The fastest turn that can still stop at the target angle.
   const double omega_target = std::copysign(
@@ -323,14 +330,9 @@ PlanResult DwaPlanner::Plan(const PlanRequest& request) {
     // A blocked rotation falls through to the ordinary sampling.
   }
 
-  const double period = config_.sim_period;
-  const double v_min =
-      config_.allow_backwards ? -robot_.max_vel_x_backwards : 0.0;
+  const double v_min = MinVelocity();
   double v_lo, v_hi, w_lo, w_hi;
-  Window(request.start_v, robot_.acc_lim_x, period, v_min, robot_.max_vel_x,
-         &v_lo, &v_hi);
-  Window(request.start_omega, robot_.acc_lim_theta, period,
-         -robot_.max_vel_theta, robot_.max_vel_theta, &w_lo, &w_hi);
+  DynamicWindow(request, &v_lo, &v_hi, &w_lo, &w_hi);
   const std::vector<double> vs = Linspace(v_lo, v_hi, config_.vx_samples);
   std::vector<double> omegas = Linspace(w_lo, w_hi, config_.vth_samples);
   // Driving straight must be a candidate whenever it is reachable.

@@ -43,6 +43,13 @@ class DwaPlanner : public LocalPlanner {
   const DwaConfig& config() const { return config_; }
 
  private:
+  // The lowest linear velocity a command may have (reversing or not).
+  double MinVelocity() const;
+  // The velocities reachable within one sim_period from the request's,
+  // inside the limits.
+  void DynamicWindow(const PlanRequest& request, double* v_lo, double* v_hi,
+                     double* w_lo, double* w_hi) const;
+
   struct Rollout;
   // Simulates (v, omega) from the request's start; false on collision.
   bool Simulate(const PlanRequest& request, const Obstacles& obstacles,

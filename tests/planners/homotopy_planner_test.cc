@@ -10,29 +10,10 @@
 #include "framework/geometry.h"
 #include "gtest/gtest.h"
 #include "planners/band_checks.h"
+#include "tests/planners/trajectory_checks.h"
 
 namespace mpteb {
 namespace {
-
-// Independent clearance check of a trajectory against static obstacles,
-// finer than the planner's own.
-double Clearance(const std::vector<TrajectoryPoint>& t,
-                 const RobotFootprint& footprint, const Obstacles& obstacles) {
-  double best = 1e9;
-  for (size_t i = 0; i + 1 < t.size(); ++i) {
-    for (int k = 0; k < 20; ++k) {
-      const double s = k / 20.0;
-      const double x = t[i].x + s * (t[i + 1].x - t[i].x);
-      const double y = t[i].y + s * (t[i + 1].y - t[i].y);
-      const double th =
-          t[i].theta + s * NormalizeAngle(t[i + 1].theta - t[i].theta);
-      for (const Obstacle& o : obstacles) {
-        best = std::min(best, footprint.Distance(x, y, th, o));
-      }
-    }
-  }
-  return best;
-}
 
 PlanRequest Request(const Obstacles& obstacles) {
   PlanRequest r;

@@ -6,6 +6,7 @@
 #include "experiments/scene.h"
 #include "framework/geometry.h"
 #include "gtest/gtest.h"
+#include "tests/planners/trajectory_checks.h"
 
 namespace mpteb {
 namespace {
@@ -36,27 +37,6 @@ BandFigures Figures(const std::vector<TrajectoryPoint>& t) {
         std::max(f.max_alpha, std::abs(t[i + 1].omega - t[i].omega) / dt);
   }
   return f;
-}
-
-// Independent clearance check, finer than the planner's own.
-double Clearance(const std::vector<TrajectoryPoint>& t,
-                 const RobotFootprint& footprint, const Obstacles& obstacles) {
-  double best = 1e9;
-  for (size_t i = 0; i + 1 < t.size(); ++i) {
-    for (int k = 0; k < 20; ++k) {
-      const double s = k / 20.0;
-      const double x = t[i].x + s * (t[i + 1].x - t[i].x);
-      const double y = t[i].y + s * (t[i + 1].y - t[i].y);
-      const double th =
-          t[i].theta + s * NormalizeAngle(t[i + 1].theta - t[i].theta);
-      const double time = t[i].t + s * (t[i + 1].t - t[i].t);
-      for (const Obstacle& o : obstacles) {
-        best = std::min(best, footprint.Distance(x, y, th, o,
-                                                 o.IsDynamic() ? time : 0.0));
-      }
-    }
-  }
-  return best;
 }
 
 void ExpectWithinLimits(const PlanResult& r, const TebConfig& c) {
