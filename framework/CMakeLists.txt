@@ -7,6 +7,7 @@ mpteb_add_library(framework
     obstacles.cc
     optimizer.cc
     problem_builder.cc
+    sparse_lm.cc
     vertex.cc
     yaml_util.cc
   HEADERS
@@ -20,6 +21,7 @@ mpteb_add_library(framework
     optimizer.h
     penalties.h
     problem_builder.h
+    sparse_lm.h
     version.h
     vertex.h
     yaml_util.h

@@ -8,15 +8,18 @@ namespace mpteb {
 
 VertexBase* Graph::AddVertex(std::unique_ptr<VertexBase> vertex) {
   CHECK(vertex != nullptr);
+  CHECK(vertex->owner() == nullptr) << "vertex already in a graph";
   vertex->set_id(next_id_++);
+  vertex->set_owner(this);
   vertices_.push_back(std::move(vertex));
   return vertices_.back().get();
 }
 
 EdgeBase* Graph::AddEdge(std::unique_ptr<EdgeBase> edge) {
   CHECK(edge != nullptr);
-  // Cheap ownership check: ids are unique within a graph, and a vertex of
-  // another graph would make Ceres read memory this graph does not own.
+  // Cheap ownership check (each vertex knows its graph): a vertex of
+  // another graph would make the solver read memory this graph does not
+  // own.
   for (const VertexBase* v : edge->vertices()) {
     CHECK(Contains(v)) << edge->Name() << ": vertex " << v->id()
                        << " is not in this graph";
@@ -26,12 +29,7 @@ EdgeBase* Graph::AddEdge(std::unique_ptr<EdgeBase> edge) {
 }
 
 bool Graph::Contains(const VertexBase* vertex) const {
-  if (vertex == nullptr || vertex->id() < 0) return false;
-  // Vertices are kept in id order, so binary search finds them.
-  auto it = std::lower_bound(
-      vertices_.begin(), vertices_.end(), vertex->id(),
-      [](const std::unique_ptr<VertexBase>& v, int id) { return v->id() < id; });
-  return it != vertices_.end() && it->get() == vertex;
+  return vertex != nullptr && vertex->owner() == this;
 }
 
 void Graph::RemoveVertex(VertexBase* vertex) {

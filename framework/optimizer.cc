@@ -1,6 +1,7 @@
 #include "framework/optimizer.h"
 
 #include "framework/problem_builder.h"
+#include "framework/sparse_lm.h"
 #include "glog/logging.h"
 
 namespace mpteb {
@@ -25,6 +26,16 @@ Optimizer::Optimizer(const OptimizerOptions& options) : options_(options) {
 OptimizerResult Optimizer::Optimize(Graph* graph,
                                     const EdgeConfig* config) const {
   CHECK(graph != nullptr);
+  if (options_.backend == OptimizerOptions::Backend::kSparseLm &&
+      options_.strategy == OptimizerOptions::Strategy::kLevenbergMarquardt) {
+    // Ceres treats bounds with a projected line search, which the sparse
+    // loop does not have: bounded graphs stay with Ceres.
+    bool bounded = false;
+    for (const auto& v : graph->vertices()) {
+      bounded = bounded || (!v->fixed() && v->HasBounds());
+    }
+    if (!bounded) return SolveSparseLm(options_, graph, config);
+  }
   OptimizerResult result;
   BuiltProblem built = BuildProblem(*graph, config);
   if (built.blocks.empty()) {
@@ -58,6 +69,7 @@ OptimizerResult Optimizer::Optimize(Graph* graph,
   }
 
   ceres::Solve(options, built.problem.get(), &result.summary);
+  result.linear_solver = "ceres";
   result.initial_cost = result.summary.initial_cost;
   result.final_cost = result.summary.final_cost;
   result.message = result.summary.message;

@@ -13,6 +13,12 @@ namespace mpteb {
 struct OptimizerOptions {
   enum class Strategy { kLevenbergMarquardt, kDogleg };
   Strategy strategy = Strategy::kLevenbergMarquardt;
+  // Who runs Levenberg-Marquardt: ceres::Solve, or SolveSparseLm (Ceres'
+  // LM loop on the graph with an Eigen sparse LDLT; single-threaded,
+  // several times faster on small chain-like graphs, see sparse_lm.h).
+  // Dogleg always runs in Ceres.
+  enum class Backend { kCeres, kSparseLm };
+  Backend backend = Backend::kCeres;
   ceres::LinearSolverType linear_solver = ceres::SPARSE_NORMAL_CHOLESKY;
   // Ceres iterations of one solve (teb's no_inner_iterations).
   int max_iterations = 5;
@@ -48,6 +54,10 @@ struct OptimizerResult {
   ceres::Solver::Summary summary;
   double initial_cost = 0.0;
   double final_cost = 0.0;
+  // What solved the linear systems: "ceres" (ceres::Solve), or the sparse
+  // LM loop's "banded_cholesky" (J^T J banded after reordering) or
+  // "sparse_ldlt" (Eigen::SimplicialLDLT, other graphs).
+  std::string linear_solver;
   // Where the trust region ended, to start a related solve from.
   double final_trust_region_radius = 0.0;
   // Edge type name -> cost (as the solver sees it: weighted, with loss) and

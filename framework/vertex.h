@@ -36,6 +36,10 @@ class VertexBase {
   // Set by the Graph on insertion; -1 until then.
   int id() const { return id_; }
   void set_id(int id) { id_ = id; }
+  // The graph that owns the vertex (set on insertion), so that a graph can
+  // tell its own vertices in O(1) when edges are added.
+  const void* owner() const { return owner_; }
+  void set_owner(const void* owner) { owner_ = owner; }
 
   // A fixed vertex is held constant by the solver.
   bool fixed() const { return fixed_; }
@@ -51,6 +55,7 @@ class VertexBase {
  private:
   int dimension_;
   int id_ = -1;
+  const void* owner_ = nullptr;
   bool fixed_ = false;
   // Empty until a bound is set, so unbounded vertices cost nothing.
   std::vector<double> lower_;

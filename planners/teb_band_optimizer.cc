@@ -35,6 +35,9 @@ OptimizerOptions SolverOptions(const TebConfig& config) {
   options.strategy = config.solver == "dogleg"
                          ? OptimizerOptions::Strategy::kDogleg
                          : OptimizerOptions::Strategy::kLevenbergMarquardt;
+  options.backend = config.solver_backend == "ceres"
+                        ? OptimizerOptions::Backend::kCeres
+                        : OptimizerOptions::Backend::kSparseLm;
   return options;
 }
 
@@ -124,7 +127,14 @@ void TebBandOptimizer::BreakSymmetry() {
 }
 
 bool TebBandOptimizer::Optimize() {
+  return OptimizeIterations(0, config_->no_outer_iterations);
+}
+
+bool TebBandOptimizer::OptimizeIterations(int first, int last) {
   CHECK(!band_.IsEmpty());
+  CHECK_GE(first, 0);
+  CHECK_LE(first, last);
+  CHECK_LE(last, config_->no_outer_iterations);
   if (initialised_) {
     if (config_->teb_autosize) {
       band_.AutoResize(config_->dt_ref, config_->dt_hysteresis,
@@ -133,9 +143,9 @@ bool TebBandOptimizer::Optimize() {
     BreakSymmetry();
     initialised_ = false;
   }
-  double weight_multiplier = 1.0;
+  double weight_multiplier = std::pow(config_->weight_adapt_factor, first);
   bool ok = true;
-  for (int i = 0; i < config_->no_outer_iterations; ++i) {
+  for (int i = first; i < last; ++i) {
     band_.graph()->ClearEdges();
     if (config_->teb_autosize) {
       band_.AutoResize(config_->dt_ref, config_->dt_hysteresis,
@@ -150,7 +160,7 @@ bool TebBandOptimizer::Optimize() {
     weight_multiplier *= config_->weight_adapt_factor;
   }
   band_.graph()->ClearEdges();
-  if (ok && config_->retime_band) {
+  if (ok && last == config_->no_outer_iterations && config_->retime_band) {
     RetimeBand(*config_, start_v_, start_omega_, &band_);
   }
   return ok;

@@ -52,9 +52,16 @@ class TebBandOptimizer {
   // _angular, else a straight line (or the global plan).
   void Prepare(const PlanRequest& request);
 
-  // Runs the outer loop.  False when Ceres failed (the band then holds the
-  // last usable values).
+  // Runs the outer loop.  False when the solver failed (the band then holds
+  // the last usable values).
   bool Optimize();
+  // Runs outer iterations [first, last) of that loop: the penalty weights
+  // start at weight_adapt_factor^first, and the band is retimed after the
+  // last one (last == no_outer_iterations).  OptimizeIterations(0, k)
+  // followed by OptimizeIterations(k, n) gives Optimize()'s band; the
+  // homotopy planner screens every class with the first k and finishes only
+  // the one it selects.
+  bool OptimizeIterations(int first, int last);
 
   // After Optimize(): the cost of the last solve per edge type.
   const OptimizerResult& last_result() const { return last_result_; }

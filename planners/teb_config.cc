@@ -104,8 +104,7 @@ const std::vector<Field>& Fields() {
       {"retime_band", &TebConfig::retime_band},
       {"stall_recovery", &TebConfig::stall_recovery},
       {"stall_v_eps", &TebConfig::stall_v_eps, 0, 100},
-      {"stall_recovery_cycles", &TebConfig::stall_recovery_cycles, 1,
-       1000000},
+      {"stall_recovery_cycles", &TebConfig::stall_recovery_cycles, 1, 1000000},
       {"segment_obstacle_edges", &TebConfig::segment_obstacle_edges},
   };
   return *fields;
@@ -144,7 +143,7 @@ const std::set<std::string>& TebConfig::IgnoredRosKeys() {
 }
 
 std::set<std::string> TebConfig::KnownKeys() {
-  std::set<std::string> keys = {"footprint_model", "solver"};
+  std::set<std::string> keys = {"footprint_model", "solver", "solver_backend"};
   for (const Field& f : Fields()) keys.insert(f.name);
   return keys;
 }
@@ -173,6 +172,8 @@ void TebConfig::ApplyYaml(const YamlMap& input) {
     footprint = ReadFootprint(map.GetMap("footprint_model"));
   }
   solver = map.GetEnum("solver", {"levenberg_marquardt", "dogleg"}, solver);
+  solver_backend =
+      map.GetEnum("solver_backend", {"sparse_lm", "ceres"}, solver_backend);
   Validate(map.source());
 }
 

@@ -113,6 +113,9 @@ struct TebConfig {
 
   // Solver (mpteb's own; not in teb).
   std::string solver = "levenberg_marquardt";  // or "dogleg"
+  // "sparse_lm" (the framework's own LM loop, see framework/sparse_lm.h) or
+  // "ceres" (ceres::Solve); dogleg always runs in Ceres.
+  std::string solver_backend = "sparse_lm";
   int num_threads = 1;
 
   // Overrides the fields named in `map` (InputError for an unknown key, with

@@ -49,6 +49,15 @@ void BM_TebStandardScene(benchmark::State& state) {
 }
 BENCHMARK(BM_TebStandardScene)->Unit(benchmark::kMillisecond);
 
+// The same call solved by ceres::Solve instead of the framework's sparse LM
+// loop (solver_backend: ceres): the baseline for the backend, same run.
+void BM_TebStandardSceneCeres(benchmark::State& state) {
+  Scene scene = StandardScene();
+  scene.config.solver_backend = "ceres";
+  RunColdPlans(state, scene);
+}
+BENCHMARK(BM_TebStandardSceneCeres)->Unit(benchmark::kMillisecond);
+
 // The same call with mpteb's additions off (no segment obstacle edges, no
 // retiming): the baseline for what they cost and buy, in the same run.
 void BM_TebStandardSceneWithoutAdditions(benchmark::State& state) {

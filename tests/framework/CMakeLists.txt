@@ -6,6 +6,7 @@ mpteb_add_test(framework_test
     geometry_test.cc
     graph_test.cc
     optimizer_test.cc
+    sparse_lm_test.cc
     vertex_test.cc
     yaml_util_test.cc
   DEPS mpteb::edge_test_kit mpteb::experiments_lib mpteb::edges mpteb::vertices mpteb::framework)

@@ -1,0 +1,959 @@
+#include "framework/sparse_lm.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <memory>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "Eigen/SparseCholesky"
+#include "Eigen/SparseCore"
+#include "ceres/cost_function.h"
+#include "ceres/loss_function.h"
+#include "glog/logging.h"
+
+namespace mpteb {
+namespace {
+
+// Ceres' defaults (Solver::Options), so a solve here behaves as
+// ceres::Solve with LEVENBERG_MARQUARDT would.
+constexpr double kMinDiagonal = 1e-6;
+constexpr double kMaxDiagonal = 1e32;
+constexpr double kMaxRadius = 1e16;
+constexpr double kMinRadius = 1e-32;
+constexpr double kMinRelativeDecrease = 1e-3;
+constexpr int kMaxConsecutiveInvalidSteps = 5;
+// Largest half-bandwidth factorised as a dense band (a TEB band's is
+// about 11: a pose, dT, pose, dT, pose acceleration edge).
+constexpr int kMaxBandwidth = 48;
+
+using SparseMatrix = Eigen::SparseMatrix<double, Eigen::ColMajor, int>;
+
+// A free (not fixed) vertex: its coordinates in the tangent space.
+struct Block {
+  VertexBase* vertex = nullptr;
+  int offset = 0;
+  int tangent = 0;
+  int ambient = 0;
+  // ambient x tangent, row-major, at the current point; unused when
+  // plus_identity.
+  std::vector<double> plus_jacobian;
+  bool plus_identity = true;
+};
+
+// One J_a^T J_b block of the upper triangle: row block a <= column block b.
+struct Pair {
+  int row_block = 0;
+  int col_block = 0;
+  // Index into the matrix' values of the pair's first row, per column.
+  int slots_begin = 0;
+};
+
+// One enabled edge as the solver sees it; its vertices' parameter pointers,
+// block indices (-1: fixed) and sizes are in the solver's flat arrays from
+// first_vertex on, and the upper-triangle pairs (k, l) of its free vertices,
+// in the order the accumulation loop visits them, from first_pair on.
+struct Term {
+  const EdgeBase* edge = nullptr;
+  std::unique_ptr<ceres::CostFunction> cost;
+  std::unique_ptr<ceres::LossFunction> loss;
+  int num_residuals = 0;
+  int first_vertex = 0;
+  int num_vertices = 0;
+  int first_pair = 0;
+};
+
+class SparseLmSolver {
+ public:
+  SparseLmSolver(const OptimizerOptions& options, Graph* graph,
+                 const EdgeConfig* config);
+  OptimizerResult Solve();
+
+ private:
+  void BuildTerms();
+  // Renumbers the blocks in reverse Cuthill-McKee order.
+  void OrderBlocks();
+  void BuildPattern();
+  // Cost at the vertices' current values (and, with `linearize`, J^T J into
+  // hessian_ and J^T r into gradient_).  False if any edge could not be
+  // evaluated or gave a non-finite value.
+  bool Evaluate(bool linearize, double* cost);
+  // Adds one term's J^T r and J^T J (tangent Jacobians in
+  // tangent_pointers_, residuals r) into gradient_ and `values`;
+  // kResiduals 0: the term's own count.
+  template <int kResiduals>
+  void Accumulate(const Term& term, const double* r, double* values);
+  bool ComputeStep(double radius);
+  double ModelCostChange();
+  // Moves the vertices to x + step (backing x up); returns |x_new - x|.
+  double MoveToCandidate();
+  void RestoreBackup();
+  double MaxProjectedGradient() const;
+  double StateNorm() const;
+
+  const OptimizerOptions& options_;
+  Graph* graph_;
+  const EdgeConfig* config_;
+  std::vector<Block> blocks_;
+  std::vector<Term> terms_;
+  std::vector<Pair> pairs_;
+  std::vector<int> slots_;
+  // Per term vertex (see Term).
+  std::vector<double*> parameters_;
+  std::vector<int> vertex_blocks_;
+  std::vector<int> vertex_ambient_;
+  std::vector<int> term_pairs_;
+  // Block adjacency after OrderBlocks() (CSR, sorted lists).
+  std::vector<int> neighbours_first_;
+  std::vector<int> neighbours_;
+  std::vector<double> term_costs_;
+  std::vector<double> candidate_term_costs_;
+  int num_parameters_ = 0;
+  int max_residuals_ = 0;
+  int max_ambient_ = 0;
+
+  // J^T J's upper triangle, in one of two storages that the slots index:
+  // banded (band_, when the half-bandwidth after OrderBlocks() is at most
+  // kMaxBandwidth: a dense band, row i of the lower triangle holding
+  // columns i - bandwidth_ .. i) or sparse (hessian_'s values).
+  bool banded_ = false;
+  int bandwidth_ = 0;
+  std::vector<double> band_;
+  std::vector<double> work_;
+  SparseMatrix hessian_;
+  SparseMatrix system_;
+  double* values_ = nullptr;
+  int num_values_ = 0;
+  std::vector<int> diagonal_slots_;
+  Eigen::VectorXd gradient_;
+  Eigen::VectorXd lm_diagonal_;  // Ceres' D (scaled), reused after a rejection
+  Eigen::VectorXd scale_;        // Jacobi scaling
+  Eigen::VectorXd step_;
+  Eigen::VectorXd rhs_;
+  // Natural ordering: OrderBlocks() already numbered the blocks for little
+  // fill.
+  Eigen::SimplicialLDLT<SparseMatrix, Eigen::Upper, Eigen::NaturalOrdering<int>>
+      ldlt_;
+  bool analyzed_ = false;
+  std::vector<double> backup_;
+
+  // Scratch for one edge.
+  std::vector<double> residuals_;
+  std::vector<std::vector<double>> ambient_jacobians_;
+  std::vector<std::vector<double>> tangent_jacobians_;
+  std::vector<const double*> tangent_pointers_;
+  std::vector<double*> jacobian_pointers_;
+  Eigen::VectorXd h_step_;
+};
+
+SparseLmSolver::SparseLmSolver(const OptimizerOptions& options, Graph* graph,
+                               const EdgeConfig* config)
+    : options_(options), graph_(graph), config_(config) {}
+
+void SparseLmSolver::BuildTerms() {
+  // Block index per vertex id (ids are unique within the graph).
+  int max_id = -1;
+  for (const auto& v : graph_->vertices()) max_id = std::max(max_id, v->id());
+  std::vector<int> block_of(max_id + 1, -1);
+  terms_.reserve(graph_->NumEdges());
+  for (const auto& edge : graph_->edges()) {
+    const char* name = edge->Name();
+    if (config_ != nullptr && !config_->Enabled(name)) continue;
+    const double scale = config_ == nullptr ? 1.0 : config_->WeightScale(name);
+    Term term;
+    term.edge = edge.get();
+    term.cost = edge->MakeCostFunction(scale);
+    term.loss.reset(edge->loss().MakeLossFunction());
+    term.num_residuals = edge->NumResiduals();
+    term.first_vertex = static_cast<int>(parameters_.size());
+    term.num_vertices = static_cast<int>(edge->vertices().size());
+    max_residuals_ = std::max(max_residuals_, term.num_residuals);
+    for (VertexBase* v : edge->vertices()) {
+      parameters_.push_back(v->data());
+      vertex_ambient_.push_back(v->Dimension());
+      max_ambient_ = std::max(max_ambient_, v->Dimension());
+      if (v->fixed()) {
+        vertex_blocks_.push_back(-1);
+        continue;
+      }
+      int& index = block_of[v->id()];
+      if (index < 0) {
+        index = static_cast<int>(blocks_.size());
+        Block block;
+        block.vertex = v;
+        block.ambient = v->Dimension();
+        block.tangent = v->manifold() == nullptr ? v->Dimension()
+                                                 : v->manifold()->TangentSize();
+        // Fixed-size scratch in MoveToCandidate / MaxProjectedGradient.
+        CHECK_LE(block.ambient, 16) << name << ": vertex too large";
+        CHECK(!v->HasBounds()) << "bounded vertices are solved by Ceres";
+        block.offset = num_parameters_;
+        num_parameters_ += block.tangent;
+        blocks_.push_back(std::move(block));
+      }
+      vertex_blocks_.push_back(index);
+    }
+    const int* blocks = vertex_blocks_.data() + term.first_vertex;
+    for (int k = 0; k < term.num_vertices; ++k) {
+      for (int l = k + 1; l < term.num_vertices; ++l) {
+        CHECK(blocks[k] < 0 || blocks[k] != blocks[l])
+            << name << ": the same vertex twice in one edge";
+      }
+    }
+    terms_.push_back(std::move(term));
+  }
+}
+
+void SparseLmSolver::OrderBlocks() {
+  // A chain (a TEB band: pose, dT, pose, ...) numbered along the chain has
+  // a banded J^T J whose LDL^T has no fill, so the factorisation needs no
+  // fill-reducing permutation (and, with the upper triangle stored, no
+  // permuted copy of the matrix per step).  Reverse Cuthill-McKee finds
+  // that numbering from any input order (blocks arrive in edge order:
+  // every dT, then every pose).  Other graphs are still solved exactly,
+  // with more fill.
+  const int num_blocks = static_cast<int>(blocks_.size());
+  // Adjacency of the blocks (CSR, duplicates removed).
+  std::vector<int> first(num_blocks + 1, 0);
+  for (const Term& term : terms_) {
+    const int* blocks = vertex_blocks_.data() + term.first_vertex;
+    int free = 0;
+    for (int k = 0; k < term.num_vertices; ++k) free += blocks[k] >= 0;
+    for (int k = 0; k < term.num_vertices; ++k) {
+      if (blocks[k] >= 0) first[blocks[k] + 1] += free - 1;
+    }
+  }
+  for (int b = 0; b < num_blocks; ++b) first[b + 1] += first[b];
+  std::vector<int> raw(first[num_blocks]);
+  std::vector<int> fill(first.begin(), first.end() - 1);
+  for (const Term& term : terms_) {
+    const int* blocks = vertex_blocks_.data() + term.first_vertex;
+    for (int k = 0; k < term.num_vertices; ++k) {
+      if (blocks[k] < 0) continue;
+      for (int l = 0; l < term.num_vertices; ++l) {
+        if (l != k && blocks[l] >= 0) raw[fill[blocks[k]]++] = blocks[l];
+      }
+    }
+  }
+  std::vector<int> adjacency_first(num_blocks + 1, 0);
+  std::vector<int> adjacency;
+  adjacency.reserve(raw.size());
+  for (int b = 0; b < num_blocks; ++b) {
+    std::sort(raw.begin() + first[b], raw.begin() + first[b + 1]);
+    const auto end =
+        std::unique(raw.begin() + first[b], raw.begin() + first[b + 1]);
+    adjacency.insert(adjacency.end(), raw.begin() + first[b], end);
+    adjacency_first[b + 1] = static_cast<int>(adjacency.size());
+  }
+  auto degree = [&](int b) {
+    return adjacency_first[b + 1] - adjacency_first[b];
+  };
+
+  std::vector<int> order;
+  order.reserve(num_blocks);
+  std::vector<char> visited(num_blocks, 0);
+  for (;;) {
+    // Start each component at an unvisited block of least degree.
+    int start = -1;
+    for (int b = 0; b < num_blocks; ++b) {
+      if (!visited[b] && (start < 0 || degree(b) < degree(start))) start = b;
+    }
+    if (start < 0) break;
+    visited[start] = 1;
+    size_t head = order.size();
+    order.push_back(start);
+    while (head < order.size()) {
+      const int b = order[head++];
+      const size_t begin = order.size();
+      for (int e = adjacency_first[b]; e < adjacency_first[b + 1]; ++e) {
+        const int n = adjacency[e];
+        if (!visited[n]) {
+          visited[n] = 1;
+          order.push_back(n);
+        }
+      }
+      std::stable_sort(order.begin() + begin, order.end(),
+                       [&](int x, int y) { return degree(x) < degree(y); });
+    }
+  }
+  std::reverse(order.begin(), order.end());
+
+  std::vector<int> new_index(num_blocks);
+  std::vector<Block> reordered;
+  reordered.reserve(num_blocks);
+  int offset = 0;
+  for (int i = 0; i < num_blocks; ++i) {
+    new_index[order[i]] = i;
+    reordered.push_back(std::move(blocks_[order[i]]));
+    reordered.back().offset = offset;
+    offset += reordered.back().tangent;
+  }
+  blocks_ = std::move(reordered);
+  for (int& b : vertex_blocks_) {
+    if (b >= 0) b = new_index[b];
+  }
+  // The adjacency in the new numbering, each list sorted.
+  neighbours_first_.assign(num_blocks + 1, 0);
+  neighbours_.clear();
+  neighbours_.reserve(adjacency.size());
+  for (int i = 0; i < num_blocks; ++i) {
+    const int old = order[i];
+    const size_t begin = neighbours_.size();
+    for (int e = adjacency_first[old]; e < adjacency_first[old + 1]; ++e) {
+      neighbours_.push_back(new_index[adjacency[e]]);
+    }
+    std::sort(neighbours_.begin() + begin, neighbours_.end());
+    neighbours_first_[i + 1] = static_cast<int>(neighbours_.size());
+  }
+}
+
+void SparseLmSolver::BuildPattern() {
+  // The upper triangle, block by block: column block b holds the row
+  // blocks a <= b it shares an edge with, ascending, the diagonal last.
+  const int num_blocks = static_cast<int>(blocks_.size());
+  std::vector<int> column_begin(num_blocks + 1, 0);
+  pairs_.clear();
+  int slot_count = 0;
+  for (int b = 0; b < num_blocks; ++b) {
+    auto add = [&](int a) {
+      Pair pair;
+      pair.row_block = a;
+      pair.col_block = b;
+      pair.slots_begin = slot_count;
+      slot_count += blocks_[b].tangent;
+      pairs_.push_back(pair);
+    };
+    for (int e = neighbours_first_[b]; e < neighbours_first_[b + 1]; ++e) {
+      if (neighbours_[e] < b) add(neighbours_[e]);
+    }
+    add(b);
+    column_begin[b + 1] = static_cast<int>(pairs_.size());
+  }
+  slots_.resize(slot_count);
+
+  // Half-bandwidth: the farthest row above the diagonal in any column.
+  bandwidth_ = 0;
+  for (const Pair& pair : pairs_) {
+    const Block& row_block = blocks_[pair.row_block];
+    const Block& column_block = blocks_[pair.col_block];
+    bandwidth_ =
+        std::max(bandwidth_, column_block.offset + column_block.tangent - 1 -
+                                 row_block.offset);
+  }
+  banded_ = bandwidth_ <= kMaxBandwidth;
+  if (banded_) {
+    // Upper entry (r, c), r <= c, is lower entry (c, r) of the band.
+    const int width = bandwidth_ + 1;
+    for (const Pair& pair : pairs_) {
+      const Block& row_block = blocks_[pair.row_block];
+      const Block& column_block = blocks_[pair.col_block];
+      for (int c = 0; c < column_block.tangent; ++c) {
+        const int column = column_block.offset + c;
+        slots_[pair.slots_begin + c] =
+            column * width + (row_block.offset - column + bandwidth_);
+      }
+    }
+    band_.assign(static_cast<size_t>(num_parameters_) * width, 0.0);
+    work_.resize(band_.size());
+    values_ = band_.data();
+    num_values_ = static_cast<int>(band_.size());
+    diagonal_slots_.resize(num_parameters_);
+    for (int j = 0; j < num_parameters_; ++j) {
+      diagonal_slots_[j] = j * width + bandwidth_;
+    }
+  } else {
+    // Compressed columns; rows ascend within a column.
+    std::vector<int> outer(num_parameters_ + 1, 0);
+    std::vector<int> inner;
+    inner.reserve(slot_count * 3);
+    for (int b = 0; b < num_blocks; ++b) {
+      const Block& column_block = blocks_[b];
+      for (int c = 0; c < column_block.tangent; ++c) {
+        for (int e = column_begin[b]; e < column_begin[b + 1]; ++e) {
+          const Pair& pair = pairs_[e];
+          const Block& row_block = blocks_[pair.row_block];
+          const int rows = pair.row_block == b ? c + 1 : row_block.tangent;
+          slots_[pair.slots_begin + c] = static_cast<int>(inner.size());
+          for (int r = 0; r < rows; ++r) inner.push_back(row_block.offset + r);
+        }
+        outer[column_block.offset + c + 1] = static_cast<int>(inner.size());
+      }
+    }
+    hessian_.resize(num_parameters_, num_parameters_);
+    hessian_.resizeNonZeros(static_cast<Eigen::Index>(inner.size()));
+    std::copy(outer.begin(), outer.end(), hessian_.outerIndexPtr());
+    std::copy(inner.begin(), inner.end(), hessian_.innerIndexPtr());
+    values_ = hessian_.valuePtr();
+    num_values_ = static_cast<int>(inner.size());
+    std::fill(values_, values_ + num_values_, 0.0);
+    diagonal_slots_.resize(num_parameters_);
+    for (int j = 0; j < num_parameters_; ++j) {
+      diagonal_slots_[j] = outer[j + 1] - 1;
+    }
+  }
+
+  auto find_pair = [&](int row, int col) {
+    int lo = column_begin[col];
+    int hi = column_begin[col + 1];
+    while (lo < hi) {
+      const int mid = (lo + hi) / 2;
+      if (pairs_[mid].row_block < row) {
+        lo = mid + 1;
+      } else {
+        hi = mid;
+      }
+    }
+    CHECK(lo < column_begin[col + 1] && pairs_[lo].row_block == row);
+    return lo;
+  };
+  for (Term& term : terms_) {
+    term.first_pair = static_cast<int>(term_pairs_.size());
+    const int* blocks = vertex_blocks_.data() + term.first_vertex;
+    for (int k = 0; k < term.num_vertices; ++k) {
+      const int a = blocks[k];
+      if (a < 0) continue;
+      for (int l = 0; l < term.num_vertices; ++l) {
+        const int b = blocks[l];
+        if (b < 0 || a > b) continue;
+        term_pairs_.push_back(find_pair(a, b));
+      }
+    }
+  }
+  gradient_.resize(num_parameters_);
+  lm_diagonal_.resize(num_parameters_);
+  scale_.resize(num_parameters_);
+  step_.resize(num_parameters_);
+  rhs_.resize(num_parameters_);
+  h_step_.resize(num_parameters_);
+  term_costs_.resize(terms_.size());
+  candidate_term_costs_.resize(terms_.size());
+  residuals_.resize(max_residuals_);
+  ambient_jacobians_.resize(8);
+  tangent_jacobians_.resize(8);
+  tangent_pointers_.resize(8);
+}
+
+template <int kResiduals>
+void SparseLmSolver::Accumulate(const Term& term, const double* r,
+                                double* values) {
+  const int m = kResiduals > 0 ? kResiduals : term.num_residuals;
+  const int n = term.num_vertices;
+  const int* term_blocks = vertex_blocks_.data() + term.first_vertex;
+  const int* pair_ids = term_pairs_.data() + term.first_pair;
+  for (int k = 0; k < n; ++k) {
+    const int a = term_blocks[k];
+    if (a < 0) continue;
+    const Block& row_block = blocks_[a];
+    const int ta = row_block.tangent;
+    const double* jk = tangent_pointers_[k];
+    for (int rr = 0; rr < ta; ++rr) {
+      double sum = 0.0;
+      for (int i = 0; i < m; ++i) sum += jk[i * ta + rr] * r[i];
+      gradient_[row_block.offset + rr] += sum;
+    }
+    for (int l = 0; l < n; ++l) {
+      const int b = term_blocks[l];
+      if (b < 0 || a > b) continue;
+      const Pair& pair = pairs_[*pair_ids++];
+      const int tb = blocks_[b].tangent;
+      const double* jl = tangent_pointers_[l];
+      const int* slots = slots_.data() + pair.slots_begin;
+      for (int c = 0; c < tb; ++c) {
+        double* column = values + slots[c];
+        const int rows = a == b ? c + 1 : ta;
+        for (int rr = 0; rr < rows; ++rr) {
+          double sum = 0.0;
+          for (int i = 0; i < m; ++i) sum += jk[i * ta + rr] * jl[i * tb + c];
+          column[rr] += sum;
+        }
+      }
+    }
+  }
+}
+
+bool SparseLmSolver::Evaluate(bool linearize, double* cost) {
+  std::vector<double>& costs = linearize ? term_costs_ : candidate_term_costs_;
+  if (linearize) {
+    std::fill(values_, values_ + num_values_, 0.0);
+    gradient_.setZero();
+    for (Block& block : blocks_) {
+      const ceres::Manifold* manifold = block.vertex->manifold();
+      if (manifold == nullptr) continue;
+      block.plus_jacobian.resize(block.ambient * block.tangent);
+      if (!manifold->PlusJacobian(block.vertex->data(),
+                                  block.plus_jacobian.data())) {
+        return false;
+      }
+      // Most manifolds here (pose, dT) have the identity as PlusJacobian;
+      // then the ambient Jacobian is used as it is.
+      block.plus_identity = block.ambient == block.tangent;
+      for (int a = 0; a < block.ambient && block.plus_identity; ++a) {
+        for (int c = 0; c < block.tangent; ++c) {
+          if (block.plus_jacobian[a * block.tangent + c] !=
+              (a == c ? 1.0 : 0.0)) {
+            block.plus_identity = false;
+            break;
+          }
+        }
+      }
+    }
+  }
+  double* const values = values_;
+  std::vector<double*>& jacobian_pointers = jacobian_pointers_;
+  double total = 0.0;
+  for (size_t t = 0; t < terms_.size(); ++t) {
+    Term& term = terms_[t];
+    const int m = term.num_residuals;
+    const int n = term.num_vertices;
+    const int* term_blocks = vertex_blocks_.data() + term.first_vertex;
+    const int* term_ambient = vertex_ambient_.data() + term.first_vertex;
+    if (static_cast<int>(ambient_jacobians_.size()) < n) {
+      ambient_jacobians_.resize(n);
+      tangent_jacobians_.resize(n);
+      tangent_pointers_.resize(n);
+    }
+    double** jacobians = nullptr;
+    if (linearize) {
+      jacobian_pointers.assign(n, nullptr);
+      for (int k = 0; k < n; ++k) {
+        if (term_blocks[k] < 0) continue;
+        ambient_jacobians_[k].resize(m * term_ambient[k]);
+        jacobian_pointers[k] = ambient_jacobians_[k].data();
+      }
+      jacobians = jacobian_pointers.data();
+    }
+    double* r = residuals_.data();
+    if (!term.cost->Evaluate(parameters_.data() + term.first_vertex, r,
+                             jacobians)) {
+      return false;
+    }
+    double squared_norm = 0.0;
+    for (int i = 0; i < m; ++i) {
+      if (!std::isfinite(r[i])) return false;
+      squared_norm += r[i] * r[i];
+    }
+    // Robust loss: cost 1/2 rho(s), and Triggs' correction of residual and
+    // Jacobian so that the Gauss-Newton model matches rho to second order
+    // (Ceres' internal::Corrector).
+    double residual_scaling = 1.0;
+    double alpha_sq_norm = 0.0;
+    double sqrt_rho1 = 1.0;
+    double term_cost = 0.5 * squared_norm;
+    if (term.loss != nullptr) {
+      double rho[3];
+      term.loss->Evaluate(squared_norm, rho);
+      term_cost = 0.5 * rho[0];
+      if (linearize) {
+        sqrt_rho1 = std::sqrt(std::max(rho[1], 0.0));
+        if (squared_norm == 0.0 || rho[2] <= 0.0) {
+          residual_scaling = sqrt_rho1;
+        } else {
+          const double d = 1.0 + 2.0 * squared_norm * rho[2] / rho[1];
+          const double alpha = 1.0 - std::sqrt(std::max(d, 0.0));
+          residual_scaling = sqrt_rho1 / (1.0 - alpha);
+          alpha_sq_norm = alpha / squared_norm;
+        }
+      }
+    }
+    costs[t] = term_cost;
+    total += term_cost;
+    if (!linearize) continue;
+
+    // Tangent-space Jacobians J_k (m x tangent_k, row-major), corrected.
+    for (int k = 0; k < n; ++k) {
+      const int b = term_blocks[k];
+      if (b < 0) continue;
+      const Block& block = blocks_[b];
+      std::vector<double>& ja = ambient_jacobians_[k];
+      for (double v : ja) {
+        if (!std::isfinite(v)) return false;
+      }
+      if (term.loss != nullptr) {
+        for (int c = 0; c < block.ambient; ++c) {
+          double rj = 0.0;
+          for (int i = 0; i < m; ++i) rj += r[i] * ja[i * block.ambient + c];
+          for (int i = 0; i < m; ++i) {
+            ja[i * block.ambient + c] = sqrt_rho1 * (ja[i * block.ambient + c] -
+                                                     alpha_sq_norm * r[i] * rj);
+          }
+        }
+      }
+      if (block.plus_identity) {
+        tangent_pointers_[k] = ja.data();
+      } else {
+        std::vector<double>& jt = tangent_jacobians_[k];
+        jt.assign(m * block.tangent, 0.0);
+        tangent_pointers_[k] = jt.data();
+        for (int i = 0; i < m; ++i) {
+          for (int c = 0; c < block.tangent; ++c) {
+            double sum = 0.0;
+            for (int a = 0; a < block.ambient; ++a) {
+              sum += ja[i * block.ambient + a] *
+                     block.plus_jacobian[a * block.tangent + c];
+            }
+            jt[i * block.tangent + c] = sum;
+          }
+        }
+      }
+    }
+    if (term.loss != nullptr) {
+      for (int i = 0; i < m; ++i) r[i] *= residual_scaling;
+    }
+    // g += J_k^T r; H(a, b) += J_k^T J_l over the upper triangle (a <= b),
+    // with the residual count a compile-time constant for the usual sizes.
+    switch (m) {
+      case 1:
+        Accumulate<1>(term, r, values);
+        break;
+      case 2:
+        Accumulate<2>(term, r, values);
+        break;
+      case 3:
+        Accumulate<3>(term, r, values);
+        break;
+      default:
+        Accumulate<0>(term, r, values);
+        break;
+    }
+  }
+  *cost = total;
+  return std::isfinite(total);
+}
+
+bool SparseLmSolver::ComputeStep(double radius) {
+  // Ceres' LevenbergMarquardtStrategy on the Jacobi-scaled system
+  // J' = J S: (J'^T J' + D'/radius) dx' = -J'^T r with D' = diag(J'^T J')
+  // clamped, dx = S dx'.  In unscaled terms the diagonal gets
+  // D'_jj / (radius s_j^2).
+  rhs_ = -gradient_;
+  if (banded_) {
+    // Cholesky L L^T of the band in place, then two triangular solves.
+    const int n = num_parameters_;
+    const int w = bandwidth_;
+    const int width = w + 1;
+    work_ = band_;
+    double* a = work_.data();
+    for (int j = 0; j < n; ++j) {
+      a[diagonal_slots_[j]] +=
+          lm_diagonal_[j] / (radius * scale_[j] * scale_[j]);
+    }
+    // Right-looking (as LAPACK's dpbtf2): column j of L, then its rank-1
+    // update of the trailing band; the updates are independent multiply-
+    // adds, not a chain of dependent dot products.  The diagonal slot keeps
+    // 1 / L_jj.
+    double column[kMaxBandwidth];
+    for (int j = 0; j < n; ++j) {
+      double* row_j = a + static_cast<size_t>(j) * width;
+      const double d = row_j[w];
+      if (!(d > 0.0) || !std::isfinite(d)) return false;
+      const double inverse = 1.0 / std::sqrt(d);
+      row_j[w] = inverse;
+      const int last = std::min(n - 1, j + w);
+      for (int i = j + 1; i <= last; ++i) {
+        double& l = a[static_cast<size_t>(i) * width + (j - i + w)];
+        l *= inverse;
+        column[i - j - 1] = l;
+      }
+      for (int i = j + 1; i <= last; ++i) {
+        const double lij = column[i - j - 1];
+        if (lij == 0.0) continue;
+        // a(i, k) -= L_ij L_kj for k in (j, i].
+        double* row_i = a + static_cast<size_t>(i) * width + (j + 1 - i + w);
+        for (int k = 0; k < i - j; ++k) row_i[k] -= lij * column[k];
+      }
+    }
+    double* x = step_.data();
+    for (int i = 0; i < n; ++i) {  // L y = rhs
+      const double* row_i = a + static_cast<size_t>(i) * width;
+      double sum = rhs_[i];
+      for (int k = std::max(0, i - w); k < i; ++k)
+        sum -= row_i[k - i + w] * x[k];
+      x[i] = sum * row_i[w];
+    }
+    for (int i = n - 1; i >= 0; --i) {  // L^T x = y
+      const double* row_i = a + static_cast<size_t>(i) * width;
+      x[i] *= row_i[w];
+      const double xi = x[i];
+      for (int k = std::max(0, i - w); k < i; ++k)
+        x[k] -= row_i[k - i + w] * xi;
+    }
+    return step_.allFinite();
+  }
+  system_ = hessian_;
+  double* values = system_.valuePtr();
+  for (int j = 0; j < num_parameters_; ++j) {
+    const double s2 = scale_[j] * scale_[j];
+    values[diagonal_slots_[j]] += lm_diagonal_[j] / (radius * s2);
+  }
+  if (!analyzed_) {
+    ldlt_.analyzePattern(system_);
+    analyzed_ = true;
+  }
+  ldlt_.factorize(system_);
+  if (ldlt_.info() != Eigen::Success) return false;
+  step_ = ldlt_.solve(rhs_);
+  return ldlt_.info() == Eigen::Success && step_.allFinite();
+}
+
+double SparseLmSolver::ModelCostChange() {
+  // -(g^T dx + 1/2 dx^T H dx), H = J^T J stored as its upper triangle.
+  if (banded_) {
+    const int n = num_parameters_;
+    const int w = bandwidth_;
+    h_step_.setZero();
+    for (int i = 0; i < n; ++i) {
+      const double* row_i = band_.data() + static_cast<size_t>(i) * (w + 1);
+      for (int j = std::max(0, i - w); j < i; ++j) {
+        const double v = row_i[j - i + w];
+        h_step_[i] += v * step_[j];
+        h_step_[j] += v * step_[i];
+      }
+      h_step_[i] += row_i[w] * step_[i];
+    }
+  } else {
+    h_step_.noalias() = hessian_.selfadjointView<Eigen::Upper>() * step_;
+  }
+  return -(gradient_.dot(step_) + 0.5 * step_.dot(h_step_));
+}
+
+double SparseLmSolver::MoveToCandidate() {
+  int cursor = 0;
+  double squared_norm = 0.0;
+  double candidate[16];
+  for (const Block& block : blocks_) {
+    double* x = block.vertex->data();
+    std::copy(x, x + block.ambient, backup_.begin() + cursor);
+    cursor += block.ambient;
+    const double* delta = step_.data() + block.offset;
+    const ceres::Manifold* manifold = block.vertex->manifold();
+    CHECK_LE(block.ambient, 16);
+    if (manifold == nullptr) {
+      for (int i = 0; i < block.ambient; ++i) candidate[i] = x[i] + delta[i];
+    } else {
+      CHECK(manifold->Plus(x, delta, candidate));
+    }
+    for (int i = 0; i < block.ambient; ++i) {
+      squared_norm += (candidate[i] - x[i]) * (candidate[i] - x[i]);
+    }
+    std::copy(candidate, candidate + block.ambient, x);
+  }
+  return std::sqrt(squared_norm);
+}
+
+void SparseLmSolver::RestoreBackup() {
+  int cursor = 0;
+  for (const Block& block : blocks_) {
+    std::copy(backup_.begin() + cursor,
+              backup_.begin() + cursor + block.ambient, block.vertex->data());
+    cursor += block.ambient;
+  }
+}
+
+double SparseLmSolver::MaxProjectedGradient() const {
+  // Ceres' gradient test: |x - Plus(x, -g)|_inf.
+  double max_norm = 0.0;
+  double moved[16];
+  double negative[16];
+  for (const Block& block : blocks_) {
+    const double* x = block.vertex->data();
+    for (int i = 0; i < block.tangent; ++i) {
+      negative[i] = -gradient_[block.offset + i];
+    }
+    const ceres::Manifold* manifold = block.vertex->manifold();
+    if (manifold == nullptr) {
+      for (int i = 0; i < block.ambient; ++i) moved[i] = x[i] + negative[i];
+    } else if (!manifold->Plus(x, negative, moved)) {
+      return std::numeric_limits<double>::infinity();
+    }
+    for (int i = 0; i < block.ambient; ++i) {
+      max_norm = std::max(max_norm, std::abs(x[i] - moved[i]));
+    }
+  }
+  return max_norm;
+}
+
+double SparseLmSolver::StateNorm() const {
+  double sum = 0.0;
+  for (const Block& block : blocks_) {
+    const double* x = block.vertex->data();
+    for (int i = 0; i < block.ambient; ++i) sum += x[i] * x[i];
+  }
+  return std::sqrt(sum);
+}
+
+OptimizerResult SparseLmSolver::Solve() {
+  OptimizerResult result;
+  BuildTerms();
+  if (terms_.empty()) {
+    result.status = OptimizerStatus::kConverged;
+    result.message = "no enabled edges: nothing to optimise";
+    return result;
+  }
+  OrderBlocks();
+  BuildPattern();
+  int ambient_total = 0;
+  for (const Block& block : blocks_) ambient_total += block.ambient;
+  backup_.resize(ambient_total);
+
+  ceres::Solver::Summary& summary = result.summary;
+  summary.minimizer_type = ceres::TRUST_REGION;
+  summary.trust_region_strategy_type = ceres::LEVENBERG_MARQUARDT;
+  summary.num_parameters = ambient_total;
+  summary.num_effective_parameters = num_parameters_;
+  summary.num_residual_blocks = static_cast<int>(terms_.size());
+  // Ceres counts iteration 0 (the initial point) as a successful step.
+  summary.num_successful_steps = 1;
+  summary.num_unsuccessful_steps = 0;
+
+  double cost = 0.0;
+  if (!Evaluate(/*linearize=*/true, &cost)) {
+    result.status = OptimizerStatus::kFailed;
+    result.message = "the initial point could not be evaluated";
+    summary.termination_type = ceres::FAILURE;
+    summary.message = result.message;
+    return result;
+  }
+  result.initial_cost = cost;
+  // Ceres computes the Jacobi scaling once, at iteration 0.
+  for (int j = 0; j < num_parameters_; ++j) {
+    scale_[j] = 1.0 / (1.0 + std::sqrt(values_[diagonal_slots_[j]]));
+  }
+  double radius = options_.initial_trust_region_radius;
+  double decrease_factor = 2.0;
+  bool reuse_diagonal = false;
+  int consecutive_invalid = 0;
+  double x_norm = StateNorm();
+  ceres::TerminationType termination = ceres::NO_CONVERGENCE;
+  std::string message = "maximum number of iterations reached";
+  if (num_parameters_ == 0) {
+    termination = ceres::CONVERGENCE;
+    message = "no free vertices";
+  }
+  auto reject = [&]() {
+    ++summary.num_unsuccessful_steps;
+    radius /= decrease_factor;
+    decrease_factor *= 2.0;
+    reuse_diagonal = true;
+  };
+
+  // The loop of ceres::internal::TrustRegionMinimizer::Minimize.
+  for (int iteration = 1; termination == ceres::NO_CONVERGENCE &&
+                          iteration <= options_.max_iterations;
+       ++iteration) {
+    if (!reuse_diagonal) {
+      for (int j = 0; j < num_parameters_; ++j) {
+        const double s2 = scale_[j] * scale_[j];
+        lm_diagonal_[j] =
+            std::min(std::max(values_[diagonal_slots_[j]] * s2, kMinDiagonal),
+                     kMaxDiagonal);
+      }
+    }
+    double model_change = 0.0;
+    if (!ComputeStep(radius) || (model_change = ModelCostChange()) <= 0.0) {
+      if (++consecutive_invalid >= kMaxConsecutiveInvalidSteps) {
+        termination = ceres::FAILURE;
+        message = "too many consecutive invalid steps";
+        break;
+      }
+      reject();
+      if (radius <= kMinRadius) {
+        termination = ceres::CONVERGENCE;
+        message = "trust region radius below its minimum";
+      }
+      continue;
+    }
+    consecutive_invalid = 0;
+    const double step_norm = MoveToCandidate();
+    double candidate_cost = std::numeric_limits<double>::max();
+    if (!Evaluate(/*linearize=*/false, &candidate_cost)) {
+      candidate_cost = std::numeric_limits<double>::max();
+    }
+    // Ceres ends on these before deciding on the step, at the old point.
+    if (step_norm <= options_.parameter_tolerance *
+                         (x_norm + options_.parameter_tolerance)) {
+      RestoreBackup();
+      termination = ceres::CONVERGENCE;
+      message = "parameter tolerance reached";
+      break;
+    }
+    if (std::abs(cost - candidate_cost) <= options_.function_tolerance * cost) {
+      RestoreBackup();
+      termination = ceres::CONVERGENCE;
+      message = "function tolerance reached";
+      break;
+    }
+    const double relative_decrease = (cost - candidate_cost) / model_change;
+    if (relative_decrease > kMinRelativeDecrease) {
+      ++summary.num_successful_steps;
+      cost = candidate_cost;
+      term_costs_.swap(candidate_term_costs_);
+      x_norm = StateNorm();
+      radius = std::min(
+          kMaxRadius,
+          radius / std::max(1.0 / 3.0,
+                            1.0 - std::pow(2.0 * relative_decrease - 1.0, 3)));
+      decrease_factor = 2.0;
+      reuse_diagonal = false;
+      // Linearise at the new point for the next step; after the last
+      // iteration nothing would use it.
+      if (iteration < options_.max_iterations) {
+        double relinearized_cost = 0.0;
+        if (!Evaluate(/*linearize=*/true, &relinearized_cost)) {
+          termination = ceres::FAILURE;
+          message = "the accepted point could not be linearised";
+          break;
+        }
+        if (MaxProjectedGradient() <= options_.gradient_tolerance) {
+          termination = ceres::CONVERGENCE;
+          message = "gradient tolerance reached";
+        }
+      }
+    } else {
+      RestoreBackup();
+      reject();
+    }
+    if (termination == ceres::NO_CONVERGENCE && radius <= kMinRadius) {
+      termination = ceres::CONVERGENCE;
+      message = "trust region radius below its minimum";
+    }
+  }
+
+  summary.initial_cost = result.initial_cost;
+  summary.final_cost = cost;
+  result.linear_solver = banded_ ? "banded_cholesky" : "sparse_ldlt";
+  summary.termination_type = termination;
+  summary.message = message;
+  result.final_cost = cost;
+  result.final_trust_region_radius = radius;
+  result.message = message;
+  switch (termination) {
+    case ceres::CONVERGENCE:
+      result.status = OptimizerStatus::kConverged;
+      break;
+    case ceres::NO_CONVERGENCE:
+      result.status = OptimizerStatus::kIterationLimit;
+      break;
+    default:
+      result.status = OptimizerStatus::kFailed;
+      break;
+  }
+  for (size_t t = 0; t < terms_.size(); ++t) {
+    EdgeTypeCost& entry = result.cost_per_edge_type[terms_[t].edge->Name()];
+    entry.cost += term_costs_[t];
+    ++entry.count;
+  }
+  return result;
+}
+
+}  // namespace
+
+OptimizerResult SolveSparseLm(const OptimizerOptions& options, Graph* graph,
+                              const EdgeConfig* config) {
+  CHECK(graph != nullptr);
+  SparseLmSolver solver(options, graph, config);
+  return solver.Solve();
+}
+
+}  // namespace mpteb

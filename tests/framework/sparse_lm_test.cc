@@ -1,0 +1,346 @@
+#include "framework/sparse_lm.h"
+
+#include <cmath>
+#include <functional>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "ceres/manifold.h"
+#include "edges/edge_shortest_path.h"
+#include "edges/edge_time_optimal.h"
+#include "experiments/chain_scene.h"
+#include "framework/edge.h"
+#include "framework/edge_config.h"
+#include "framework/graph.h"
+#include "framework/optimizer.h"
+#include "gtest/gtest.h"
+
+namespace mpteb {
+namespace {
+
+using Backend = OptimizerOptions::Backend;
+
+// A 3-vector whose last coordinate the manifold holds (tangent size 2, a
+// PlusJacobian that is not the identity).
+class VertexPlanar : public Vertex<3> {
+ public:
+  VertexPlanar(double a, double b, double c) { estimate_ = {a, b, c}; }
+  const char* TypeName() const override { return "planar"; }
+  ceres::Manifold* manifold() const override {
+    static ceres::SubsetManifold* manifold = new ceres::SubsetManifold(3, {2});
+    return manifold;
+  }
+};
+
+class VertexScalar : public Vertex<1> {
+ public:
+  explicit VertexScalar(double x) { estimate_ = {x}; }
+  const char* TypeName() const override { return "scalar"; }
+};
+
+// r_i = x_i^2 / 2 + x_i - t_i: non-linear, so LM needs several steps.
+struct PullCost {
+  double target[3];
+  template <typename T>
+  bool operator()(const T* x, T* r) const {
+    for (int i = 0; i < 3; ++i) r[i] = 0.5 * x[i] * x[i] + x[i] - target[i];
+    return true;
+  }
+};
+class EdgePull : public Edge<PullCost, 3, VertexPlanar> {
+ public:
+  EdgePull(VertexPlanar* v, double t0, double t1, double t2)
+      : Edge(PullCost{{t0, t1, t2}}, v) {}
+  const char* Name() const override { return "test_pull"; }
+  const char* Group() const override { return "test"; }
+};
+
+struct SpringCost {
+  template <typename T>
+  bool operator()(const T* a, const T* b, T* r) const {
+    r[0] = a[0] - b[0] - 1.0;
+    r[1] = a[1] - b[1];
+    r[2] = a[2] * b[2] - 0.5 + a[0] * b[1];
+    return true;
+  }
+};
+class EdgeSpring : public Edge<SpringCost, 3, VertexPlanar, VertexPlanar> {
+ public:
+  EdgeSpring(VertexPlanar* a, VertexPlanar* b) : Edge(SpringCost(), a, b) {}
+  const char* Name() const override { return "test_spring"; }
+  const char* Group() const override { return "test"; }
+};
+
+// r = x - 5, but the functor fails above 3: LM's full step is invalid and
+// must be retried with a smaller trust region.
+struct GuardedCost {
+  template <typename T>
+  bool operator()(const T* x, T* r) const {
+    if (x[0] > T(3.0)) return false;
+    r[0] = x[0] - 5.0;
+    return true;
+  }
+};
+class EdgeGuarded : public Edge<GuardedCost, 1, VertexScalar> {
+ public:
+  explicit EdgeGuarded(VertexScalar* v) : Edge(GuardedCost(), v) {}
+  const char* Name() const override { return "test_guarded"; }
+  const char* Group() const override { return "test"; }
+};
+
+// Every vertex value of a graph, in vertex order.
+std::vector<double> Values(const Graph& graph) {
+  std::vector<double> values;
+  for (const auto& v : graph.vertices()) {
+    values.insert(values.end(), v->data(), v->data() + v->Dimension());
+  }
+  return values;
+}
+
+struct Solved {
+  OptimizerResult result;
+  std::vector<double> values;
+};
+
+Solved SolveWith(Backend backend, OptimizerOptions options,
+                 const std::function<void(Graph*)>& build,
+                 const EdgeConfig* config = nullptr) {
+  Graph graph;
+  build(&graph);
+  options.backend = backend;
+  Solved solved;
+  solved.result = Optimizer(options).Optimize(&graph, config);
+  solved.values = Values(graph);
+  return solved;
+}
+
+// The sparse LM loop must take Ceres' steps: same values, cost and step
+// counts after the same number of iterations.
+void ExpectSameAsCeres(const OptimizerOptions& options,
+                       const std::function<void(Graph*)>& build,
+                       double tolerance = 1e-8) {
+  const Solved ceres = SolveWith(Backend::kCeres, options, build);
+  const Solved ours = SolveWith(Backend::kSparseLm, options, build);
+  ASSERT_TRUE(ceres.result.usable()) << ceres.result.message;
+  ASSERT_TRUE(ours.result.usable()) << ours.result.message;
+  ASSERT_EQ(ceres.values.size(), ours.values.size());
+  for (size_t i = 0; i < ours.values.size(); ++i) {
+    EXPECT_NEAR(ours.values[i], ceres.values[i],
+                tolerance * (1.0 + std::abs(ceres.values[i])))
+        << "coordinate " << i;
+  }
+  EXPECT_NEAR(ours.result.initial_cost, ceres.result.initial_cost,
+              1e-12 * (1.0 + ceres.result.initial_cost));
+  EXPECT_NEAR(ours.result.final_cost, ceres.result.final_cost,
+              tolerance * (1.0 + ceres.result.final_cost));
+  EXPECT_EQ(ours.result.summary.num_successful_steps,
+            ceres.result.summary.num_successful_steps);
+  EXPECT_EQ(ours.result.summary.num_unsuccessful_steps,
+            ceres.result.summary.num_unsuccessful_steps);
+  EXPECT_EQ(ours.result.status, ceres.result.status)
+      << "ours: " << ours.result.message << "; ceres: " << ceres.result.message;
+}
+
+void BuildChain(Graph* graph, int num_poses, bool robust) {
+  // Mirrors BuildChainScene's zig-zag chain, in a caller-owned graph.
+  std::vector<VertexPose*> poses;
+  for (int i = 0; i < num_poses; ++i) {
+    const double y =
+        (i == 0 || i == num_poses - 1) ? 0.0 : (i % 2 ? 0.5 : -0.5);
+    poses.push_back(
+        graph->AddVertex<VertexPose>(10.0 * i / (num_poses - 1), y, 0.1 * i));
+  }
+  poses.front()->set_fixed(true);
+  poses.back()->set_fixed(true);
+  for (int i = 0; i + 1 < num_poses; ++i) {
+    VertexTimeDiff* dt = graph->AddVertex<VertexTimeDiff>(0.3, 0.05);
+    graph->AddEdge<EdgeTimeOptimal>(dt)->SetWeight(2.0);
+    EdgeShortestPath* path =
+        graph->AddEdge<EdgeShortestPath>(poses[i], poses[i + 1]);
+    if (robust) path->set_loss({RobustLoss::Type::kCauchy, 0.5});
+  }
+}
+
+void BuildPlanar(Graph* graph) {
+  VertexPlanar* a = graph->AddVertex<VertexPlanar>(0.3, -0.2, 0.7);
+  VertexPlanar* b = graph->AddVertex<VertexPlanar>(-1.0, 0.4, 1.5);
+  VertexPlanar* c = graph->AddVertex<VertexPlanar>(2.0, 2.0, -0.5);
+  c->set_fixed(true);
+  graph->AddEdge<EdgePull>(a, 1.0, 2.0, 3.0);
+  graph->AddEdge<EdgePull>(b, -0.2, 0.5, 0.0)->SetWeights({1.0, 4.0, 0.5});
+  graph->AddEdge<EdgeSpring>(a, b);
+  graph->AddEdge<EdgeSpring>(b, c);
+}
+
+// A hub linked to every leaf: after any ordering the hub's row spans the
+// matrix, so the band is too wide and the sparse LDL^T solves it.
+void BuildStar(Graph* graph) {
+  VertexPlanar* hub = graph->AddVertex<VertexPlanar>(0.1, 0.2, 0.3);
+  for (int i = 0; i < 40; ++i) {
+    VertexPlanar* leaf =
+        graph->AddVertex<VertexPlanar>(0.05 * i, -0.03 * i, 0.5);
+    graph->AddEdge<EdgePull>(leaf, 0.1 * i, 1.0, 0.0);
+    graph->AddEdge<EdgeSpring>(leaf, hub);
+  }
+}
+
+OptimizerOptions Iterations(int n) {
+  OptimizerOptions options;
+  options.max_iterations = n;
+  options.initial_trust_region_radius = 1.0;
+  return options;
+}
+
+TEST(SparseLm, TakesCeresStepsOnAChain) {
+  for (int iterations : {1, 2, 5, 50}) {
+    SCOPED_TRACE(iterations);
+    ExpectSameAsCeres(Iterations(iterations),
+                      [](Graph* g) { BuildChain(g, 12, false); });
+  }
+}
+
+TEST(SparseLm, TakesCeresStepsWithARobustLoss) {
+  for (int iterations : {3, 40}) {
+    SCOPED_TRACE(iterations);
+    ExpectSameAsCeres(Iterations(iterations),
+                      [](Graph* g) { BuildChain(g, 9, true); });
+  }
+}
+
+TEST(SparseLm, TakesCeresStepsOnASubsetManifold) {
+  for (int iterations : {1, 4, 30}) {
+    SCOPED_TRACE(iterations);
+    ExpectSameAsCeres(Iterations(iterations), BuildPlanar);
+  }
+  // The held coordinate did not move.
+  const Solved ours =
+      SolveWith(Backend::kSparseLm, Iterations(30), BuildPlanar);
+  EXPECT_DOUBLE_EQ(ours.values[2], 0.7);
+  EXPECT_DOUBLE_EQ(ours.values[5], 1.5);
+  // The fixed vertex did not move.
+  EXPECT_DOUBLE_EQ(ours.values[6], 2.0);
+  EXPECT_DOUBLE_EQ(ours.values[7], 2.0);
+}
+
+TEST(SparseLm, BandedAndSparseFactorisationsBothTakeCeresSteps) {
+  const Solved chain = SolveWith(Backend::kSparseLm, Iterations(3),
+                                 [](Graph* g) { BuildChain(g, 30, false); });
+  EXPECT_EQ(chain.result.linear_solver, "banded_cholesky");
+  const Solved star = SolveWith(Backend::kSparseLm, Iterations(3), BuildStar);
+  EXPECT_EQ(star.result.linear_solver, "sparse_ldlt");
+  for (int iterations : {1, 3, 20}) {
+    SCOPED_TRACE(iterations);
+    ExpectSameAsCeres(Iterations(iterations), BuildStar);
+  }
+  const Solved ceres = SolveWith(Backend::kCeres, Iterations(1), BuildStar);
+  EXPECT_EQ(ceres.result.linear_solver, "ceres");
+}
+
+TEST(SparseLm, RetriesAStepThatCannotBeEvaluated) {
+  auto build = [](Graph* g) {
+    g->AddEdge<EdgeGuarded>(g->AddVertex<VertexScalar>(0.0));
+  };
+  OptimizerOptions options = Iterations(20);
+  options.initial_trust_region_radius = 1e4;  // a full Gauss-Newton step
+  const Solved ours = SolveWith(Backend::kSparseLm, options, build);
+  ASSERT_TRUE(ours.result.usable()) << ours.result.message;
+  EXPECT_GT(ours.result.summary.num_unsuccessful_steps, 0);
+  EXPECT_LE(ours.values[0], 3.0);
+  EXPECT_GT(ours.values[0], 2.5);  // it still made progress towards 5
+  ExpectSameAsCeres(options, build);
+}
+
+TEST(SparseLm, ConvergesToTheChainsOptimum) {
+  OptimizerOptions options;
+  options.backend = Backend::kSparseLm;
+  options.max_iterations = 200;
+  options.function_tolerance = 1e-14;
+  options.gradient_tolerance = 1e-14;
+  options.parameter_tolerance = 1e-14;
+  ChainSceneOptions chain;
+  chain.num_poses = 12;
+  ChainScene scene;
+  BuildChainScene(chain, &scene);
+  const OptimizerResult result = Optimizer(options).Optimize(&scene.graph);
+  ASSERT_TRUE(result.usable()) << result.message;
+  EXPECT_EQ(result.status, OptimizerStatus::kConverged);
+  const int n = static_cast<int>(scene.poses.size());
+  for (int i = 0; i < n; ++i) {
+    EXPECT_NEAR(scene.poses[i]->x(), 10.0 * i / (n - 1), 1e-5) << i;
+    EXPECT_NEAR(scene.poses[i]->y(), 0.0, 1e-5) << i;
+  }
+  for (const VertexTimeDiff* dt : scene.time_diffs) {
+    EXPECT_NEAR(dt->dt(), chain.min_dt, 1e-9);
+  }
+}
+
+TEST(SparseLm, CostPerEdgeTypeAndEdgeConfigAsCeres) {
+  EdgeConfig config;
+  config.Set("time_optimal", {/*enabled=*/true, 3.0});
+  config.Set("shortest_path", {/*enabled=*/true, 0.5});
+  auto build = [](Graph* g) { BuildChain(g, 10, false); };
+  const Solved ceres =
+      SolveWith(Backend::kCeres, Iterations(3), build, &config);
+  const Solved ours =
+      SolveWith(Backend::kSparseLm, Iterations(3), build, &config);
+  ASSERT_EQ(ours.result.cost_per_edge_type.size(), 2u);
+  double sum = 0.0;
+  for (const auto& [name, entry] : ours.result.cost_per_edge_type) {
+    const EdgeTypeCost& theirs = ceres.result.cost_per_edge_type.at(name);
+    EXPECT_EQ(entry.count, theirs.count) << name;
+    EXPECT_NEAR(entry.cost, theirs.cost, 1e-8 * (1.0 + theirs.cost)) << name;
+    sum += entry.cost;
+  }
+  EXPECT_NEAR(sum, ours.result.final_cost, 1e-9);
+
+  // A disabled edge type is left out, as in Ceres.
+  config.Set("shortest_path", {/*enabled=*/false, 1.0});
+  const Solved off =
+      SolveWith(Backend::kSparseLm, Iterations(3), build, &config);
+  EXPECT_EQ(off.result.cost_per_edge_type.count("shortest_path"), 0u);
+}
+
+TEST(SparseLm, GraphsWithoutWorkAreNotErrors) {
+  // No edges.
+  const Solved empty = SolveWith(Backend::kSparseLm, Iterations(5),
+                                 [](Graph* g) { g->AddVertex<VertexPose>(); });
+  EXPECT_EQ(empty.result.status, OptimizerStatus::kConverged);
+  EXPECT_EQ(empty.result.final_cost, 0.0);
+  // Only fixed vertices: the cost is reported, nothing moves.
+  const Solved fixed =
+      SolveWith(Backend::kSparseLm, Iterations(5), [](Graph* g) {
+        VertexTimeDiff* dt = g->AddVertex<VertexTimeDiff>(2.0);
+        dt->set_fixed(true);
+        g->AddEdge<EdgeTimeOptimal>(dt);
+      });
+  EXPECT_TRUE(fixed.result.usable());
+  EXPECT_DOUBLE_EQ(fixed.result.final_cost, 0.5 * 4.0);
+  EXPECT_DOUBLE_EQ(fixed.values[0], 2.0);
+}
+
+TEST(SparseLm, BoundsAndDoglegRunInCeres) {
+  // Ceres handles bounds with a projected line search; a graph with
+  // bounded free vertices is therefore solved by Ceres whatever the
+  // backend, and gives Ceres' numbers exactly.
+  auto build = [](Graph* g) {
+    BuildChain(g, 8, false);
+    for (const auto& v : g->vertices()) {
+      if (v->Dimension() == 3 && !v->fixed()) v->SetLowerBound(1, 0.2);
+    }
+  };
+  const Solved ceres = SolveWith(Backend::kCeres, Iterations(4), build);
+  const Solved ours = SolveWith(Backend::kSparseLm, Iterations(4), build);
+  EXPECT_EQ(ours.values, ceres.values);
+  for (int pose = 1; pose < 7; ++pose) {  // the free poses' y
+    EXPECT_GE(ours.values[3 * pose + 1], 0.2 - 1e-12) << pose;
+  }
+  OptimizerOptions dogleg = Iterations(4);
+  dogleg.strategy = OptimizerOptions::Strategy::kDogleg;
+  const Solved d = SolveWith(Backend::kSparseLm, dogleg,
+                             [](Graph* g) { BuildChain(g, 8, false); });
+  EXPECT_EQ(d.result.summary.trust_region_strategy_type, ceres::DOGLEG);
+}
+
+}  // namespace
+}  // namespace mpteb
