@@ -231,7 +231,14 @@ PlanResult HomotopyTebPlanner::Plan(const PlanRequest& request) {
   }
 
   // Optimise every band; one optimiser per band, so the solves share
-  // nothing but the read-only config, edge config and obstacles.
+  // nothing but the read-only config, edge config and obstacles.  With
+  // screening, every band gets the first selection_screening_iterations
+  // outer iterations, and only the selected one the rest (below).
+  const int outer = config_.no_outer_iterations;
+  const int screen =
+      jobs.size() > 1 && config_.selection_screening_iterations > 0
+          ? std::min(config_.selection_screening_iterations, outer)
+          : outer;
   for (const Job& job : jobs) Optimizer(job.optimizer);
   std::vector<char> solver_ok(jobs.size(), 0);
   auto run_job = [&](size_t j) {
@@ -253,7 +260,7 @@ PlanResult HomotopyTebPlanner::Plan(const PlanRequest& request) {
     optimizer->SetViaPoints(request.via_points);
     optimizer->SetStartVelocity(request.start_v, request.start_omega);
     optimizer->SetPreferredRotation(0);
-    solver_ok[j] = optimizer->Optimize() ? 1 : 0;
+    solver_ok[j] = optimizer->OptimizeIterations(0, screen) ? 1 : 0;
   };
   if (num_threads_ <= 1 || jobs.size() <= 1) {
     for (size_t j = 0; j < jobs.size(); ++j) run_job(j);
@@ -265,6 +272,22 @@ PlanResult HomotopyTebPlanner::Plan(const PlanRequest& request) {
   }
 
   // Read out, drop duplicates, select.
+  auto read_out = [&](const TebBandOptimizer& optimizer, CandidateBand* c) {
+    c->cost = optimizer.total_cost();
+    c->trajectory = BandTrajectory(optimizer.band());
+    c->clearance = BandCheckClearance(optimizer.band(), config_, obstacles);
+    c->collides = !(c->clearance > 0.0);
+    c->signature = ComputeHSignature(BandPoints(optimizer.band()), charges);
+    c->initial_plan_class = c->signature == initial_signature;
+  };
+  // Finishes a screened band: the remaining outer iterations.
+  auto finish = [&](CandidateBand* c) {
+    if (c->outer_iterations >= outer) return;
+    TebBandOptimizer* optimizer = optimizers_[c->optimizer_index].get();
+    c->solver_ok = optimizer->OptimizeIterations(c->outer_iterations, outer);
+    c->outer_iterations = outer;
+    read_out(*optimizer, c);
+  };
   for (size_t j = 0; j < jobs.size(); ++j) {
     const Job& job = jobs[j];
     const TebBandOptimizer& optimizer = *optimizers_[job.optimizer];
@@ -277,12 +300,8 @@ PlanResult HomotopyTebPlanner::Plan(const PlanRequest& request) {
       c.initial_signature = job.path->signature;
     }
     c.solver_ok = solver_ok[j] != 0;
-    c.cost = optimizer.total_cost();
-    c.trajectory = BandTrajectory(optimizer.band());
-    c.clearance = BandCheckClearance(optimizer.band(), config_, obstacles);
-    c.collides = !(c.clearance > 0.0);
-    c.signature = ComputeHSignature(BandPoints(optimizer.band()), charges);
-    c.initial_plan_class = c.signature == initial_signature;
+    read_out(optimizer, &c);
+    c.outer_iterations = screen;
     candidates_.push_back(std::move(c));
   }
   // The class in use is the warm band's class after this cycle's solve.
@@ -291,6 +310,14 @@ PlanResult HomotopyTebPlanner::Plan(const PlanRequest& request) {
   }
   MarkDuplicateClasses(&candidates_);
   chosen_ = SelectCandidate(config_, &candidates_);
+  // Selected on the screened costs: finish the selected band; if it then
+  // collides (or the solver fails), the next one on the screened costs.
+  while (chosen_ >= 0 && candidates_[chosen_].outer_iterations < outer) {
+    CandidateBand& c = candidates_[chosen_];
+    finish(&c);
+    if (c.solver_ok && !c.collides) break;
+    chosen_ = SelectCandidate(config_, &candidates_);
+  }
   if (chosen_ < 0) {
     // Nothing usable: report the cheapest band that the solver finished (it
     // collides, so the status says infeasible), else the first.
@@ -303,6 +330,7 @@ PlanResult HomotopyTebPlanner::Plan(const PlanRequest& request) {
     }
     if (chosen_ < 0) chosen_ = 0;
     candidates_[chosen_].chosen = true;
+    finish(&candidates_[chosen_]);
   }
   const CandidateBand& chosen = candidates_[chosen_];
   const TebBandOptimizer& optimizer = *optimizers_[chosen.optimizer_index];

@@ -50,6 +50,11 @@ struct CandidateBand {
   bool chosen = false;
   // Which of the planner's band optimisers holds it (internal).
   int optimizer_index = 0;
+  // Outer iterations the band got: selection_screening_iterations for a
+  // band that was screened and not selected, no_outer_iterations else.
+  // cost is the cost after them (screened costs compare with each other,
+  // not with finished ones).
+  int outer_iterations = 0;
 
   // "chosen", "collides", "duplicate", "solver-failed" or "candidate".
   std::string Status() const;

@@ -92,6 +92,8 @@ const std::vector<Field>& Fields() {
       {"selection_obst_cost_scale", &TebConfig::selection_obst_cost_scale, 0,
        1e9},
       {"h_signature_threshold", &TebConfig::h_signature_threshold, 0, 1000},
+      {"selection_screening_iterations",
+       &TebConfig::selection_screening_iterations, 0, 100},
       {"oscillation_recovery", &TebConfig::oscillation_recovery},
       {"oscillation_v_eps", &TebConfig::oscillation_v_eps, 0, 1},
       {"oscillation_omega_eps", &TebConfig::oscillation_omega_eps, 0, 1},

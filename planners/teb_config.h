@@ -79,6 +79,12 @@ struct TebConfig {
   double selection_prefer_initial_plan = 0.95;
   double selection_obst_cost_scale = 100.0;
   double h_signature_threshold = 0.1;
+  // mpteb's own: with several classes, every band first gets this many
+  // outer iterations, the selection (with the hysteresis above) is made on
+  // those costs, and only the selected band gets the remaining ones (the
+  // next best if it then collides).  0: every band is optimised in full, as
+  // teb does.  Measured on the standard scene: see README, performance.
+  int selection_screening_iterations = 1;
 
   // Recovery.
   bool oscillation_recovery = true;

@@ -4,6 +4,7 @@
 #include <atomic>
 #include <cmath>
 #include <mutex>
+#include <random>
 #include <set>
 
 #include "experiments/scene.h"
@@ -81,6 +82,8 @@ TEST(HomotopyTebPlanner, StandardSceneIsOkAndCollisionFree) {
 
 TEST(HomotopyTebPlanner, OneObstacleOnTheLineGivesTwoClassesOfSimilarCost) {
   TebConfig config;
+  // Both bands optimised in full, so that their costs compare.
+  config.selection_screening_iterations = 0;
   HomotopyTebPlanner planner(config);
   const PlanResult result = planner.Plan(Request({Obstacle::Point(5.0, 0.0)}));
   ASSERT_EQ(result.status, PlanStatus::kOk) << result.reason;
@@ -327,7 +330,80 @@ TEST(HomotopyTebPlanner, EdgeHookReachesEveryBand) {
   ASSERT_EQ(planner.Plan(scene.request).status, PlanStatus::kOk);
   const int n = static_cast<int>(planner.candidates().size());
   EXPECT_EQ(static_cast<int>(bands.size()), n);
-  EXPECT_EQ(calls.load(), n * scene.config.no_outer_iterations);
+  // Once per outer iteration of each band: the screened ones got
+  // selection_screening_iterations, the chosen one all.
+  int iterations = 0;
+  for (const CandidateBand& c : planner.candidates()) {
+    iterations += c.outer_iterations;
+  }
+  EXPECT_EQ(calls.load(), iterations);
+  EXPECT_EQ(iterations, (n - 1) * scene.config.selection_screening_iterations +
+                            scene.config.no_outer_iterations);
+}
+
+TEST(HomotopyTebPlanner, ScreeningFinishesOnlyTheSelectedBand) {
+  const Scene scene = StandardScene();
+  ASSERT_EQ(scene.config.selection_screening_iterations, 1);
+  HomotopyTebPlanner screened(scene.config, nullptr, 1);
+  TebConfig full_config = scene.config;
+  full_config.selection_screening_iterations = 0;
+  HomotopyTebPlanner full(full_config, nullptr, 1);
+  const PlanResult a = screened.Plan(scene.request);
+  const PlanResult b = full.Plan(scene.request);
+  ASSERT_EQ(a.status, PlanStatus::kOk) << a.reason;
+  ASSERT_EQ(b.status, PlanStatus::kOk) << b.reason;
+  ASSERT_GE(screened.candidates().size(), 3u);
+  ASSERT_EQ(screened.candidates().size(), full.candidates().size());
+  for (const CandidateBand& c : screened.candidates()) {
+    EXPECT_EQ(c.outer_iterations,
+              c.chosen ? scene.config.no_outer_iterations : 1);
+  }
+  for (const CandidateBand& c : full.candidates()) {
+    EXPECT_EQ(c.outer_iterations, scene.config.no_outer_iterations);
+  }
+  // On the standard scene the screened costs rank the classes as the full
+  // ones do, so both pick the same class, and the chosen band is the same
+  // band: its iterations ran in the same order either way.
+  const CandidateBand& sa = screened.candidates()[screened.chosen_index()];
+  const CandidateBand& sb = full.candidates()[full.chosen_index()];
+  EXPECT_EQ(sa.signature, sb.signature);
+  EXPECT_DOUBLE_EQ(a.total_cost, b.total_cost);
+  EXPECT_DOUBLE_EQ(MinClearance(screened.band(), scene.config.footprint,
+                                scene.request.obstacles),
+                   MinClearance(full.band(), full_config.footprint,
+                                scene.request.obstacles));
+}
+
+TEST(HomotopyTebPlanner, ScreeningFallsBackWhenTheSelectedBandCollides) {
+  // Whatever the screening picks, the planner only reports a band that
+  // does not collide while any candidate can be finished without one: every
+  // chosen band in a row of seeded scenes is collision-free or all other
+  // candidates were finished and collide too.
+  std::mt19937 rng(3);
+  std::uniform_real_distribution<double> x(2.0, 8.0), y(-0.6, 0.6);
+  for (int trial = 0; trial < 30; ++trial) {
+    Obstacles obstacles;
+    for (int k = 0; k < 6; ++k) {
+      obstacles.push_back(Obstacle::Point(x(rng), y(rng)));
+    }
+    TebConfig config;
+    HomotopyTebPlanner planner(config);
+    const PlanResult result = planner.Plan(Request(obstacles));
+    const std::vector<CandidateBand>& c = planner.candidates();
+    ASSERT_GE(planner.chosen_index(), 0);
+    const CandidateBand& chosen = c[planner.chosen_index()];
+    EXPECT_EQ(chosen.outer_iterations, config.no_outer_iterations) << trial;
+    if (result.status != PlanStatus::kOk) {
+      for (const CandidateBand& other : c) {
+        if (other.solver_ok && !other.duplicate &&
+            other.outer_iterations == config.no_outer_iterations) {
+          EXPECT_TRUE(other.collides) << trial;
+        }
+      }
+    } else {
+      EXPECT_FALSE(chosen.collides) << trial;
+    }
+  }
 }
 
 TEST(HomotopyTebPlanner, ThreadsDoNotChangeTheResult) {
