@@ -29,6 +29,17 @@ set(MPTEB_PREDICTORS_PRIVATE_DEPS TBB::tbb)
 if(MPTEB_WITH_TORCH)
   list(APPEND MPTEB_PREDICTORS_SOURCES social_gan.cc sgan_trainer.cc)
   list(APPEND MPTEB_PREDICTORS_PRIVATE_DEPS ${TORCH_LIBRARIES})
+  # libtorch calls sgemm_ through libblas.so.3 (update-alternatives: OpenBLAS
+  # when installed). Debian's Ceres puts ATLAS's libf77blas.so.3 into every
+  # executable's direct dependencies, which then wins the symbol lookup over
+  # libtorch's libblas.so.3, so torch ran on ATLAS whatever the alternative
+  # said (training 1.6 s/iter instead of 0.94). Naming libblas.so.3 here, kept
+  # despite the --as-needed that TorchConfig leaves on, puts it ahead.
+  find_library(MPTEB_BLAS3_LIBRARY NAMES libblas.so.3)
+  if(MPTEB_BLAS3_LIBRARY AND CMAKE_SYSTEM_NAME STREQUAL "Linux")
+    list(APPEND MPTEB_PREDICTORS_PRIVATE_DEPS
+      "-Wl,--push-state,--no-as-needed,${MPTEB_BLAS3_LIBRARY},--pop-state")
+  endif()
 endif()
 
 mpteb_add_library(predictors

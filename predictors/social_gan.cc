@@ -316,8 +316,11 @@ torch::Tensor Encode(const Params& params, const std::string& prefix,
       Linear(embedding, w_ih, b_ih).view({steps, b, 4 * hidden});
   torch::Tensor h = torch::zeros({b, hidden}, traj_rel.options());
   torch::Tensor c = torch::zeros({b, hidden}, traj_rel.options());
+  // unbind, not input_gates[t]: one backward node for all steps instead of
+  // one full-size zero tensor per step (same gradients).
+  const std::vector<torch::Tensor> step_gates = input_gates.unbind(0);
   for (int64_t t = 0; t < steps; ++t) {
-    LstmStep(input_gates[t], w_hh, b_hh, &h, &c);
+    LstmStep(step_gates[t], w_hh, b_hh, &h, &c);
   }
   return h;
 }

@@ -7,6 +7,10 @@ packages=(
   libceres-dev libeigen3-dev libyaml-cpp-dev libcli11-dev libtbb-dev
   libopencv-dev libpcl-dev libcgal-dev libtorch-dev
   libgtest-dev libgmock-dev libbenchmark-dev
+  # BLAS for libtorch (via libblas.so.3): Social GAN training 1.7x faster than
+  # ATLAS. Serial, so parallel episodes do not oversubscribe the cores. Its
+  # alternatives priority (90) beats ATLAS (35), so it becomes active at once.
+  libopenblas0-serial
 )
 
 missing=()
