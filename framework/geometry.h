@@ -28,13 +28,24 @@ T SafeNorm(const T& x, const T& y) {
   return T(0.5) * (squared / T(kSafeNormEpsilon) + T(kSafeNormEpsilon));
 }
 
-// Wraps an angle to (-pi, pi].  atan2(sin, cos) keeps the derivative exactly 1.
+namespace geometry_internal {
+inline double Value(double x) { return x; }
+template <typename T, int N>
+double Value(const ceres::Jet<T, N>& x) {
+  return Value(x.a);
+}
+}  // namespace geometry_internal
+
+// Wraps an angle to (-pi, pi]: angle - 2 pi k with the integer k chosen on
+// the value, so the derivative is exactly 1.  (atan2(sin, cos) gives the
+// same value, but costs three transcendental functions of a Jet per call,
+// ~5% of a TEB planning call, and returns -pi at -pi.)  NaN stays NaN.
 template <typename T>
 T NormalizeAngle(const T& angle) {
-  using std::atan2;
-  using std::cos;
-  using std::sin;
-  return atan2(sin(angle), cos(angle));
+  const double a = geometry_internal::Value(angle);
+  if (a > -M_PI && a <= M_PI) return angle;
+  const double k = std::ceil((a - M_PI) / (2.0 * M_PI));
+  return angle - T(2.0 * M_PI * k);
 }
 
 // Distance from point p to the segment [a, b]; a == b is allowed.

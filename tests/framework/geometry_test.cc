@@ -43,7 +43,20 @@ TEST(NormalizeAngle, WrapsIntoHalfOpenInterval) {
   EXPECT_NEAR(NormalizeAngle(-3 * M_PI / 2), M_PI / 2, 1e-12);
   EXPECT_NEAR(NormalizeAngle(0.3 + 4 * M_PI), 0.3, 1e-12);
   const Jet2 a = NormalizeAngle(Jet2(7.0, 0));
-  EXPECT_NEAR(a.v[0], 1.0, 1e-12);
+  EXPECT_DOUBLE_EQ(a.a, 7.0 - 2 * M_PI);
+  EXPECT_EQ(a.v[0], 1.0);
+  // The interval is half-open: -pi maps to pi, pi stays.
+  EXPECT_DOUBLE_EQ(NormalizeAngle(-M_PI), M_PI);
+  EXPECT_DOUBLE_EQ(NormalizeAngle(M_PI), M_PI);
+  EXPECT_TRUE(std::isnan(NormalizeAngle(std::nan(""))));
+  // The same values as atan2(sin, cos) away from the boundary.
+  for (double x = -40.0; x < 40.0; x += 0.0137) {
+    const double expected = std::atan2(std::sin(x), std::cos(x));
+    if (std::abs(std::abs(expected) - M_PI) < 1e-9) continue;
+    EXPECT_NEAR(NormalizeAngle(x), expected, 1e-13) << x;
+    EXPECT_GT(NormalizeAngle(x), -M_PI);
+    EXPECT_LE(NormalizeAngle(x), M_PI);
+  }
 }
 
 TEST(PointSegmentDistance, InteriorEndsAndDegenerate) {
