@@ -65,6 +65,35 @@ struct Term {
   int first_pair = 0;
 };
 
+// values[slots[c] + r] += sum_i jk(i, r) jl(i, c) for an off-diagonal block
+// of fixed sizes (row-major m x ta and m x tb Jacobians).
+template <int M, int TA, int TB>
+inline void AddBlockProduct(const double* jk, const double* jl,
+                            const int* slots, double* values) {
+  for (int c = 0; c < TB; ++c) {
+    double* column = values + slots[c];
+    for (int r = 0; r < TA; ++r) {
+      double sum = 0.0;
+      for (int i = 0; i < M; ++i) sum += jk[i * TA + r] * jl[i * TB + c];
+      column[r] += sum;
+    }
+  }
+}
+
+// The upper triangle of a diagonal block: rows r <= c.
+template <int M, int T>
+inline void AddDiagonalBlockProduct(const double* j, const int* slots,
+                                    double* values) {
+  for (int c = 0; c < T; ++c) {
+    double* column = values + slots[c];
+    for (int r = 0; r <= c; ++r) {
+      double sum = 0.0;
+      for (int i = 0; i < M; ++i) sum += j[i * T + r] * j[i * T + c];
+      column[r] += sum;
+    }
+  }
+}
+
 class SparseLmSolver {
  public:
   SparseLmSolver(const OptimizerOptions& options, Graph* graph,
@@ -460,13 +489,26 @@ void SparseLmSolver::Accumulate(const Term& term, const double* r,
       const int tb = blocks_[b].tangent;
       const double* jl = tangent_pointers_[l];
       const int* slots = slots_.data() + pair.slots_begin;
-      for (int c = 0; c < tb; ++c) {
-        double* column = values + slots[c];
-        const int rows = a == b ? c + 1 : ta;
-        for (int rr = 0; rr < rows; ++rr) {
-          double sum = 0.0;
-          for (int i = 0; i < m; ++i) sum += jk[i * ta + rr] * jl[i * tb + c];
-          column[rr] += sum;
+      // Poses (3) and time differences (1) make up the usual blocks.
+      if (kResiduals > 0 && a != b && ta == 3 && tb == 3) {
+        AddBlockProduct<kResiduals, 3, 3>(jk, jl, slots, values);
+      } else if (kResiduals > 0 && a != b && ta == 3 && tb == 1) {
+        AddBlockProduct<kResiduals, 3, 1>(jk, jl, slots, values);
+      } else if (kResiduals > 0 && a != b && ta == 1 && tb == 3) {
+        AddBlockProduct<kResiduals, 1, 3>(jk, jl, slots, values);
+      } else if (kResiduals > 0 && a == b && ta == 3) {
+        AddDiagonalBlockProduct<kResiduals, 3>(jk, slots, values);
+      } else if (kResiduals > 0 && a == b && ta == 1) {
+        AddDiagonalBlockProduct<kResiduals, 1>(jk, slots, values);
+      } else {
+        for (int c = 0; c < tb; ++c) {
+          double* column = values + slots[c];
+          const int rows = a == b ? c + 1 : ta;
+          for (int rr = 0; rr < rows; ++rr) {
+            double sum = 0.0;
+            for (int i = 0; i < m; ++i) sum += jk[i * ta + rr] * jl[i * tb + c];
+            column[rr] += sum;
+          }
         }
       }
     }
