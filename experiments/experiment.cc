@@ -353,19 +353,24 @@ RunTable RunExperiment(const std::vector<RunSpec>& runs, int num_samples,
     for (;;) {
       const size_t i = next.fetch_add(1);
       if (i >= runs.size()) return;
+      const RunSpec& run = runs[i];
+      EpisodeOptions options;
       {
         std::lock_guard<std::mutex> lock(mutex);
         if (error) return;
+        // yaml-cpp nodes share their memory between copies and are not
+        // safe to read from two threads (runs without variants share one
+        // params tree: the predictor ablation crashed in yaml-cpp's
+        // memory merge).  Each episode gets deep copies, made under the
+        // lock.
+        options.params = YAML::Clone(run.params);
+        options.scenario_overrides = YAML::Clone(run.scenario_overrides);
       }
-      const RunSpec& run = runs[i];
-      EpisodeOptions options;
       options.scenario_file = run.scenario_file;
       options.planner = run.planner;
       options.seed = run.seed;
       options.perception = run.perception;
       options.predictor = run.predictor;
-      options.params = run.params;
-      options.scenario_overrides = run.scenario_overrides;
       options.params_source = run.scenario + "/" + run.variant + " params";
       options.num_samples = num_samples;
       if (!runs_directory.empty()) {
