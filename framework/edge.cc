@@ -35,6 +35,15 @@ void EdgeBase::SetWeights(const std::vector<double>& weights) {
   weights_ = weights;
 }
 
+void EdgeBase::SetWeights(std::initializer_list<double> weights) {
+  CHECK_EQ(static_cast<int>(weights.size()), num_residuals_);
+  int i = 0;
+  for (double w : weights) {
+    CHECK(std::isfinite(w) && w >= 0.0) << "weight " << w;
+    weights_[i++] = w;
+  }
+}
+
 void EdgeBase::ScaleWeights(double factor) {
   CHECK(std::isfinite(factor) && factor >= 0.0) << "factor " << factor;
   for (double& w : weights_) w *= factor;
@@ -43,11 +52,7 @@ void EdgeBase::ScaleWeights(double factor) {
 std::unique_ptr<ceres::CostFunction> EdgeBase::MakeCostFunction(
     double weight_scale) const {
   CHECK(std::isfinite(weight_scale) && weight_scale >= 0.0) << weight_scale;
-  std::vector<double> sqrt_weights(weights_.size());
-  for (size_t i = 0; i < weights_.size(); ++i) {
-    sqrt_weights[i] = std::sqrt(weights_[i] * weight_scale);
-  }
-  return MakeWeightedCostFunction(sqrt_weights);
+  return MakeWeightedCostFunction(weights_, weight_scale);
 }
 
 std::vector<double> EdgeBase::ComputeError() const {

@@ -2,6 +2,7 @@
 #define MPTEB_FRAMEWORK_EDGE_H_
 
 #include <array>
+#include <initializer_list>
 #include <cmath>
 #include <memory>
 #include <tuple>
@@ -54,6 +55,9 @@ class EdgeBase {
   // Same weight on every residual.
   void SetWeight(double weight);
   void SetWeights(const std::vector<double>& weights);
+  // Same, without a temporary vector (the planners set weights on every
+  // edge of every outer iteration).
+  void SetWeights(std::initializer_list<double> weights);
   // Multiplies every weight (teb's weight_adapt_factor, ablation scales).
   void ScaleWeights(double factor);
   const std::vector<double>& weights() const { return weights_; }
@@ -75,8 +79,9 @@ class EdgeBase {
   double Cost() const;
 
  protected:
+  // The cost function with residual i scaled by sqrt(weights[i] * scale).
   virtual std::unique_ptr<ceres::CostFunction> MakeWeightedCostFunction(
-      const std::vector<double>& sqrt_weights) const = 0;
+      const std::vector<double>& weights, double scale) const = 0;
 
  private:
   std::vector<VertexBase*> vertices_;
@@ -130,10 +135,12 @@ class Edge : public EdgeBase {
   }
 
   std::unique_ptr<ceres::CostFunction> MakeWeightedCostFunction(
-      const std::vector<double>& sqrt_weights) const override {
+      const std::vector<double>& weights, double scale) const override {
     using Weighted = internal::WeightedFunctor<Functor, kNumResiduals>;
     std::array<double, kNumResiduals> w;
-    std::copy(sqrt_weights.begin(), sqrt_weights.end(), w.begin());
+    for (int i = 0; i < kNumResiduals; ++i) {
+      w[i] = std::sqrt(weights[i] * scale);
+    }
     return std::make_unique<ceres::AutoDiffCostFunction<
         Weighted, kNumResiduals, VertexTypes::kDimension...>>(
         new Weighted(functor_, w));
