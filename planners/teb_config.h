@@ -82,9 +82,11 @@ struct TebConfig {
   // mpteb's own: with several classes, every band first gets this many
   // outer iterations, the selection (with the hysteresis above) is made on
   // those costs, and only the selected band gets the remaining ones (the
-  // next best if it then collides).  0: every band is optimised in full, as
-  // teb does.  Measured on the standard scene: see README, performance.
-  int selection_screening_iterations = 1;
+  // next best if it then collides).  0 (default): every band is optimised
+  // in full, as teb does.  1 makes the standard scene 1.4x faster with the
+  // same band, but in closed loop against people who do not yield it picks
+  // worse classes (planners/README.md, screening), so it is opt-in.
+  int selection_screening_iterations = 0;
 
   // Recovery.
   bool oscillation_recovery = true;

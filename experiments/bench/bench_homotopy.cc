@@ -19,8 +19,7 @@
 namespace mpteb {
 namespace {
 
-void BM_HomotopyStandardScene(benchmark::State& state) {
-  const Scene scene = StandardScene();
+void RunHomotopyColdPlans(benchmark::State& state, const Scene& scene) {
   const int threads = static_cast<int>(state.range(0));
   PlanResult result;
   std::unique_ptr<HomotopyTebPlanner> planner;
@@ -45,7 +44,27 @@ void BM_HomotopyStandardScene(benchmark::State& state) {
   state.counters["poses"] = static_cast<double>(result.trajectory.size());
   state.counters["ok"] = result.status == PlanStatus::kOk ? 1.0 : 0.0;
 }
+
+// The defaults: every band optimised in full (teb's way).
+void BM_HomotopyStandardScene(benchmark::State& state) {
+  RunHomotopyColdPlans(state, StandardScene());
+}
 BENCHMARK(BM_HomotopyStandardScene)
+    ->ArgName("threads")
+    ->Arg(1)
+    ->Arg(2)
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime();
+
+// selection_screening_iterations 1: every band one outer iteration, the
+// selected one the rest (opt-in; see planners/README.md for what it costs
+// in closed loop).
+void BM_HomotopyStandardSceneScreened(benchmark::State& state) {
+  Scene scene = StandardScene();
+  scene.config.selection_screening_iterations = 1;
+  RunHomotopyColdPlans(state, scene);
+}
+BENCHMARK(BM_HomotopyStandardSceneScreened)
     ->ArgName("threads")
     ->Arg(1)
     ->Arg(2)

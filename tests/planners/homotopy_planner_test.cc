@@ -316,7 +316,8 @@ TEST(HomotopyTebPlanner, WarmStartKeepsTheChosenBandAsACandidate) {
 }
 
 TEST(HomotopyTebPlanner, EdgeHookReachesEveryBand) {
-  const Scene scene = StandardScene();
+  Scene scene = StandardScene();
+  scene.config.selection_screening_iterations = 1;
   HomotopyTebPlanner planner(scene.config, nullptr, 2);
   std::mutex mutex;
   std::set<const TimedElasticBand*> bands;
@@ -342,11 +343,11 @@ TEST(HomotopyTebPlanner, EdgeHookReachesEveryBand) {
 }
 
 TEST(HomotopyTebPlanner, ScreeningFinishesOnlyTheSelectedBand) {
-  const Scene scene = StandardScene();
-  ASSERT_EQ(scene.config.selection_screening_iterations, 1);
-  HomotopyTebPlanner screened(scene.config, nullptr, 1);
+  Scene scene = StandardScene();
   TebConfig full_config = scene.config;
-  full_config.selection_screening_iterations = 0;
+  ASSERT_EQ(full_config.selection_screening_iterations, 0);  // the default
+  scene.config.selection_screening_iterations = 1;
+  HomotopyTebPlanner screened(scene.config, nullptr, 1);
   HomotopyTebPlanner full(full_config, nullptr, 1);
   const PlanResult a = screened.Plan(scene.request);
   const PlanResult b = full.Plan(scene.request);
@@ -387,6 +388,7 @@ TEST(HomotopyTebPlanner, ScreeningFallsBackWhenTheSelectedBandCollides) {
       obstacles.push_back(Obstacle::Point(x(rng), y(rng)));
     }
     TebConfig config;
+    config.selection_screening_iterations = 1;
     HomotopyTebPlanner planner(config);
     const PlanResult result = planner.Plan(Request(obstacles));
     const std::vector<CandidateBand>& c = planner.candidates();
