@@ -1,6 +1,7 @@
 #include "experiments/experiment.h"
 #include "experiments/table1.h"
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -197,6 +198,53 @@ TEST(Experiment, RunsCsvRoundTripsAndShardsMerge) {
   std::ofstream((dir / "bad.csv").string()) << "run,scenario\n1,2\n";
   EXPECT_THROW(ReadRunsCsv((dir / "bad.csv").string()), InputError);
   fs::remove_all(dir);
+}
+
+// Runs without variants share one params tree, and yaml-cpp nodes are not
+// safe to read from two threads (the predictor ablation crashed in
+// yaml-cpp's memory merge): each episode must get its own copy.  Parallel
+// and serial runs then give the same rows.
+TEST(Experiment, ParallelRunsShareOneParamsTreeSafely) {
+  // Many short episodes holding one params tree and one overrides tree (as
+  // runs without variants do), so that the two workers read them at the
+  // same time over and over.
+  const YAML::Node params = YAML::LoadFile(
+      std::string(MPTEB_SOURCE_DIR) + "/experiments/table1_params.yaml");
+  const YAML::Node overrides = YAML::Load("{simulation: {duration: 0.3}}");
+  std::vector<RunSpec> runs;
+  for (int i = 0; i < 200; ++i) {
+    RunSpec run;
+    run.index = i;
+    run.scenario_file = std::string(MPTEB_SOURCE_DIR) +
+                        "/tests/experiments/fixtures/empty_world.yaml";
+    run.scenario = "empty_world";
+    run.planner = i % 2 == 0 ? "dwa" : "teb";
+    run.variant = "default";
+    run.predictor = "cv";
+    run.perception = "gt";
+    run.seed = 1 + i % 3;
+    run.params = params;
+    run.scenario_overrides = overrides;
+    runs.push_back(run);
+  }
+  const RunTable parallel = RunExperiment(runs, 3, 2, "");
+  const RunTable serial = RunExperiment(runs, 3, 1, "");
+  ASSERT_EQ(parallel.rows.size(), runs.size());
+  ASSERT_EQ(serial.rows.size(), runs.size());
+  const auto& names = parallel.metric_names;
+  const size_t success =
+      std::find(names.begin(), names.end(), "success") - names.begin();
+  const size_t length =
+      std::find(names.begin(), names.end(), "path_length_m") - names.begin();
+  ASSERT_LT(success, names.size());
+  ASSERT_LT(length, names.size());
+  for (size_t i = 0; i < runs.size(); ++i) {
+    EXPECT_EQ(parallel.rows[i].metrics[success],
+              serial.rows[i].metrics[success])
+        << i;
+    EXPECT_EQ(parallel.rows[i].metrics[length], serial.rows[i].metrics[length])
+        << i;
+  }
 }
 
 // table1.csv's first columns are a contract other tools read.
