@@ -1,11 +1,11 @@
 #include "experiments/experiment.h"
-#include "experiments/table1.h"
 
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
 
+#include "experiments/table1.h"
 #include "framework/input_error.h"
 #include "gtest/gtest.h"
 
@@ -208,8 +208,8 @@ TEST(Experiment, ParallelRunsShareOneParamsTreeSafely) {
   // Many short episodes holding one params tree and one overrides tree (as
   // runs without variants do), so that the two workers read them at the
   // same time over and over.
-  const YAML::Node params = YAML::LoadFile(
-      std::string(MPTEB_SOURCE_DIR) + "/experiments/table1_params.yaml");
+  const YAML::Node params = YAML::LoadFile(std::string(MPTEB_SOURCE_DIR) +
+                                           "/experiments/table1_params.yaml");
   const YAML::Node overrides = YAML::Load("{simulation: {duration: 0.3}}");
   std::vector<RunSpec> runs;
   for (int i = 0; i < 200; ++i) {
