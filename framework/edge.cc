@@ -30,17 +30,19 @@ void EdgeBase::SetWeight(double weight) {
 }
 
 void EdgeBase::SetWeights(const std::vector<double>& weights) {
-  CHECK_EQ(static_cast<int>(weights.size()), num_residuals_);
-  for (double w : weights) CHECK(std::isfinite(w) && w >= 0.0) << "weight " << w;
-  weights_ = weights;
+  AssignWeights(weights.data(), weights.size());
 }
 
 void EdgeBase::SetWeights(std::initializer_list<double> weights) {
-  CHECK_EQ(static_cast<int>(weights.size()), num_residuals_);
-  int i = 0;
-  for (double w : weights) {
-    CHECK(std::isfinite(w) && w >= 0.0) << "weight " << w;
-    weights_[i++] = w;
+  AssignWeights(weights.begin(), weights.size());
+}
+
+void EdgeBase::AssignWeights(const double* weights, size_t count) {
+  CHECK_EQ(static_cast<int>(count), num_residuals_);
+  for (size_t i = 0; i < count; ++i) {
+    CHECK(std::isfinite(weights[i]) && weights[i] >= 0.0)
+        << "weight " << weights[i];
+    weights_[i] = weights[i];
   }
 }
 

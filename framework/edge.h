@@ -84,6 +84,9 @@ class EdgeBase {
       const std::vector<double>& weights, double scale) const = 0;
 
  private:
+  // CHECKs count == NumResiduals() and every weight finite and >= 0.
+  void AssignWeights(const double* weights, size_t count);
+
   std::vector<VertexBase*> vertices_;
   int num_residuals_;
   std::vector<double> weights_;

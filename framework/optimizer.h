@@ -14,9 +14,10 @@ struct OptimizerOptions {
   enum class Strategy { kLevenbergMarquardt, kDogleg };
   Strategy strategy = Strategy::kLevenbergMarquardt;
   // Who runs Levenberg-Marquardt: ceres::Solve, or SolveSparseLm (Ceres'
-  // LM loop on the graph with an Eigen sparse LDLT; single-threaded,
-  // several times faster on small chain-like graphs, see sparse_lm.h).
-  // Dogleg always runs in Ceres.
+  // LM loop on the graph with a banded Cholesky, or Eigen's sparse LDL^T
+  // for wide graphs; single-threaded, several times faster on chain-like
+  // graphs, see sparse_lm.h).  Dogleg and bounded vertices always run in
+  // Ceres.
   enum class Backend { kCeres, kSparseLm };
   Backend backend = Backend::kCeres;
   ceres::LinearSolverType linear_solver = ceres::SPARSE_NORMAL_CHOLESKY;

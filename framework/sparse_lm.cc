@@ -25,8 +25,8 @@ constexpr double kMaxRadius = 1e16;
 constexpr double kMinRadius = 1e-32;
 constexpr double kMinRelativeDecrease = 1e-3;
 constexpr int kMaxConsecutiveInvalidSteps = 5;
-// Largest half-bandwidth factorised as a dense band (a TEB band's is
-// about 11: a pose, dT, pose, dT, pose acceleration edge).
+// Largest half-bandwidth factorised as a dense band (a TEB band's is 10:
+// an acceleration edge spans pose, dT, pose, dT, pose).
 constexpr int kMaxBandwidth = 48;
 
 using SparseMatrix = Eigen::SparseMatrix<double, Eigen::ColMajor, int>;
@@ -106,7 +106,7 @@ class SparseLmSolver {
   void OrderBlocks();
   void BuildPattern();
   // Cost at the vertices' current values (and, with `linearize`, J^T J into
-  // hessian_ and J^T r into gradient_).  False if any edge could not be
+  // values_ and J^T r into gradient_).  False if any edge could not be
   // evaluated or gave a non-finite value.
   bool Evaluate(bool linearize, double* cost);
   // Adds one term's J^T r and J^T J (tangent Jacobians in
@@ -141,7 +141,6 @@ class SparseLmSolver {
   std::vector<double> candidate_term_costs_;
   int num_parameters_ = 0;
   int max_residuals_ = 0;
-  int max_ambient_ = 0;
 
   // J^T J's upper triangle, in one of two storages that the slots index:
   // banded (band_, when the half-bandwidth after OrderBlocks() is at most
@@ -202,7 +201,6 @@ void SparseLmSolver::BuildTerms() {
     for (VertexBase* v : edge->vertices()) {
       parameters_.push_back(v->data());
       vertex_ambient_.push_back(v->Dimension());
-      max_ambient_ = std::max(max_ambient_, v->Dimension());
       if (v->fixed()) {
         vertex_blocks_.push_back(-1);
         continue;

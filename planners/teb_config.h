@@ -83,8 +83,8 @@ struct TebConfig {
   // outer iterations, the selection (with the hysteresis above) is made on
   // those costs, and only the selected band gets the remaining ones (the
   // next best if it then collides).  0 (default): every band is optimised
-  // in full, as teb does.  1 makes the standard scene 1.4x faster with the
-  // same band, but in closed loop against people who do not yield it picks
+  // in full, as teb does.  1 makes the standard scene 1.8x faster (2
+  // threads) with the same band, but in closed loop against people who do not yield it picks
   // worse classes (planners/README.md, screening), so it is opt-in.
   int selection_screening_iterations = 0;
 
