@@ -3,7 +3,10 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <deque>
+#include <functional>
 #include <limits>
+#include <mutex>
 #include <utility>
 
 #include "glog/logging.h"
@@ -53,6 +56,54 @@ std::vector<Pose2d> PathPoses(const std::vector<Eigen::Vector2d>& points,
   poses.front() = request.start;
   poses.back() = request.goal;
   return poses;
+}
+
+// Runs outer iterations [first[j], last[j]) of every band j, calling
+// step(j, i) for iteration i, on up to num_threads threads.  One task is one
+// outer iteration, taken first-in first-out and its successor queued at the
+// back, so the bands interleave: 5 bands of 4 iterations on 2 threads take
+// 10 iteration times, where one task per band takes 12 (3 bands on one
+// thread).  A band stops at its first failed step.  Each band's iterations
+// run in order, so the result is the same on any number of threads.
+void RunOuterIterations(const std::vector<int>& first,
+                        const std::vector<int>& last, int num_threads,
+                        const std::function<bool(size_t, int)>& step) {
+  CHECK_EQ(first.size(), last.size());
+  std::deque<std::pair<size_t, int>> queue;
+  for (size_t j = 0; j < first.size(); ++j) {
+    if (first[j] < last[j]) queue.emplace_back(j, first[j]);
+  }
+  if (num_threads <= 1 || queue.size() <= 1) {
+    while (!queue.empty()) {
+      const auto [j, i] = queue.front();
+      queue.pop_front();
+      if (step(j, i) && i + 1 < last[j]) queue.emplace_back(j, i + 1);
+    }
+    return;
+  }
+  std::mutex mutex;
+  // A worker leaves when the queue is empty: every band left is then
+  // running on another worker, which queues its successor itself.
+  auto worker = [&](int) {
+    for (;;) {
+      std::pair<size_t, int> task;
+      {
+        std::lock_guard<std::mutex> lock(mutex);
+        if (queue.empty()) return;
+        task = queue.front();
+        queue.pop_front();
+      }
+      const auto [j, i] = task;
+      if (step(j, i) && i + 1 < last[j]) {
+        std::lock_guard<std::mutex> lock(mutex);
+        queue.emplace_back(j, i + 1);
+      }
+    }
+  };
+  const int workers =
+      std::min(num_threads, static_cast<int>(first.size()));
+  tbb::task_arena arena(workers);
+  arena.execute([&] { tbb::parallel_for(0, workers, worker); });
 }
 
 }  // namespace
@@ -240,8 +291,8 @@ PlanResult HomotopyTebPlanner::Plan(const PlanRequest& request) {
           ? std::min(config_.selection_screening_iterations, outer)
           : outer;
   for (const Job& job : jobs) Optimizer(job.optimizer);
-  std::vector<char> solver_ok(jobs.size(), 0);
-  auto run_job = [&](size_t j) {
+  std::vector<char> solver_ok(jobs.size(), 1);
+  auto prepare_job = [&](size_t j) {
     const Job& job = jobs[j];
     TebBandOptimizer* optimizer = optimizers_[job.optimizer].get();
     optimizer->SetEdgeConfig(edge_config_);
@@ -260,16 +311,15 @@ PlanResult HomotopyTebPlanner::Plan(const PlanRequest& request) {
     optimizer->SetViaPoints(request.via_points);
     optimizer->SetStartVelocity(request.start_v, request.start_omega);
     optimizer->SetPreferredRotation(0);
-    solver_ok[j] = optimizer->OptimizeIterations(0, screen) ? 1 : 0;
   };
-  if (num_threads_ <= 1 || jobs.size() <= 1) {
-    for (size_t j = 0; j < jobs.size(); ++j) run_job(j);
-  } else {
-    tbb::task_arena arena(num_threads_);
-    arena.execute([&] {
-      tbb::parallel_for(size_t{0}, jobs.size(), [&](size_t j) { run_job(j); });
-    });
-  }
+  RunOuterIterations(
+      std::vector<int>(jobs.size(), 0), std::vector<int>(jobs.size(), screen),
+      num_threads_, [&](size_t j, int i) {
+        if (i == 0) prepare_job(j);
+        TebBandOptimizer* optimizer = optimizers_[jobs[j].optimizer].get();
+        solver_ok[j] = optimizer->OptimizeIterations(i, i + 1) ? 1 : 0;
+        return solver_ok[j] != 0;
+      });
 
   // Read out, drop duplicates, select.
   auto read_out = [&](const TebBandOptimizer& optimizer, CandidateBand* c) {
