@@ -57,6 +57,25 @@ std::unique_ptr<ceres::CostFunction> EdgeBase::MakeCostFunction(
   return MakeWeightedCostFunction(weights_, weight_scale);
 }
 
+bool EdgeBase::EvaluateWeighted(const double* sqrt_weights,
+                                double const* const* parameters,
+                                double* residuals, double** jacobians) const {
+  const std::unique_ptr<ceres::CostFunction> error = MakeErrorFunction();
+  if (!error->Evaluate(parameters, residuals, jacobians)) return false;
+  const std::vector<int32_t>& sizes = error->parameter_block_sizes();
+  for (int i = 0; i < num_residuals_; ++i) {
+    residuals[i] *= sqrt_weights[i];
+    if (jacobians == nullptr) continue;
+    for (size_t k = 0; k < sizes.size(); ++k) {
+      if (jacobians[k] == nullptr) continue;
+      for (int c = 0; c < sizes[k]; ++c) {
+        jacobians[k][i * sizes[k] + c] *= sqrt_weights[i];
+      }
+    }
+  }
+  return true;
+}
+
 std::vector<double> EdgeBase::ComputeError() const {
   std::vector<double> error(num_residuals_);
   ComputeError(error.data());

@@ -72,6 +72,16 @@ class EdgeBase {
   // Cost function of the bare functor: residuals are the error e.
   virtual std::unique_ptr<ceres::CostFunction> MakeErrorFunction() const = 0;
 
+  // Residuals sqrt_weights[i] * e_i at `parameters` and, when jacobians is
+  // not null, their Jacobians (row-major, one per vertex; a null entry is
+  // skipped), as MakeCostFunction's Evaluate, but without building a
+  // ceres::CostFunction: SolveSparseLm calls it for every term of every
+  // solve.  Edge<> evaluates its functor by autodiff in place; this default
+  // goes through MakeErrorFunction().
+  virtual bool EvaluateWeighted(const double* sqrt_weights,
+                                double const* const* parameters,
+                                double* residuals, double** jacobians) const;
+
   // e at the vertices' current values.
   virtual void ComputeError(double* error) const = 0;
   std::vector<double> ComputeError() const;
@@ -116,6 +126,27 @@ class WeightedFunctor {
   std::array<double, kNumResiduals> sqrt_weights_;
 };
 
+// WeightedFunctor on a borrowed functor and borrowed weights, for an
+// evaluation in place (no copy of the functor, which may hold vectors).
+template <typename Functor, int kNumResiduals>
+class BorrowedWeightedFunctor {
+ public:
+  BorrowedWeightedFunctor(const Functor* functor, const double* sqrt_weights)
+      : functor_(functor), sqrt_weights_(sqrt_weights) {}
+
+  template <typename... Args>
+  bool operator()(Args... args) const {
+    if (!(*functor_)(args...)) return false;
+    auto* residuals = std::get<sizeof...(Args) - 1>(std::make_tuple(args...));
+    for (int i = 0; i < kNumResiduals; ++i) residuals[i] *= sqrt_weights_[i];
+    return true;
+  }
+
+ private:
+  const Functor* functor_;
+  const double* sqrt_weights_;
+};
+
 }  // namespace internal
 
 // An edge whose error is Functor, a Ceres autodiff functor:
@@ -153,6 +184,23 @@ class Edge : public EdgeBase {
     return std::make_unique<ceres::AutoDiffCostFunction<
         Functor, kNumResiduals, VertexTypes::kDimension...>>(
         new Functor(functor_));
+  }
+
+  // What ceres::AutoDiffCostFunction::Evaluate does, on the edge's own
+  // functor.
+  bool EvaluateWeighted(const double* sqrt_weights,
+                        double const* const* parameters, double* residuals,
+                        double** jacobians) const override {
+    using Dims =
+        ceres::internal::StaticParameterDims<VertexTypes::kDimension...>;
+    const internal::BorrowedWeightedFunctor<Functor, kNumResiduals> weighted(
+        &functor_, sqrt_weights);
+    if (jacobians == nullptr) {
+      return ceres::internal::VariadicEvaluate<Dims>(weighted, parameters,
+                                                     residuals);
+    }
+    return ceres::internal::AutoDifferentiate<kNumResiduals, Dims>(
+        weighted, parameters, kNumResiduals, residuals, jacobians);
   }
 
   using EdgeBase::ComputeError;

@@ -57,9 +57,9 @@ struct Pair {
 // in the order the accumulation loop visits them, from first_pair on.
 struct Term {
   const EdgeBase* edge = nullptr;
-  std::unique_ptr<ceres::CostFunction> cost;
   std::unique_ptr<ceres::LossFunction> loss;
   int num_residuals = 0;
+  int first_weight = 0;  // sqrt(w_i * scale) in sqrt_weights_
   int first_vertex = 0;
   int num_vertices = 0;
   int first_pair = 0;
@@ -138,6 +138,7 @@ class SparseLmSolver {
   std::vector<int> neighbours_first_;
   std::vector<int> neighbours_;
   std::vector<double> term_costs_;
+  std::vector<double> sqrt_weights_;
   std::vector<double> candidate_term_costs_;
   int num_parameters_ = 0;
   int max_residuals_ = 0;
@@ -186,13 +187,16 @@ void SparseLmSolver::BuildTerms() {
   for (const auto& v : graph_->vertices()) max_id = std::max(max_id, v->id());
   std::vector<int> block_of(max_id + 1, -1);
   terms_.reserve(graph_->NumEdges());
+  sqrt_weights_.reserve(3 * graph_->NumEdges());
   for (const auto& edge : graph_->edges()) {
     const char* name = edge->Name();
     if (config_ != nullptr && !config_->Enabled(name)) continue;
     const double scale = config_ == nullptr ? 1.0 : config_->WeightScale(name);
     Term term;
     term.edge = edge.get();
-    term.cost = edge->MakeCostFunction(scale);
+    CHECK(std::isfinite(scale) && scale >= 0.0) << name << ": scale " << scale;
+    term.first_weight = static_cast<int>(sqrt_weights_.size());
+    for (double w : edge->weights()) sqrt_weights_.push_back(std::sqrt(w * scale));
     term.loss.reset(edge->loss().MakeLossFunction());
     term.num_residuals = edge->NumResiduals();
     term.first_vertex = static_cast<int>(parameters_.size());
@@ -565,8 +569,9 @@ bool SparseLmSolver::Evaluate(bool linearize, double* cost) {
       jacobians = jacobian_pointers.data();
     }
     double* r = residuals_.data();
-    if (!term.cost->Evaluate(parameters_.data() + term.first_vertex, r,
-                             jacobians)) {
+    if (!term.edge->EvaluateWeighted(sqrt_weights_.data() + term.first_weight,
+                                     parameters_.data() + term.first_vertex, r,
+                                     jacobians)) {
       return false;
     }
     double squared_norm = 0.0;

@@ -113,6 +113,7 @@ std::string CandidateBand::Status() const {
   if (!solver_ok) return "solver-failed";
   if (collides) return "collides";
   if (duplicate) return "duplicate";
+  if (screened_out) return "screened-out";
   return "candidate";
 }
 
@@ -133,7 +134,7 @@ int SelectCandidate(const TebConfig& config,
       factor = config.selection_prefer_initial_plan;
     }
     c.selection_cost = c.cost * factor;
-    if (!c.solver_ok || c.collides || c.duplicate) continue;
+    if (!c.solver_ok || c.collides || c.duplicate || c.screened_out) continue;
     const double cost = std::isfinite(c.selection_cost)
                             ? c.selection_cost
                             : std::numeric_limits<double>::infinity();
@@ -158,8 +159,11 @@ void MarkDuplicateClasses(std::vector<CandidateBand>* candidates) {
   };
   for (size_t i = 0; i < c.size(); ++i) c[i].duplicate = false;
   for (size_t i = 0; i < c.size(); ++i) {
+    if (c[i].screened_out) continue;
     for (size_t j = 0; j < c.size(); ++j) {
-      if (i == j || c[i].signature != c[j].signature) continue;
+      if (i == j || c[j].screened_out || c[i].signature != c[j].signature) {
+        continue;
+      }
       // Ties by index, so exactly one of each class stays.
       if (better(c[j], c[i]) || (!better(c[i], c[j]) && j < i)) {
         c[i].duplicate = true;
@@ -330,13 +334,28 @@ PlanResult HomotopyTebPlanner::Plan(const PlanRequest& request) {
     c->signature = ComputeHSignature(BandPoints(optimizer.band()), charges);
     c->initial_plan_class = c->signature == initial_signature;
   };
-  // Finishes a screened band: the remaining outer iterations.
-  auto finish = [&](CandidateBand* c) {
-    if (c->outer_iterations >= outer) return;
-    TebBandOptimizer* optimizer = optimizers_[c->optimizer_index].get();
-    c->solver_ok = optimizer->OptimizeIterations(c->outer_iterations, outer);
-    c->outer_iterations = outer;
-    read_out(*optimizer, c);
+  // Finishes screened bands: the remaining outer iterations, interleaved
+  // on the threads like the screening.
+  auto finish = [&](const std::vector<int>& which) {
+    std::vector<int> first, last;
+    for (int i : which) {
+      first.push_back(candidates_[i].outer_iterations);
+      last.push_back(outer);
+    }
+    std::vector<char> ok(which.size(), 1);
+    RunOuterIterations(first, last, num_threads_, [&](size_t k, int i) {
+      TebBandOptimizer* optimizer =
+          optimizers_[candidates_[which[k]].optimizer_index].get();
+      ok[k] = optimizer->OptimizeIterations(i, i + 1) ? 1 : 0;
+      return ok[k] != 0;
+    });
+    for (size_t k = 0; k < which.size(); ++k) {
+      CandidateBand& c = candidates_[which[k]];
+      c.solver_ok = ok[k] != 0;
+      c.outer_iterations = outer;
+      c.screened_out = false;
+      read_out(*optimizers_[c.optimizer_index], &c);
+    }
   };
   for (size_t j = 0; j < jobs.size(); ++j) {
     const Job& job = jobs[j];
@@ -360,13 +379,35 @@ PlanResult HomotopyTebPlanner::Plan(const PlanRequest& request) {
   }
   MarkDuplicateClasses(&candidates_);
   chosen_ = SelectCandidate(config_, &candidates_);
-  // Selected on the screened costs: finish the selected band; if it then
-  // collides (or the solver fails), the next one on the screened costs.
-  while (chosen_ >= 0 && candidates_[chosen_].outer_iterations < outer) {
-    CandidateBand& c = candidates_[chosen_];
-    finish(&c);
-    if (c.solver_ok && !c.collides) break;
+  if (screen < outer) {
+    // Screened: the selection_screening_keep best by the screened selection
+    // costs are finished and selected among; if all of them collide, the
+    // next best one, until one does not or none is left.
+    std::vector<int> order;
+    for (size_t i = 0; i < candidates_.size(); ++i) {
+      const CandidateBand& c = candidates_[i];
+      if (c.solver_ok && !c.collides && !c.duplicate) {
+        order.push_back(static_cast<int>(i));
+      }
+    }
+    auto key = [&](int i) {
+      const double cost = candidates_[i].selection_cost;
+      return std::isfinite(cost) ? cost
+                                 : std::numeric_limits<double>::infinity();
+    };
+    std::stable_sort(order.begin(), order.end(),
+                     [&](int a, int b) { return key(a) < key(b); });
+    for (CandidateBand& c : candidates_) c.screened_out = true;
+    const size_t keep = std::min(
+        order.size(), static_cast<size_t>(config_.selection_screening_keep));
+    finish(std::vector<int>(order.begin(), order.begin() + keep));
+    MarkDuplicateClasses(&candidates_);
     chosen_ = SelectCandidate(config_, &candidates_);
+    for (size_t next = keep; chosen_ < 0 && next < order.size(); ++next) {
+      finish({order[next]});
+      MarkDuplicateClasses(&candidates_);
+      chosen_ = SelectCandidate(config_, &candidates_);
+    }
   }
   if (chosen_ < 0) {
     // Nothing usable: report the cheapest band that the solver finished (it
@@ -380,7 +421,7 @@ PlanResult HomotopyTebPlanner::Plan(const PlanRequest& request) {
     }
     if (chosen_ < 0) chosen_ = 0;
     candidates_[chosen_].chosen = true;
-    finish(&candidates_[chosen_]);
+    if (candidates_[chosen_].outer_iterations < outer) finish({chosen_});
   }
   const CandidateBand& chosen = candidates_[chosen_];
   const TebBandOptimizer& optimizer = *optimizers_[chosen.optimizer_index];

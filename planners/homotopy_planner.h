@@ -47,6 +47,9 @@ struct CandidateBand {
   bool initial_plan_class = false;
   // No class was found; this is teb's straight-line fallback.
   bool fallback = false;
+  // Screening left it unfinished (not among the selection_screening_keep
+  // best after the screening iterations); not selectable.
+  bool screened_out = false;
   bool chosen = false;
   // Which of the planner's band optimisers holds it (internal).
   int optimizer_index = 0;
@@ -61,7 +64,8 @@ struct CandidateBand {
 };
 
 // teb's selectBestTeb on finished candidates: among those that the solver
-// finished, that do not collide and are not duplicates, the lowest of
+// finished, that do not collide, are not duplicates and not screened out,
+// the lowest of
 // cost * selection_cost_hysteresis (the class in use) or
 // cost * selection_prefer_initial_plan (the initial plan's class) or cost.
 // Sets selection_cost of every candidate and chosen of the winner; returns
@@ -70,7 +74,8 @@ int SelectCandidate(const TebConfig& config,
                     std::vector<CandidateBand>* candidates);
 
 // Marks duplicate every candidate whose class another one holds better
-// (collision-free before colliding, then cheaper; ties by order).
+// (collision-free before colliding, then cheaper; ties by order).  Screened-
+// out candidates take no part (their costs are not comparable).
 void MarkDuplicateClasses(std::vector<CandidateBand>* candidates);
 
 // TEB with homotopy-class planning (teb_local_planner's HomotopyClassPlanner

@@ -94,6 +94,8 @@ const std::vector<Field>& Fields() {
       {"h_signature_threshold", &TebConfig::h_signature_threshold, 0, 1000},
       {"selection_screening_iterations",
        &TebConfig::selection_screening_iterations, 0, 100},
+      {"selection_screening_keep", &TebConfig::selection_screening_keep, 1,
+       100},
       {"oscillation_recovery", &TebConfig::oscillation_recovery},
       {"oscillation_v_eps", &TebConfig::oscillation_v_eps, 0, 1},
       {"oscillation_omega_eps", &TebConfig::oscillation_omega_eps, 0, 1},

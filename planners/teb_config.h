@@ -87,6 +87,11 @@ struct TebConfig {
   // threads) with the same band, but in closed loop against people who do not yield it picks
   // worse classes (planners/README.md, screening), so it is opt-in.
   int selection_screening_iterations = 0;
+  // With screening, how many of the best screened bands (by the selection
+  // cost, collision-free, not duplicates) get the remaining iterations; the
+  // selection is then made among those finished (the next screened ones are
+  // finished only if all of these collide).
+  int selection_screening_keep = 1;
 
   // Recovery.
   bool oscillation_recovery = true;

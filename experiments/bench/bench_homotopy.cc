@@ -56,18 +56,23 @@ BENCHMARK(BM_HomotopyStandardScene)
     ->Unit(benchmark::kMillisecond)
     ->UseRealTime();
 
-// selection_screening_iterations 1: every band one outer iteration, the
-// selected one the rest (opt-in; see planners/README.md for what it costs
-// in closed loop).
+// Screening: every band range(1) outer iterations
+// (selection_screening_iterations), the range(2) best
+// (selection_screening_keep) the rest, range(0) threads.
 void BM_HomotopyStandardSceneScreened(benchmark::State& state) {
   Scene scene = StandardScene();
-  scene.config.selection_screening_iterations = 1;
+  scene.config.selection_screening_iterations =
+      static_cast<int>(state.range(1));
+  scene.config.selection_screening_keep = static_cast<int>(state.range(2));
   RunHomotopyColdPlans(state, scene);
 }
 BENCHMARK(BM_HomotopyStandardSceneScreened)
-    ->ArgName("threads")
-    ->Arg(1)
-    ->Arg(2)
+    ->ArgNames({"threads", "iterations", "keep"})
+    ->Args({1, 1, 1})
+    ->Args({2, 1, 1})
+    ->Args({1, 2, 2})
+    ->Args({2, 2, 2})
+    ->Args({2, 1, 2})
     ->Unit(benchmark::kMillisecond)
     ->UseRealTime();
 

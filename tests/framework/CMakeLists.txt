@@ -1,6 +1,7 @@
 mpteb_add_test(framework_test
   SOURCES
     edge_config_test.cc
+    edge_evaluate_test.cc
     edge_registry_test.cc
     edge_test_kit_test.cc
     geometry_test.cc
