@@ -116,6 +116,13 @@ int RunPlan(const PlanOptions& options) {
       if (c.warm_start) notes += " warm";
       if (c.initial_plan_class) notes += " initial-plan";
       if (c.fallback) notes += " fallback";
+      // A screened-out band's cost is after fewer outer iterations; it
+      // does not compare with the finished ones.
+      if (c.outer_iterations < scene.config.no_outer_iterations) {
+        notes += " after " + std::to_string(c.outer_iterations) + " of " +
+                 std::to_string(scene.config.no_outer_iterations) +
+                 " outer iterations";
+      }
       std::printf("class %d: cost %.6g %s clearance %.4f h [%s]%s\n",
                   static_cast<int>(i), c.cost, c.Status().c_str(), c.clearance,
                   HSignatureString(c.signature).c_str(), notes.c_str());

@@ -23,6 +23,7 @@ mpteb_add_library(planners
     dwa_planner.cc
     h_signature.cc
     homotopy_planner.cc
+    initial_path.cc
     mpteb_config.cc
     mpteb_planner.cc
     planner.cc
@@ -38,6 +39,7 @@ mpteb_add_library(planners
     dwa_planner.h
     h_signature.h
     homotopy_planner.h
+    initial_path.h
     mpteb_config.h
     mpteb_planner.h
     planner.h

@@ -13,6 +13,7 @@
 #include "oneapi/tbb/parallel_for.h"
 #include "oneapi/tbb/task_arena.h"
 #include "planners/band_checks.h"
+#include "planners/initial_path.h"
 #include "planners/teb_planner.h"
 
 namespace mpteb {
@@ -36,26 +37,6 @@ std::vector<Eigen::Vector2d> InitialPlan(const PlanRequest& request) {
   }
   plan.push_back(request.goal.position());
   return plan;
-}
-
-// A visibility-graph path as a global plan (headings along the path; the
-// band overwrites inner headings anyway when
-// global_plan_overwrite_orientation).
-std::vector<Pose2d> PathPoses(const std::vector<Eigen::Vector2d>& points,
-                              const PlanRequest& request) {
-  std::vector<Pose2d> poses;
-  poses.reserve(points.size());
-  for (size_t i = 0; i < points.size(); ++i) {
-    Pose2d p{points[i].x(), points[i].y(), 0.0};
-    if (i + 1 < points.size()) {
-      const Eigen::Vector2d d = points[i + 1] - points[i];
-      if (d.norm() > 1e-9) p.theta = std::atan2(d.y(), d.x());
-    }
-    poses.push_back(p);
-  }
-  poses.front() = request.start;
-  poses.back() = request.goal;
-  return poses;
 }
 
 // Runs outer iterations [first[j], last[j]) of every band j, calling
@@ -307,7 +288,7 @@ PlanResult HomotopyTebPlanner::Plan(const PlanRequest& request) {
       init.start = request.start;
       init.goal = request.goal;
       init.global_plan = job.path != nullptr
-                             ? PathPoses(job.path->points, request)
+                             ? PathPoses(job.path->points, request.start, request.goal)
                              : request.global_plan;
       optimizer->Prepare(init);
     }

@@ -71,16 +71,20 @@ bool TebBandOptimizer::Enabled(const char* name) const {
   return edge_config_ == nullptr || edge_config_->Enabled(name);
 }
 
-void TebBandOptimizer::Prepare(const PlanRequest& request) {
-  *optimizer_.mutable_options() = SolverOptions(*config_);
-  band_.graph()->ClearEdges();
+bool TebBandOptimizer::WillInitialise(const PlanRequest& request) const {
   const bool goal_moved =
       !has_goal_ ||
       (request.goal.position() - last_goal_.position()).norm() >
           config_->force_reinit_new_goal_dist ||
       std::abs(NormalizeAngle(request.goal.theta - last_goal_.theta)) >
           config_->force_reinit_new_goal_angular;
-  if (!band_.IsEmpty() && !goal_moved && band_.NumPoses() >= 2) {
+  return band_.IsEmpty() || goal_moved || band_.NumPoses() < 2;
+}
+
+void TebBandOptimizer::Prepare(const PlanRequest& request) {
+  *optimizer_.mutable_options() = SolverOptions(*config_);
+  band_.graph()->ClearEdges();
+  if (!WillInitialise(request)) {
     band_.UpdateAndPrune(request.start, request.goal, config_->min_samples);
   } else if (request.global_plan.size() >= 2) {
     std::vector<Pose2d> path = request.global_plan;

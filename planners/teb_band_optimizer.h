@@ -51,6 +51,9 @@ class TebBandOptimizer {
   // band when the goal moved less than force_reinit_new_goal_dist /
   // _angular, else a straight line (or the global plan).
   void Prepare(const PlanRequest& request);
+  // Whether Prepare(request) would start a new band (no band yet, or the
+  // goal moved) rather than warm-start the current one.
+  bool WillInitialise(const PlanRequest& request) const;
 
   // Runs the outer loop.  False when the solver failed (the band then holds
   // the last usable values).

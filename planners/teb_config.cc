@@ -106,6 +106,7 @@ const std::vector<Field>& Fields() {
       {"num_threads", &TebConfig::num_threads, 1, 256},
       {"optimization_verbose", &TebConfig::optimization_verbose},
       {"retime_band", &TebConfig::retime_band},
+      {"init_around_obstacles", &TebConfig::init_around_obstacles},
       {"stall_recovery", &TebConfig::stall_recovery},
       {"stall_v_eps", &TebConfig::stall_v_eps, 0, 100},
       {"stall_recovery_cycles", &TebConfig::stall_recovery_cycles, 1, 1000000},

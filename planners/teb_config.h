@@ -80,18 +80,17 @@ struct TebConfig {
   double selection_obst_cost_scale = 100.0;
   double h_signature_threshold = 0.1;
   // mpteb's own: with several classes, every band first gets this many
-  // outer iterations, the selection (with the hysteresis above) is made on
-  // those costs, and only the selected band gets the remaining ones (the
-  // next best if it then collides).  0 (default): every band is optimised
-  // in full, as teb does.  1 makes the standard scene 1.8x faster (2
-  // threads) with the same band, but in closed loop against people who do not yield it picks
-  // worse classes (planners/README.md, screening), so it is opt-in.
-  int selection_screening_iterations = 0;
-  // With screening, how many of the best screened bands (by the selection
-  // cost, collision-free, not duplicates) get the remaining iterations; the
-  // selection is then made among those finished (the next screened ones are
-  // finished only if all of these collide).
-  int selection_screening_keep = 1;
+  // outer iterations, the selection_screening_keep best bands by the
+  // selection (with the hysteresis above) on those costs get the remaining
+  // ones, and the selection is made among those (the next screened band is
+  // finished if they all collide).  0: every band is optimised in full, as
+  // teb does.  The default (1 iteration, keep 2) makes the standard scene
+  // 1.8x faster on 2 threads with the same band, and gave the same closed-
+  // loop results as the full optimisation in 200 episodes per setting
+  // (planners/README.md, screening); keeping only 1 band picked worse
+  // classes against people who do not yield.
+  int selection_screening_iterations = 1;
+  int selection_screening_keep = 2;
 
   // Recovery.
   bool oscillation_recovery = true;
@@ -111,6 +110,16 @@ struct TebConfig {
   // acceleration limits (RetimeBand in band_checks.h); mpteb's own, not in
   // teb.  Off reproduces teb's raw band.
   bool retime_band = true;
+
+  // Cold start around the obstacles (mpteb's own): without a global plan,
+  // the teb planner starts a new band from the shortest path around the
+  // obstacles inflated by the footprint's circumscribed radius plus
+  // min_obstacle_dist (hteb's visibility graph, planners/initial_path.h)
+  // instead of the straight line, so that it does not start in a slalom it
+  // cannot leave (the standard scene: 0.26 m from the straight line, 0.51 m
+  // from the path; min_obstacle_dist 0.5).  The straight line when nothing
+  // is in the way or no path exists.  Off reproduces teb's initialisation.
+  bool init_around_obstacles = true;
 
   // Stall recovery (mpteb's own): a warm-started band can freeze in a local
   // minimum (measured: after waiting for a person, a band with a loop and

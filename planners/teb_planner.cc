@@ -2,8 +2,11 @@
 
 #include <chrono>
 #include <cmath>
+#include <utility>
+#include <vector>
 
 #include "framework/geometry.h"
+#include "planners/initial_path.h"
 
 namespace mpteb {
 
@@ -71,10 +74,26 @@ PlanResult TebPlanner::Plan(const PlanRequest& request) {
   PlanResult result;
   if (CheckGoal(request, config_, &result)) return result;
 
-  optimizer_.Prepare(request);
   Obstacles obstacles = request.obstacles;
   if (config_.include_dynamic_obstacles) {
     AppendPeopleAsObstacles(request.people, &obstacles);
+  }
+  std::vector<Pose2d> around;
+  if (config_.init_around_obstacles && request.global_plan.size() < 2 &&
+      optimizer_.WillInitialise(request)) {
+    // People at their current positions count, as in hteb's classes.
+    around = ShortestPathAround(
+        obstacles, request.start, request.goal,
+        config_.footprint.CircumscribedRadius() + config_.min_obstacle_dist);
+  }
+  if (around.size() > 2) {
+    // Something is in the way: the path around it as the new band's global
+    // plan (a two-point path is the straight line: teb's own start then).
+    PlanRequest init = request;
+    init.global_plan = std::move(around);
+    optimizer_.Prepare(init);
+  } else {
+    optimizer_.Prepare(request);
   }
   optimizer_.SetObstacles(obstacles);
   optimizer_.SetViaPoints(request.via_points);

@@ -8,6 +8,7 @@
 #include <cmath>
 #include <memory>
 #include <random>
+#include <string>
 
 #include "benchmark/benchmark.h"
 #include "experiments/scene.h"
@@ -38,6 +39,15 @@ void RunHomotopyColdPlans(benchmark::State& state, const Scene& scene) {
   state.counters["bands"] = static_cast<double>(planner->candidates().size());
   state.counters["cost_best"] =
       chosen >= 0 ? planner->candidates()[chosen].cost : -1.0;
+  // Each band's cost (a screened-out band's after the screening
+  // iterations), and how many were finished.
+  int finished = 0;
+  for (size_t i = 0; i < planner->candidates().size(); ++i) {
+    const CandidateBand& c = planner->candidates()[i];
+    state.counters["cost_" + std::to_string(i)] = c.cost;
+    if (!c.screened_out) ++finished;
+  }
+  state.counters["finished"] = static_cast<double>(finished);
   state.counters["min_obstacle_dist"] =
       MinClearance(planner->band(), scene.config.footprint,
                    scene.request.obstacles);

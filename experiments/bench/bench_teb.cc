@@ -59,9 +59,11 @@ void BM_TebStandardSceneCeres(benchmark::State& state) {
 BENCHMARK(BM_TebStandardSceneCeres)->Unit(benchmark::kMillisecond);
 
 // The same call with mpteb's additions off (no segment obstacle edges, no
-// retiming): the baseline for what they cost and buy, in the same run.
+// retiming, teb's straight-line start): the baseline for what they cost and
+// buy, in the same run.
 void BM_TebStandardSceneWithoutAdditions(benchmark::State& state) {
   Scene scene = StandardScene();
+  scene.config.init_around_obstacles = false;
   scene.config.segment_obstacle_edges = false;
   scene.config.retime_band = false;
   RunColdPlans(state, scene);

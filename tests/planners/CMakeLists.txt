@@ -17,5 +17,6 @@ mpteb_add_test(mpteb_test
 mpteb_add_test(homotopy_test
   SOURCES
     homotopy_planner_test.cc
+    initial_path_test.cc
     visibility_graph_test.cc
   DEPS mpteb::experiments_lib mpteb::planners)

@@ -67,7 +67,9 @@ TEST(HomotopyTebPlanner, StandardSceneIsOkAndCollisionFree) {
   EXPECT_DOUBLE_EQ(result.total_cost, chosen.cost);
   ASSERT_EQ(result.trajectory.size(), chosen.trajectory.size());
   for (const CandidateBand& c : candidates) {
-    if (c.solver_ok && !c.collides && !c.duplicate) {
+    // Screened-out bands hold costs after one outer iteration; they do not
+    // compare with the finished ones.
+    if (c.solver_ok && !c.collides && !c.duplicate && !c.screened_out) {
       EXPECT_LE(chosen.selection_cost, c.selection_cost);
     }
     EXPECT_FALSE(c.initial_path.empty());
@@ -318,6 +320,7 @@ TEST(HomotopyTebPlanner, WarmStartKeepsTheChosenBandAsACandidate) {
 TEST(HomotopyTebPlanner, EdgeHookReachesEveryBand) {
   Scene scene = StandardScene();
   scene.config.selection_screening_iterations = 1;
+  scene.config.selection_screening_keep = 2;
   HomotopyTebPlanner planner(scene.config, nullptr, 2);
   std::mutex mutex;
   std::set<const TimedElasticBand*> bands;
@@ -331,36 +334,57 @@ TEST(HomotopyTebPlanner, EdgeHookReachesEveryBand) {
   ASSERT_EQ(planner.Plan(scene.request).status, PlanStatus::kOk);
   const int n = static_cast<int>(planner.candidates().size());
   EXPECT_EQ(static_cast<int>(bands.size()), n);
-  // Once per outer iteration of each band: the screened ones got
-  // selection_screening_iterations, the chosen one all.
+  // Once per outer iteration of each band: the screened-out ones got
+  // selection_screening_iterations, the two kept ones all.
   int iterations = 0;
   for (const CandidateBand& c : planner.candidates()) {
     iterations += c.outer_iterations;
   }
   EXPECT_EQ(calls.load(), iterations);
-  EXPECT_EQ(iterations, (n - 1) * scene.config.selection_screening_iterations +
-                            scene.config.no_outer_iterations);
+  EXPECT_EQ(iterations, (n - 2) * scene.config.selection_screening_iterations +
+                            2 * scene.config.no_outer_iterations);
 }
 
-TEST(HomotopyTebPlanner, ScreeningFinishesOnlyTheSelectedBand) {
+TEST(HomotopyTebPlanner, ScreeningFinishesTheKeptBands) {
   Scene scene = StandardScene();
+  // The defaults screen: one outer iteration for every band, the two best
+  // finished.
+  ASSERT_EQ(scene.config.selection_screening_iterations, 1);
+  ASSERT_EQ(scene.config.selection_screening_keep, 2);
   TebConfig full_config = scene.config;
-  ASSERT_EQ(full_config.selection_screening_iterations, 0);  // the default
-  scene.config.selection_screening_iterations = 1;
+  full_config.selection_screening_iterations = 0;
+  for (int keep : {1, 2, 3}) {
+    scene.config.selection_screening_keep = keep;
+    HomotopyTebPlanner screened(scene.config, nullptr, 1);
+    const PlanResult a = screened.Plan(scene.request);
+    ASSERT_EQ(a.status, PlanStatus::kOk) << a.reason;
+    ASSERT_GE(screened.candidates().size(), 4u);
+    int finished = 0;
+    for (const CandidateBand& c : screened.candidates()) {
+      if (c.outer_iterations == scene.config.no_outer_iterations) {
+        ++finished;
+        EXPECT_FALSE(c.screened_out);
+      } else {
+        EXPECT_EQ(c.outer_iterations, 1);
+        EXPECT_TRUE(c.screened_out);
+        EXPECT_FALSE(c.chosen);
+        EXPECT_EQ(c.Status(), "screened-out");
+      }
+    }
+    EXPECT_EQ(finished, keep);
+    EXPECT_FALSE(screened.candidates()[screened.chosen_index()].screened_out);
+  }
+  scene.config.selection_screening_keep = 1;
   HomotopyTebPlanner screened(scene.config, nullptr, 1);
   HomotopyTebPlanner full(full_config, nullptr, 1);
   const PlanResult a = screened.Plan(scene.request);
   const PlanResult b = full.Plan(scene.request);
   ASSERT_EQ(a.status, PlanStatus::kOk) << a.reason;
   ASSERT_EQ(b.status, PlanStatus::kOk) << b.reason;
-  ASSERT_GE(screened.candidates().size(), 3u);
   ASSERT_EQ(screened.candidates().size(), full.candidates().size());
-  for (const CandidateBand& c : screened.candidates()) {
-    EXPECT_EQ(c.outer_iterations,
-              c.chosen ? scene.config.no_outer_iterations : 1);
-  }
   for (const CandidateBand& c : full.candidates()) {
     EXPECT_EQ(c.outer_iterations, scene.config.no_outer_iterations);
+    EXPECT_FALSE(c.screened_out);
   }
   // On the standard scene the screened costs rank the classes as the full
   // ones do, so both pick the same class, and the chosen band is the same

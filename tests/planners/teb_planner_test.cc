@@ -163,12 +163,55 @@ TEST(TebPlanner, NarrowGapThatFits) {
 }
 
 TEST(TebPlanner, NarrowGapThatDoesNotFitIsInfeasible) {
-  const Scene scene = WallWithGap(0.3, 0.2);
+  // teb's straight-line start: the band stays in the gap, which collides.
+  Scene scene = WallWithGap(0.3, 0.2);
+  scene.config.init_around_obstacles = false;
   TebPlanner planner(scene.config);
   const PlanResult result = planner.Plan(scene.request);
   EXPECT_EQ(result.status, PlanStatus::kInfeasible) << result.reason;
   EXPECT_EQ(result.v, 0.0);
   EXPECT_EQ(result.omega, 0.0);
+}
+
+TEST(TebPlanner, NarrowGapThatDoesNotFitIsGoneAround) {
+  // Started around the inflated obstacles (the default), the band leaves
+  // the gap out and passes the wall beyond its end at y = +-20.
+  const Scene scene = WallWithGap(0.3, 0.2);
+  ASSERT_TRUE(scene.config.init_around_obstacles);
+  TebPlanner planner(scene.config);
+  const PlanResult result = planner.Plan(scene.request);
+  ASSERT_EQ(result.status, PlanStatus::kOk) << result.reason;
+  EXPECT_GT(Clearance(result.trajectory, scene.config.footprint,
+                      scene.request.obstacles),
+            0.0);
+  double max_abs_y = 0.0;
+  for (const TrajectoryPoint& p : result.trajectory) {
+    max_abs_y = std::max(max_abs_y, std::abs(p.y));
+  }
+  EXPECT_GT(max_abs_y, 20.0);
+}
+
+TEST(TebPlanner, ColdStartAroundObstaclesKeepsTheStandardSceneClearance) {
+  // The straight line starts in the slalom and ends 0.26 m from a point;
+  // the path around the inflated points keeps min_obstacle_dist.
+  Scene scene = StandardScene();
+  TebPlanner around(scene.config);
+  const PlanResult a = around.Plan(scene.request);
+  ASSERT_EQ(a.status, PlanStatus::kOk) << a.reason;
+  EXPECT_GE(Clearance(a.trajectory, scene.config.footprint,
+                      scene.request.obstacles),
+            0.95 * scene.config.min_obstacle_dist);
+  scene.config.init_around_obstacles = false;
+  TebPlanner straight(scene.config);
+  const PlanResult b = straight.Plan(scene.request);
+  ASSERT_EQ(b.status, PlanStatus::kOk) << b.reason;
+  EXPECT_LT(Clearance(b.trajectory, scene.config.footprint,
+                      scene.request.obstacles),
+            0.6 * scene.config.min_obstacle_dist);
+  // A warm start keeps its band: no new path is made.
+  PlanRequest next = scene.request;
+  next.start = {a.trajectory[1].x, a.trajectory[1].y, a.trajectory[1].theta};
+  EXPECT_EQ(around.Plan(next).status, PlanStatus::kOk);
 }
 
 TEST(TebPlanner, GoalInsideAnObstacleIsInfeasible) {
@@ -209,7 +252,8 @@ TEST(TebPlanner, WarmStartFollowsTheRobot) {
 }
 
 TEST(TebPlanner, EdgeConfigSwitchesOffObstacles) {
-  const Scene scene = StandardScene();
+  Scene scene = StandardScene();
+  scene.config.init_around_obstacles = false;
   EdgeConfig config;
   config.Set("inflated_obstacle", {false, 1.0});
   config.Set("segment_obstacle", {false, 1.0});
