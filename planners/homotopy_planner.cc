@@ -87,6 +87,79 @@ void RunOuterIterations(const std::vector<int>& first,
   arena.execute([&] { tbb::parallel_for(0, workers, worker); });
 }
 
+// The screening iterations [0, screen) of every band, as
+// RunOuterIterations, and, while the last screening iterations run, a
+// worker that would idle continues the band with the lowest screened cost
+// so far beyond `screen` (towards `outer`): that band is nearly always among
+// the ones finished afterwards, so the work is not lost, and the wait for
+// the last screened band is used.  Which band gets such iterations depends
+// on timing, but every band's iterations run in order, so a band finished
+// later is the same band, and screened results are read out (on_screened)
+// when a band reaches `screen`, before any further iteration.  progress[j]
+// returns the iterations band j got; failed[j] whether one failed.
+void RunScreening(int bands, int screen, int outer, int num_threads,
+                  const std::function<bool(size_t, int)>& step,
+                  const std::function<double(size_t)>& on_screened,
+                  std::vector<int>* progress, std::vector<char>* failed) {
+  progress->assign(bands, 0);
+  failed->assign(bands, 0);
+  std::vector<double> cost(bands, 0.0);
+  std::vector<char> running(bands, 0);
+  std::deque<std::pair<size_t, int>> queue;
+  for (int j = 0; j < bands; ++j) {
+    if (screen > 0) queue.emplace_back(j, 0);
+  }
+  int screening = screen > 0 ? bands : 0;  // bands not yet screened
+  std::mutex mutex;
+  const bool speculate = num_threads > 1 && screen < outer;
+  auto worker = [&](int) {
+    std::unique_lock<std::mutex> lock(mutex);
+    for (;;) {
+      std::pair<size_t, int> task;
+      if (!queue.empty()) {
+        task = queue.front();
+        queue.pop_front();
+      } else if (speculate && screening > 0) {
+        int best = -1;
+        for (int j = 0; j < bands; ++j) {
+          if ((*progress)[j] < screen || (*progress)[j] >= outer ||
+              (*failed)[j] || running[j] || !std::isfinite(cost[j])) {
+            continue;
+          }
+          if (best < 0 || cost[j] < cost[best]) best = j;
+        }
+        if (best < 0) return;
+        task = {static_cast<size_t>(best), (*progress)[best]};
+      } else {
+        return;
+      }
+      const auto [j, i] = task;
+      running[j] = 1;
+      lock.unlock();
+      const bool ok = step(j, i);
+      const bool screened_now = ok && i + 1 == screen;
+      const double screened = screened_now ? on_screened(j) : 0.0;
+      lock.lock();
+      running[j] = 0;
+      if (ok) {
+        (*progress)[j] = i + 1;
+      } else {
+        (*failed)[j] = 1;
+      }
+      if (screened_now) cost[j] = screened;
+      if (i < screen && (i + 1 == screen || !ok)) --screening;
+      if (ok && i + 1 < screen) queue.emplace_back(j, i + 1);
+    }
+  };
+  if (num_threads <= 1 || bands <= 1) {
+    worker(0);
+    return;
+  }
+  const int workers = std::min(num_threads, bands);
+  tbb::task_arena arena(workers);
+  arena.execute([&] { tbb::parallel_for(0, workers, worker); });
+}
+
 }  // namespace
 
 std::string CandidateBand::Status() const {
@@ -276,7 +349,6 @@ PlanResult HomotopyTebPlanner::Plan(const PlanRequest& request) {
           ? std::min(config_.selection_screening_iterations, outer)
           : outer;
   for (const Job& job : jobs) Optimizer(job.optimizer);
-  std::vector<char> solver_ok(jobs.size(), 1);
   auto prepare_job = [&](size_t j) {
     const Job& job = jobs[j];
     TebBandOptimizer* optimizer = optimizers_[job.optimizer].get();
@@ -297,15 +369,6 @@ PlanResult HomotopyTebPlanner::Plan(const PlanRequest& request) {
     optimizer->SetStartVelocity(request.start_v, request.start_omega);
     optimizer->SetPreferredRotation(0);
   };
-  RunOuterIterations(
-      std::vector<int>(jobs.size(), 0), std::vector<int>(jobs.size(), screen),
-      num_threads_, [&](size_t j, int i) {
-        if (i == 0) prepare_job(j);
-        TebBandOptimizer* optimizer = optimizers_[jobs[j].optimizer].get();
-        solver_ok[j] = optimizer->OptimizeIterations(i, i + 1) ? 1 : 0;
-        return solver_ok[j] != 0;
-      });
-
   // Read out, drop duplicates, select.
   auto read_out = [&](const TebBandOptimizer& optimizer, CandidateBand* c) {
     c->cost = optimizer.total_cost();
@@ -315,33 +378,12 @@ PlanResult HomotopyTebPlanner::Plan(const PlanRequest& request) {
     c->signature = ComputeHSignature(BandPoints(optimizer.band()), charges);
     c->initial_plan_class = c->signature == initial_signature;
   };
-  // Finishes screened bands: the remaining outer iterations, interleaved
-  // on the threads like the screening.
-  auto finish = [&](const std::vector<int>& which) {
-    std::vector<int> first, last;
-    for (int i : which) {
-      first.push_back(candidates_[i].outer_iterations);
-      last.push_back(outer);
-    }
-    std::vector<char> ok(which.size(), 1);
-    RunOuterIterations(first, last, num_threads_, [&](size_t k, int i) {
-      TebBandOptimizer* optimizer =
-          optimizers_[candidates_[which[k]].optimizer_index].get();
-      ok[k] = optimizer->OptimizeIterations(i, i + 1) ? 1 : 0;
-      return ok[k] != 0;
-    });
-    for (size_t k = 0; k < which.size(); ++k) {
-      CandidateBand& c = candidates_[which[k]];
-      c.solver_ok = ok[k] != 0;
-      c.outer_iterations = outer;
-      c.screened_out = false;
-      read_out(*optimizers_[c.optimizer_index], &c);
-    }
-  };
+  // One candidate per job, read out when its band has had the screening
+  // iterations (or, below, when it failed on the way).
+  candidates_.resize(jobs.size());
   for (size_t j = 0; j < jobs.size(); ++j) {
     const Job& job = jobs[j];
-    const TebBandOptimizer& optimizer = *optimizers_[job.optimizer];
-    CandidateBand c;
+    CandidateBand& c = candidates_[j];
     c.optimizer_index = job.optimizer;
     c.warm_start = job.warm;
     c.fallback = fallback;
@@ -349,11 +391,56 @@ PlanResult HomotopyTebPlanner::Plan(const PlanRequest& request) {
       c.initial_path = job.path->points;
       c.initial_signature = job.path->signature;
     }
-    c.solver_ok = solver_ok[j] != 0;
-    read_out(optimizer, &c);
-    c.outer_iterations = screen;
-    candidates_.push_back(std::move(c));
   }
+  std::vector<int> progress;
+  std::vector<char> failed;
+  RunScreening(
+      static_cast<int>(jobs.size()), screen, outer, num_threads_,
+      [&](size_t j, int i) {
+        if (i == 0) prepare_job(j);
+        return optimizers_[jobs[j].optimizer]->OptimizeIterations(i, i + 1);
+      },
+      [&](size_t j) {
+        read_out(*optimizers_[jobs[j].optimizer], &candidates_[j]);
+        return candidates_[j].collides
+                   ? std::numeric_limits<double>::infinity()
+                   : candidates_[j].cost;
+      },
+      &progress, &failed);
+  for (size_t j = 0; j < jobs.size(); ++j) {
+    CandidateBand& c = candidates_[j];
+    c.outer_iterations = screen;
+    c.solver_ok = progress[j] >= screen;
+    // Failed within the screening iterations: the band as it was left.
+    if (!c.solver_ok) read_out(*optimizers_[c.optimizer_index], &c);
+  }
+  // Finishes screened bands: the remaining outer iterations (from where the
+  // screening left each), interleaved on the threads.
+  auto finish = [&](const std::vector<int>& which) {
+    std::vector<int> first, last;
+    for (int b : which) {
+      first.push_back(failed[b] ? outer : progress[b]);
+      last.push_back(outer);
+    }
+    RunOuterIterations(first, last, num_threads_, [&](size_t k, int i) {
+      const int b = which[k];
+      const bool ok = optimizers_[candidates_[b].optimizer_index]
+                          ->OptimizeIterations(i, i + 1);
+      if (ok) {
+        progress[b] = i + 1;
+      } else {
+        failed[b] = 1;
+      }
+      return ok;
+    });
+    for (int b : which) {
+      CandidateBand& c = candidates_[b];
+      c.solver_ok = !failed[b] && progress[b] == outer;
+      c.outer_iterations = outer;
+      c.screened_out = false;
+      read_out(*optimizers_[c.optimizer_index], &c);
+    }
+  };
   // The class in use is the warm band's class after this cycle's solve.
   for (CandidateBand& c : candidates_) {
     c.current_class = have_warm && c.signature == candidates_[0].signature;

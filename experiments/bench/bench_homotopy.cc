@@ -55,11 +55,26 @@ void RunHomotopyColdPlans(benchmark::State& state, const Scene& scene) {
   state.counters["ok"] = result.status == PlanStatus::kOk ? 1.0 : 0.0;
 }
 
-// The defaults: every band optimised in full (teb's way).
+// The defaults: every band screened with 1 outer iteration, the best 2
+// finished.
 void BM_HomotopyStandardScene(benchmark::State& state) {
   RunHomotopyColdPlans(state, StandardScene());
 }
 BENCHMARK(BM_HomotopyStandardScene)
+    ->ArgName("threads")
+    ->Arg(1)
+    ->Arg(2)
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime();
+
+// Every band optimised in full (teb's way, selection_screening_iterations
+// 0): the baseline for the screening, in the same run.
+void BM_HomotopyStandardSceneFull(benchmark::State& state) {
+  Scene scene = StandardScene();
+  scene.config.selection_screening_iterations = 0;
+  RunHomotopyColdPlans(state, scene);
+}
+BENCHMARK(BM_HomotopyStandardSceneFull)
     ->ArgName("threads")
     ->Arg(1)
     ->Arg(2)
@@ -82,7 +97,6 @@ BENCHMARK(BM_HomotopyStandardSceneScreened)
     ->Args({2, 1, 1})
     ->Args({1, 2, 2})
     ->Args({2, 2, 2})
-    ->Args({2, 1, 2})
     ->Unit(benchmark::kMillisecond)
     ->UseRealTime();
 
