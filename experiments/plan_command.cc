@@ -122,6 +122,10 @@ int RunPlan(const PlanOptions& options) {
         notes += " after " + std::to_string(c.outer_iterations) + " of " +
                  std::to_string(scene.config.no_outer_iterations) +
                  " outer iterations";
+        // An idle thread continued it while others were screened.
+        if (c.iterations_run > c.outer_iterations) {
+          notes += " (ran " + std::to_string(c.iterations_run) + ")";
+        }
       }
       std::printf("class %d: cost %.6g %s clearance %.4f h [%s]%s\n",
                   static_cast<int>(i), c.cost, c.Status().c_str(), c.clearance,

@@ -491,6 +491,9 @@ PlanResult HomotopyTebPlanner::Plan(const PlanRequest& request) {
     candidates_[chosen_].chosen = true;
     if (candidates_[chosen_].outer_iterations < outer) finish({chosen_});
   }
+  for (size_t j = 0; j < candidates_.size(); ++j) {
+    candidates_[j].iterations_run = progress[j] + (failed[j] ? 1 : 0);
+  }
   const CandidateBand& chosen = candidates_[chosen_];
   const TebBandOptimizer& optimizer = *optimizers_[chosen.optimizer_index];
 

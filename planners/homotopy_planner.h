@@ -58,6 +58,11 @@ struct CandidateBand {
   // cost is the cost after them (screened costs compare with each other,
   // not with finished ones).
   int outer_iterations = 0;
+  // Outer iterations its optimiser actually ran, >= outer_iterations: while
+  // the last bands are screened an idle thread may continue a screened
+  // band (RunScreening in homotopy_planner.cc), whether or not it is then
+  // finished; a failed iteration counts.
+  int iterations_run = 0;
 
   // "chosen", "collides", "duplicate", "solver-failed" or "candidate".
   std::string Status() const;

@@ -334,15 +334,25 @@ TEST(HomotopyTebPlanner, EdgeHookReachesEveryBand) {
   ASSERT_EQ(planner.Plan(scene.request).status, PlanStatus::kOk);
   const int n = static_cast<int>(planner.candidates().size());
   EXPECT_EQ(static_cast<int>(bands.size()), n);
-  // Once per outer iteration of each band: the screened-out ones got
-  // selection_screening_iterations, the two kept ones all.
+  // Once per outer iteration each band's optimiser ran: the kept ones all,
+  // the screened-out ones selection_screening_iterations or more (an idle
+  // thread may continue one while the last are screened).
   int iterations = 0;
+  int finished = 0;
   for (const CandidateBand& c : planner.candidates()) {
-    iterations += c.outer_iterations;
+    iterations += c.iterations_run;
+    EXPECT_GE(c.iterations_run, c.outer_iterations);
+    EXPECT_LE(c.iterations_run, scene.config.no_outer_iterations);
+    if (c.screened_out) {
+      EXPECT_EQ(c.outer_iterations,
+                scene.config.selection_screening_iterations);
+    } else {
+      EXPECT_EQ(c.iterations_run, scene.config.no_outer_iterations);
+      ++finished;
+    }
   }
+  EXPECT_EQ(finished, 2);
   EXPECT_EQ(calls.load(), iterations);
-  EXPECT_EQ(iterations, (n - 2) * scene.config.selection_screening_iterations +
-                            2 * scene.config.no_outer_iterations);
 }
 
 TEST(HomotopyTebPlanner, ScreeningFinishesTheKeptBands) {
