@@ -342,7 +342,8 @@ PlanResult HomotopyTebPlanner::Plan(const PlanRequest& request) {
   // Optimise every band; one optimiser per band, so the solves share
   // nothing but the read-only config, edge config and obstacles.  With
   // screening, every band gets the first selection_screening_iterations
-  // outer iterations, and only the selected one the rest (below).
+  // outer iterations, and the selection_screening_keep best the rest
+  // (below).
   const int outer = config_.no_outer_iterations;
   const int screen =
       jobs.size() > 1 && config_.selection_screening_iterations > 0

@@ -94,7 +94,10 @@ void MarkDuplicateClasses(std::vector<CandidateBand>* candidates);
 //     updateAndPrune) and counts as one of the classes; each other class
 //     initialises a new band from its path;
 //  3. all bands are optimised in parallel (TBB, one TebBandOptimizer each,
-//     `num_threads` at a time; TebConfig::num_threads is Ceres' per solve);
+//     `num_threads` at a time, one task per outer iteration;
+//     TebConfig::num_threads is Ceres' per solve): by default every band
+//     gets selection_screening_iterations outer iterations and the
+//     selection_screening_keep best the rest (0: every band in full);
 //  4. bands that collide (BandCheckClearance) or ended in a class another
 //     band holds more cheaply are dropped; the cheapest of the rest wins
 //     (SelectCandidate: teb's hysteresis and initial-plan preference).

@@ -85,9 +85,9 @@ struct TebConfig {
   // ones, and the selection is made among those (the next screened band is
   // finished if they all collide).  0: every band is optimised in full, as
   // teb does.  The default (1 iteration, keep 2) makes the standard scene
-  // 1.8x faster on 2 threads with the same band, and gave the same closed-
-  // loop results as the full optimisation in 200 episodes per setting
-  // (planners/README.md, screening); keeping only 1 band picked worse
+  // 1.6x faster on 2 threads with the same band, and gave the same closed-
+  // loop results as the full optimisation (600 episodes,
+  // experiments/ablations/screening.yaml); keeping only 1 band picked worse
   // classes against people who do not yield.
   int selection_screening_iterations = 1;
   int selection_screening_keep = 2;
