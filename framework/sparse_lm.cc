@@ -196,7 +196,8 @@ void SparseLmSolver::BuildTerms() {
     term.edge = edge.get();
     CHECK(std::isfinite(scale) && scale >= 0.0) << name << ": scale " << scale;
     term.first_weight = static_cast<int>(sqrt_weights_.size());
-    for (double w : edge->weights()) sqrt_weights_.push_back(std::sqrt(w * scale));
+    for (double w : edge->weights())
+      sqrt_weights_.push_back(std::sqrt(w * scale));
     term.loss.reset(edge->loss().MakeLossFunction());
     term.num_residuals = edge->NumResiduals();
     term.first_vertex = static_cast<int>(parameters_.size());

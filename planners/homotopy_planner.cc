@@ -81,8 +81,7 @@ void RunOuterIterations(const std::vector<int>& first,
       }
     }
   };
-  const int workers =
-      std::min(num_threads, static_cast<int>(first.size()));
+  const int workers = std::min(num_threads, static_cast<int>(first.size()));
   tbb::task_arena arena(workers);
   arena.execute([&] { tbb::parallel_for(0, workers, worker); });
 }
@@ -360,9 +359,10 @@ PlanResult HomotopyTebPlanner::Plan(const PlanRequest& request) {
       PlanRequest init;
       init.start = request.start;
       init.goal = request.goal;
-      init.global_plan = job.path != nullptr
-                             ? PathPoses(job.path->points, request.start, request.goal)
-                             : request.global_plan;
+      init.global_plan =
+          job.path != nullptr
+              ? PathPoses(job.path->points, request.start, request.goal)
+              : request.global_plan;
       optimizer->Prepare(init);
     }
     optimizer->SetObstacles(obstacles);
@@ -403,9 +403,8 @@ PlanResult HomotopyTebPlanner::Plan(const PlanRequest& request) {
       },
       [&](size_t j) {
         read_out(*optimizers_[jobs[j].optimizer], &candidates_[j]);
-        return candidates_[j].collides
-                   ? std::numeric_limits<double>::infinity()
-                   : candidates_[j].cost;
+        return candidates_[j].collides ? std::numeric_limits<double>::infinity()
+                                       : candidates_[j].cost;
       },
       &progress, &failed);
   for (size_t j = 0; j < jobs.size(); ++j) {
@@ -425,8 +424,9 @@ PlanResult HomotopyTebPlanner::Plan(const PlanRequest& request) {
     }
     RunOuterIterations(first, last, num_threads_, [&](size_t k, int i) {
       const int b = which[k];
-      const bool ok = optimizers_[candidates_[b].optimizer_index]
-                          ->OptimizeIterations(i, i + 1);
+      const bool ok =
+          optimizers_[candidates_[b].optimizer_index]->OptimizeIterations(
+              i, i + 1);
       if (ok) {
         progress[b] = i + 1;
       } else {

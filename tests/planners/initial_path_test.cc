@@ -24,22 +24,22 @@ TEST(SegmentObstacleDistance, PointsAndCircles) {
 
 TEST(SegmentObstacleDistance, SegmentsAndPolygons) {
   // Crossing: 0; parallel beside: the offset; skew apart: end-point distance.
-  EXPECT_EQ(SegmentObstacleDistance(kA, kB,
-                                    Obstacle::Segment(2.0, -1.0, 2.0, 1.0)),
-            0.0);
-  EXPECT_DOUBLE_EQ(SegmentObstacleDistance(
-                       kA, kB, Obstacle::Segment(1.0, 0.5, 3.0, 0.5)),
-                   0.5);
-  EXPECT_DOUBLE_EQ(SegmentObstacleDistance(
-                       kA, kB, Obstacle::Segment(5.0, 0.0, 6.0, 3.0)),
-                   1.0);
-  const Obstacle square = Obstacle::Polygon(
-      {{1.0, 0.5}, {2.0, 0.5}, {2.0, 1.5}, {1.0, 1.5}});
+  EXPECT_EQ(
+      SegmentObstacleDistance(kA, kB, Obstacle::Segment(2.0, -1.0, 2.0, 1.0)),
+      0.0);
+  EXPECT_DOUBLE_EQ(
+      SegmentObstacleDistance(kA, kB, Obstacle::Segment(1.0, 0.5, 3.0, 0.5)),
+      0.5);
+  EXPECT_DOUBLE_EQ(
+      SegmentObstacleDistance(kA, kB, Obstacle::Segment(5.0, 0.0, 6.0, 3.0)),
+      1.0);
+  const Obstacle square =
+      Obstacle::Polygon({{1.0, 0.5}, {2.0, 0.5}, {2.0, 1.5}, {1.0, 1.5}});
   EXPECT_DOUBLE_EQ(SegmentObstacleDistance(kA, kB, square), 0.5);
   // Through the square, and wholly inside a large one.
   EXPECT_EQ(SegmentObstacleDistance({1.5, -1.0}, {1.5, 3.0}, square), 0.0);
-  const Obstacle large = Obstacle::Polygon(
-      {{-1.0, -1.0}, {5.0, -1.0}, {5.0, 1.0}, {-1.0, 1.0}});
+  const Obstacle large =
+      Obstacle::Polygon({{-1.0, -1.0}, {5.0, -1.0}, {5.0, 1.0}, {-1.0, 1.0}});
   EXPECT_EQ(SegmentObstacleDistance(kA, kB, large), 0.0);
 }
 

@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <random>
+#include <utility>
 
 #include "experiments/scene.h"
 #include "framework/geometry.h"
@@ -152,15 +153,18 @@ Scene WallWithGap(double gap, double robot_radius) {
   return scene;
 }
 
-TEST(TebPlanner, NarrowGapThatFits) {
-  const Scene scene = WallWithGap(0.8, 0.2);
+// One cold plan that must be ok and collision-free along the whole band.
+PlanResult PlanOkAndClear(const Scene& scene) {
   TebPlanner planner(scene.config);
   const PlanResult result = planner.Plan(scene.request);
-  ASSERT_EQ(result.status, PlanStatus::kOk) << result.reason;
+  EXPECT_EQ(result.status, PlanStatus::kOk) << result.reason;
   EXPECT_GT(Clearance(result.trajectory, scene.config.footprint,
                       scene.request.obstacles),
             0.0);
+  return result;
 }
+
+TEST(TebPlanner, NarrowGapThatFits) { PlanOkAndClear(WallWithGap(0.8, 0.2)); }
 
 TEST(TebPlanner, NarrowGapThatDoesNotFitIsInfeasible) {
   // teb's straight-line start: the band stays in the gap, which collides.
@@ -178,12 +182,7 @@ TEST(TebPlanner, NarrowGapThatDoesNotFitIsGoneAround) {
   // the gap out and passes the wall beyond its end at y = +-20.
   const Scene scene = WallWithGap(0.3, 0.2);
   ASSERT_TRUE(scene.config.init_around_obstacles);
-  TebPlanner planner(scene.config);
-  const PlanResult result = planner.Plan(scene.request);
-  ASSERT_EQ(result.status, PlanStatus::kOk) << result.reason;
-  EXPECT_GT(Clearance(result.trajectory, scene.config.footprint,
-                      scene.request.obstacles),
-            0.0);
+  const PlanResult result = PlanOkAndClear(scene);
   double max_abs_y = 0.0;
   for (const TrajectoryPoint& p : result.trajectory) {
     max_abs_y = std::max(max_abs_y, std::abs(p.y));
@@ -195,23 +194,26 @@ TEST(TebPlanner, ColdStartAroundObstaclesKeepsTheStandardSceneClearance) {
   // The straight line starts in the slalom and ends 0.26 m from a point;
   // the path around the inflated points keeps min_obstacle_dist.
   Scene scene = StandardScene();
+  auto clearance = [&](TebPlanner* planner, const PlanRequest& request) {
+    const PlanResult result = planner->Plan(request);
+    EXPECT_EQ(result.status, PlanStatus::kOk) << result.reason;
+    return std::make_pair(result,
+                          Clearance(result.trajectory, scene.config.footprint,
+                                    request.obstacles));
+  };
   TebPlanner around(scene.config);
-  const PlanResult a = around.Plan(scene.request);
-  ASSERT_EQ(a.status, PlanStatus::kOk) << a.reason;
-  EXPECT_GE(Clearance(a.trajectory, scene.config.footprint,
-                      scene.request.obstacles),
-            0.95 * scene.config.min_obstacle_dist);
+  const auto [a, a_clearance] = clearance(&around, scene.request);
+  EXPECT_GE(a_clearance, 0.95 * scene.config.min_obstacle_dist);
   scene.config.init_around_obstacles = false;
   TebPlanner straight(scene.config);
-  const PlanResult b = straight.Plan(scene.request);
-  ASSERT_EQ(b.status, PlanStatus::kOk) << b.reason;
-  EXPECT_LT(Clearance(b.trajectory, scene.config.footprint,
-                      scene.request.obstacles),
+  EXPECT_LT(clearance(&straight, scene.request).second,
             0.6 * scene.config.min_obstacle_dist);
-  // A warm start keeps its band: no new path is made.
+  // The next cycle warm-starts the band around the obstacles and keeps it.
+  ASSERT_GE(a.trajectory.size(), 2u);
   PlanRequest next = scene.request;
   next.start = {a.trajectory[1].x, a.trajectory[1].y, a.trajectory[1].theta};
-  EXPECT_EQ(around.Plan(next).status, PlanStatus::kOk);
+  EXPECT_GE(clearance(&around, next).second,
+            0.95 * scene.config.min_obstacle_dist);
 }
 
 TEST(TebPlanner, GoalInsideAnObstacleIsInfeasible) {
