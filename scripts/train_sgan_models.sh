@@ -1,0 +1,27 @@
+#!/bin/bash
+# Trains the five leave-one-out SGAN-20VP-20 models (issue 6) one after
+# another, each resumed from its file if one exists, so the script can be
+# stopped at any time and started again (`mpteb predict train --resume`
+# continues exactly).  Long: ~1.6-2 h of one core per scene; run it in the
+# background, e.g.
+#   nohup nice -n 19 scripts/train_sgan_models.sh out/sgan_training &
+# Files: OUT_DIR/<scene>_12.json (model + resume state, ~6.6 MB) and
+# OUT_DIR/<scene>.log.  Extra arguments go to `mpteb predict train`.
+# Usage: scripts/train_sgan_models.sh OUT_DIR [MPTEB] [-- ARGS...]
+set -euo pipefail
+out=${1:?usage: scripts/train_sgan_models.sh OUT_DIR [MPTEB] [-- ARGS...]}
+shift
+mpteb=build/experiments/mpteb
+if [ $# -gt 0 ] && [ "$1" != "--" ]; then mpteb=$1; shift; fi
+if [ $# -gt 0 ] && [ "$1" = "--" ]; then shift; fi
+[ -x "$mpteb" ] || { echo "no $mpteb: run make build first" >&2; exit 1; }
+mkdir -p "$out"
+for scene in zara1 zara2 univ hotel eth; do
+  file="$out/${scene}_12.json"
+  resume=()
+  [ -f "$file" ] && resume=(--resume "$file")
+  echo "$(date) $scene: start" >> "$out/$scene.log"
+  "$mpteb" predict train --scene "$scene" --out "$file" "${resume[@]}" \
+    --threads 1 "$@" >> "$out/$scene.log" 2>&1
+  echo "$(date) $scene: done" >> "$out/$scene.log"
+done
