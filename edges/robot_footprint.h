@@ -152,6 +152,18 @@ inline size_t NumShapePoints(const Obstacle& obstacle) {
   return n;
 }
 
+// The obstacle's shape for ShapeDistance, at its current position.
+template <typename T>
+std::vector<Point2<T>> ObstacleShape(const Obstacle& obstacle) {
+  const size_t n = NumShapePoints(obstacle);
+  std::vector<Point2<T>> shape;
+  shape.reserve(n);
+  for (size_t i = 0; i < n; ++i) {
+    shape.push_back({T(obstacle.points[i].x()), T(obstacle.points[i].y())});
+  }
+  return shape;
+}
+
 }  // namespace footprint_internal
 
 // The robot's shape in its own frame (x forward, y left), in metres.
@@ -247,15 +259,11 @@ T RobotFootprint::Distance(const T* pose, const Obstacle& obstacle,
         robot.push_back(
             {x + c * T(v.x()) - s * T(v.y()), y + s * T(v.x()) + c * T(v.y())});
       }
-      const size_t num_points = footprint_internal::NumShapePoints(obstacle);
-      std::vector<Point2<T>> shape;
-      shape.reserve(num_points);
-      for (size_t i = 0; i < num_points; ++i) {
-        shape.push_back({T(obstacle.points[i].x()), T(obstacle.points[i].y())});
-      }
       const double inflate =
           obstacle.type == Obstacle::Type::kCircle ? obstacle.radius : 0.0;
-      return footprint_internal::ShapeDistance(robot, shape) - T(inflate);
+      return footprint_internal::ShapeDistance(
+                 robot, footprint_internal::ObstacleShape<T>(obstacle)) -
+             T(inflate);
     }
   }
   LOG(FATAL) << "unknown footprint type";

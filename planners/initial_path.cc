@@ -3,56 +3,26 @@
 #include <algorithm>
 #include <cmath>
 
-#include "framework/geometry.h"
+#include "edges/robot_footprint.h"
 #include "planners/h_signature.h"
 #include "planners/visibility_graph.h"
 
 namespace mpteb {
-namespace {
-
-double Cross(const Eigen::Vector2d& a, const Eigen::Vector2d& b) {
-  return a.x() * b.y() - a.y() * b.x();
-}
-
-bool SegmentsCross(const Eigen::Vector2d& a, const Eigen::Vector2d& b,
-                   const Eigen::Vector2d& c, const Eigen::Vector2d& d) {
-  const double d1 = Cross(b - a, c - a), d2 = Cross(b - a, d - a);
-  const double d3 = Cross(d - c, a - c), d4 = Cross(d - c, b - c);
-  return ((d1 > 0) != (d2 > 0)) && ((d3 > 0) != (d4 > 0));
-}
-
-double PointToSegment(const Eigen::Vector2d& p, const Eigen::Vector2d& a,
-                      const Eigen::Vector2d& b) {
-  return PointSegmentDistance(p.x(), p.y(), a.x(), a.y(), b.x(), b.y());
-}
-
-}  // namespace
 
 double SegmentObstacleDistance(const Eigen::Vector2d& a,
                                const Eigen::Vector2d& b,
                                const Obstacle& obstacle) {
-  const std::vector<Eigen::Vector2d>& q = obstacle.points;
-  switch (obstacle.type) {
-    case Obstacle::Type::kPoint:
-      return PointToSegment(q[0], a, b);
-    case Obstacle::Type::kCircle:
-      return std::max(0.0, PointToSegment(q[0], a, b) - obstacle.radius);
-    case Obstacle::Type::kSegment:
-    case Obstacle::Type::kPolygon:
-      break;
-  }
-  // Inside a polygon, or crossing one of its edges: 0.  Else the closest
-  // pair lies at an end point of one of two segments.
-  double best = std::min(obstacle.Distance(a), obstacle.Distance(b));
-  const size_t n = q.size();
-  const size_t edges = obstacle.type == Obstacle::Type::kSegment ? 1 : n;
-  for (size_t i = 0; i < edges && best > 0.0; ++i) {
-    const Eigen::Vector2d& c = q[i];
-    const Eigen::Vector2d& d = q[(i + 1) % n];
-    if (SegmentsCross(a, b, c, d)) return 0.0;
-    best = std::min({best, PointToSegment(c, a, b), PointToSegment(d, a, b)});
-  }
-  return best;
+  // The segment is a two-point shape for the footprint's shape distance
+  // (exact for points, segments and filled polygons); a circle is its
+  // centre less the radius.
+  const std::vector<footprint_internal::Point2<double>> segment = {
+      {a.x(), a.y()}, {b.x(), b.y()}};
+  const double radius =
+      obstacle.type == Obstacle::Type::kCircle ? obstacle.radius : 0.0;
+  return std::max(
+      0.0, footprint_internal::ShapeDistance(
+               segment, footprint_internal::ObstacleShape<double>(obstacle)) -
+               radius);
 }
 
 std::vector<Pose2d> PathPoses(const std::vector<Eigen::Vector2d>& points,
