@@ -105,29 +105,9 @@ class EdgeBase {
 
 namespace internal {
 
-// Multiplies a functor's residuals by sqrt(w_i) after it ran, for any arity.
-template <typename Functor, int kNumResiduals>
-class WeightedFunctor {
- public:
-  WeightedFunctor(const Functor& functor,
-                  const std::array<double, kNumResiduals>& sqrt_weights)
-      : functor_(functor), sqrt_weights_(sqrt_weights) {}
-
-  template <typename... Args>
-  bool operator()(Args... args) const {
-    if (!functor_(args...)) return false;
-    auto* residuals = std::get<sizeof...(Args) - 1>(std::make_tuple(args...));
-    for (int i = 0; i < kNumResiduals; ++i) residuals[i] *= sqrt_weights_[i];
-    return true;
-  }
-
- private:
-  Functor functor_;
-  std::array<double, kNumResiduals> sqrt_weights_;
-};
-
-// WeightedFunctor on a borrowed functor and borrowed weights, for an
-// evaluation in place (no copy of the functor, which may hold vectors).
+// Multiplies a functor's residuals by sqrt(w_i) after it ran, for any
+// arity; on a borrowed functor and borrowed weights, for an evaluation in
+// place (no copy of the functor, which may hold vectors).
 template <typename Functor, int kNumResiduals>
 class BorrowedWeightedFunctor {
  public:
@@ -145,6 +125,26 @@ class BorrowedWeightedFunctor {
  private:
   const Functor* functor_;
   const double* sqrt_weights_;
+};
+
+// The same owning its functor and weights, for a ceres::CostFunction that
+// may outlive the edge.
+template <typename Functor, int kNumResiduals>
+class WeightedFunctor {
+ public:
+  WeightedFunctor(const Functor& functor,
+                  const std::array<double, kNumResiduals>& sqrt_weights)
+      : functor_(functor), sqrt_weights_(sqrt_weights) {}
+
+  template <typename... Args>
+  bool operator()(Args... args) const {
+    return BorrowedWeightedFunctor<Functor, kNumResiduals>(
+        &functor_, sqrt_weights_.data())(args...);
+  }
+
+ private:
+  Functor functor_;
+  std::array<double, kNumResiduals> sqrt_weights_;
 };
 
 }  // namespace internal
