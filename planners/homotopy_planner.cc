@@ -39,78 +39,36 @@ std::vector<Eigen::Vector2d> InitialPlan(const PlanRequest& request) {
   return plan;
 }
 
-// Runs outer iterations [first[j], last[j]) of every band j, calling
-// step(j, i) for iteration i, on up to num_threads threads.  One task is one
-// outer iteration, taken first-in first-out and its successor queued at the
-// back, so the bands interleave: 5 bands of 4 iterations on 2 threads take
-// 10 iteration times, where one task per band takes 12 (3 bands on one
-// thread).  A band stops at its first failed step.  Each band's iterations
-// run in order, so the result is the same on any number of threads.
-void RunOuterIterations(const std::vector<int>& first,
-                        const std::vector<int>& last, int num_threads,
-                        const std::function<bool(size_t, int)>& step) {
-  CHECK_EQ(first.size(), last.size());
+// Runs the outer iterations [(*progress)[j], last[j]) of every band j,
+// calling step(j, i) for iteration i, on up to num_threads threads, and
+// counts them in *progress; a band stops at its first failed step
+// ((*failed)[j]).  One task is one outer iteration, taken first-in
+// first-out and its successor queued at the back, so the bands interleave:
+// 5 bands of 4 iterations on 2 threads take 10 iteration times, where one
+// task per band takes 12 (3 bands on one thread).  A worker that finds the
+// queue empty while other bands still run towards their last[j] asks
+// `idle` (under the lock; busy[j]: band j is running) for a band to give
+// one more iteration beyond its last[j], or -1 to leave.  Each band's
+// iterations run in order, so a band's result is the same on any number
+// of threads; which bands idle workers continue depends on timing.
+void RunOuterIterations(
+    const std::vector<int>& last, int num_threads,
+    const std::function<bool(size_t, int)>& step, std::vector<int>* progress,
+    std::vector<char>* failed,
+    const std::function<int(const std::vector<char>& busy)>& idle = nullptr) {
+  const size_t bands = last.size();
+  CHECK_EQ(progress->size(), bands);
+  CHECK_EQ(failed->size(), bands);
   std::deque<std::pair<size_t, int>> queue;
-  for (size_t j = 0; j < first.size(); ++j) {
-    if (first[j] < last[j]) queue.emplace_back(j, first[j]);
-  }
-  if (num_threads <= 1 || queue.size() <= 1) {
-    while (!queue.empty()) {
-      const auto [j, i] = queue.front();
-      queue.pop_front();
-      if (step(j, i) && i + 1 < last[j]) queue.emplace_back(j, i + 1);
+  int in_range = 0;  // bands with iterations left before their last[j]
+  for (size_t j = 0; j < bands; ++j) {
+    if (!(*failed)[j] && (*progress)[j] < last[j]) {
+      queue.emplace_back(j, (*progress)[j]);
+      ++in_range;
     }
-    return;
   }
+  std::vector<char> busy(bands, 0);
   std::mutex mutex;
-  // A worker leaves when the queue is empty: every band left is then
-  // running on another worker, which queues its successor itself.
-  auto worker = [&](int) {
-    for (;;) {
-      std::pair<size_t, int> task;
-      {
-        std::lock_guard<std::mutex> lock(mutex);
-        if (queue.empty()) return;
-        task = queue.front();
-        queue.pop_front();
-      }
-      const auto [j, i] = task;
-      if (step(j, i) && i + 1 < last[j]) {
-        std::lock_guard<std::mutex> lock(mutex);
-        queue.emplace_back(j, i + 1);
-      }
-    }
-  };
-  const int workers = std::min(num_threads, static_cast<int>(first.size()));
-  tbb::task_arena arena(workers);
-  arena.execute([&] { tbb::parallel_for(0, workers, worker); });
-}
-
-// The screening iterations [0, screen) of every band, as
-// RunOuterIterations, and, while the last screening iterations run, a
-// worker that would idle continues the band with the lowest screened cost
-// so far beyond `screen` (towards `outer`): that band is nearly always among
-// the ones finished afterwards, so the work is not lost, and the wait for
-// the last screened band is used.  Which band gets such iterations depends
-// on timing, but every band's iterations run in order, so a band finished
-// later is the same band, and screened results are read out (on_screened)
-// when a band reaches `screen`, before any further iteration.  progress[j]
-// returns the iterations band j got; failed[j] whether one failed.
-void RunScreening(int bands, int screen, int outer, int num_threads,
-                  const std::function<bool(size_t, int)>& step,
-                  const std::function<double(size_t)>& on_screened,
-                  std::vector<int>* progress, std::vector<char>* failed) {
-  progress->assign(bands, 0);
-  failed->assign(bands, 0);
-  std::vector<double> cost(bands, 0.0);
-  std::vector<char> running(bands, 0);
-  std::deque<std::pair<size_t, int>> queue;
-  for (int j = 0; j < bands; ++j) {
-    if (screen > 0) queue.emplace_back(j, 0);
-  }
-  int screening = screen > 0 ? bands : 0;  // bands not yet screened
-  std::mutex mutex;
-  const bool speculate = num_threads > 1 && screen < outer;
   auto worker = [&](int) {
     std::unique_lock<std::mutex> lock(mutex);
     for (;;) {
@@ -118,45 +76,47 @@ void RunScreening(int bands, int screen, int outer, int num_threads,
       if (!queue.empty()) {
         task = queue.front();
         queue.pop_front();
-      } else if (speculate && screening > 0) {
-        int best = -1;
-        for (int j = 0; j < bands; ++j) {
-          if ((*progress)[j] < screen || (*progress)[j] >= outer ||
-              (*failed)[j] || running[j] || !std::isfinite(cost[j])) {
-            continue;
-          }
-          if (best < 0 || cost[j] < cost[best]) best = j;
-        }
-        if (best < 0) return;
-        task = {static_cast<size_t>(best), (*progress)[best]};
+      } else if (idle && in_range > 0) {
+        const int j = idle(busy);
+        if (j < 0) return;
+        task = {static_cast<size_t>(j), (*progress)[j]};
       } else {
         return;
       }
       const auto [j, i] = task;
-      running[j] = 1;
+      busy[j] = 1;
       lock.unlock();
       const bool ok = step(j, i);
-      const bool screened_now = ok && i + 1 == screen;
-      const double screened = screened_now ? on_screened(j) : 0.0;
       lock.lock();
-      running[j] = 0;
+      busy[j] = 0;
       if (ok) {
         (*progress)[j] = i + 1;
       } else {
         (*failed)[j] = 1;
       }
-      if (screened_now) cost[j] = screened;
-      if (i < screen && (i + 1 == screen || !ok)) --screening;
-      if (ok && i + 1 < screen) queue.emplace_back(j, i + 1);
+      if (i < last[j] && (!ok || i + 1 == last[j])) --in_range;
+      if (ok && i + 1 < last[j]) queue.emplace_back(j, i + 1);
     }
   };
-  if (num_threads <= 1 || bands <= 1) {
+  const int workers = std::min(
+      num_threads, static_cast<int>(std::max<size_t>(queue.size(), 1)));
+  if (workers <= 1) {
     worker(0);
     return;
   }
-  const int workers = std::min(num_threads, bands);
   tbb::task_arena arena(workers);
   arena.execute([&] { tbb::parallel_for(0, workers, worker); });
+}
+
+// SelectCandidate's rule for which candidates take part, and the cost they
+// are compared by (not finite: last).
+bool Selectable(const CandidateBand& c) {
+  return c.solver_ok && !c.collides && !c.duplicate && !c.screened_out;
+}
+double SelectionKey(const CandidateBand& c) {
+  return std::isfinite(c.selection_cost)
+             ? c.selection_cost
+             : std::numeric_limits<double>::infinity();
 }
 
 }  // namespace
@@ -187,10 +147,8 @@ int SelectCandidate(const TebConfig& config,
       factor = config.selection_prefer_initial_plan;
     }
     c.selection_cost = c.cost * factor;
-    if (!c.solver_ok || c.collides || c.duplicate || c.screened_out) continue;
-    const double cost = std::isfinite(c.selection_cost)
-                            ? c.selection_cost
-                            : std::numeric_limits<double>::infinity();
+    if (!Selectable(c)) continue;
+    const double cost = SelectionKey(c);
     if (best < 0 || cost < best_cost) {
       best = static_cast<int>(i);
       best_cost = cost;
@@ -393,20 +351,44 @@ PlanResult HomotopyTebPlanner::Plan(const PlanRequest& request) {
       c.initial_signature = job.path->signature;
     }
   }
-  std::vector<int> progress;
-  std::vector<char> failed;
-  RunScreening(
-      static_cast<int>(jobs.size()), screen, outer, num_threads_,
-      [&](size_t j, int i) {
-        if (i == 0) prepare_job(j);
-        return optimizers_[jobs[j].optimizer]->OptimizeIterations(i, i + 1);
-      },
-      [&](size_t j) {
-        read_out(*optimizers_[jobs[j].optimizer], &candidates_[j]);
-        return candidates_[j].collides ? std::numeric_limits<double>::infinity()
-                                       : candidates_[j].cost;
-      },
-      &progress, &failed);
+  // The screening (or, without it, every iteration).  While the last bands
+  // are screened, an idle thread continues the screened band of lowest
+  // screened cost (it is nearly always among those finished below); its
+  // screened result was read out at the screening iteration, before.
+  std::vector<int> progress(jobs.size(), 0);
+  std::vector<char> failed(jobs.size(), 0);
+  std::vector<double> screened_cost(jobs.size(), 0.0);
+  auto step = [&](size_t j, int i) {
+    if (i == 0) prepare_job(j);
+    CandidateBand& c = candidates_[j];
+    if (!optimizers_[c.optimizer_index]->OptimizeIterations(i, i + 1)) {
+      return false;
+    }
+    if (i + 1 == screen) {
+      read_out(*optimizers_[c.optimizer_index], &c);
+      screened_cost[j] =
+          c.collides ? std::numeric_limits<double>::infinity() : c.cost;
+    }
+    return true;
+  };
+  auto continue_best = [&](const std::vector<char>& busy) {
+    int best = -1;
+    for (size_t j = 0; j < jobs.size(); ++j) {
+      if (progress[j] < screen || progress[j] >= outer || failed[j] ||
+          busy[j] || !std::isfinite(screened_cost[j])) {
+        continue;
+      }
+      if (best < 0 || screened_cost[j] < screened_cost[best]) {
+        best = static_cast<int>(j);
+      }
+    }
+    return best;
+  };
+  RunOuterIterations(std::vector<int>(jobs.size(), screen), num_threads_, step,
+                     &progress, &failed,
+                     screen < outer
+                         ? continue_best
+                         : std::function<int(const std::vector<char>&)>());
   for (size_t j = 0; j < jobs.size(); ++j) {
     CandidateBand& c = candidates_[j];
     c.outer_iterations = screen;
@@ -417,23 +399,15 @@ PlanResult HomotopyTebPlanner::Plan(const PlanRequest& request) {
   // Finishes screened bands: the remaining outer iterations (from where the
   // screening left each), interleaved on the threads.
   auto finish = [&](const std::vector<int>& which) {
-    std::vector<int> first, last;
-    for (int b : which) {
-      first.push_back(failed[b] ? outer : progress[b]);
-      last.push_back(outer);
-    }
-    RunOuterIterations(first, last, num_threads_, [&](size_t k, int i) {
-      const int b = which[k];
-      const bool ok =
-          optimizers_[candidates_[b].optimizer_index]->OptimizeIterations(
-              i, i + 1);
-      if (ok) {
-        progress[b] = i + 1;
-      } else {
-        failed[b] = 1;
-      }
-      return ok;
-    });
+    std::vector<int> last = progress;  // no iterations for the others
+    for (int b : which) last[b] = outer;
+    RunOuterIterations(
+        last, num_threads_,
+        [&](size_t j, int i) {
+          return optimizers_[candidates_[j].optimizer_index]
+              ->OptimizeIterations(i, i + 1);
+        },
+        &progress, &failed);
     for (int b : which) {
       CandidateBand& c = candidates_[b];
       c.solver_ok = !failed[b] && progress[b] == outer;
@@ -454,18 +428,11 @@ PlanResult HomotopyTebPlanner::Plan(const PlanRequest& request) {
     // next best one, until one does not or none is left.
     std::vector<int> order;
     for (size_t i = 0; i < candidates_.size(); ++i) {
-      const CandidateBand& c = candidates_[i];
-      if (c.solver_ok && !c.collides && !c.duplicate) {
-        order.push_back(static_cast<int>(i));
-      }
+      if (Selectable(candidates_[i])) order.push_back(static_cast<int>(i));
     }
-    auto key = [&](int i) {
-      const double cost = candidates_[i].selection_cost;
-      return std::isfinite(cost) ? cost
-                                 : std::numeric_limits<double>::infinity();
-    };
-    std::stable_sort(order.begin(), order.end(),
-                     [&](int a, int b) { return key(a) < key(b); });
+    std::stable_sort(order.begin(), order.end(), [&](int a, int b) {
+      return SelectionKey(candidates_[a]) < SelectionKey(candidates_[b]);
+    });
     for (CandidateBand& c : candidates_) c.screened_out = true;
     const size_t keep = std::min(
         order.size(), static_cast<size_t>(config_.selection_screening_keep));

@@ -60,7 +60,7 @@ struct CandidateBand {
   int outer_iterations = 0;
   // Outer iterations its optimiser actually ran, >= outer_iterations: while
   // the last bands are screened an idle thread may continue a screened
-  // band (RunScreening in homotopy_planner.cc), whether or not it is then
+  // band (RunOuterIterations in homotopy_planner.cc), whether or not it is then
   // finished; a failed iteration counts.
   int iterations_run = 0;
 
