@@ -46,6 +46,7 @@ struct TrainCommandOptions {
   int max_val_windows = -1;
   int threads = 1;
   double fake_target_max = 0.0;
+  bool backward_all_samples = false;
 };
 
 std::string DataRoot(const std::string& option) {
@@ -122,6 +123,7 @@ int RunTrain(const TrainCommandOptions& options) {
   train_options.checkpoint_every = options.checkpoint_every;
   train_options.print_every = options.print_every;
   train_options.fake_target_max = options.fake_target_max;
+  train_options.backward_all_samples = options.backward_all_samples;
   train_options.torch_threads = options.threads;
   train_options.log = &std::cout;
   const SganTrainResult result = TrainSocialGan(train_options, train, val);
@@ -243,6 +245,9 @@ void AddPredictCommand(CLI::App& app, CommandAction* selected) {
                    "fake labels drawn in [0, X]; sgan's code gives 0")
       ->check(CLI::Range(0.0, 1.0))
       ->capture_default_str();
+  train_cmd->add_flag("--backward-all-samples", train->backward_all_samples,
+                      "autograd through all best-k draws, as sgan (slower; "
+                      "same gradients)");
   train_cmd->callback(
       [train, selected] { *selected = [train] { return RunTrain(*train); }; });
 }

@@ -95,6 +95,22 @@ void ZeroGrad(const Params& params) {
   }
 }
 
+// Turns off requires_grad on a set of parameters for its lifetime.
+class FrozenParams {
+ public:
+  explicit FrozenParams(Params* params) : params_(params) {
+    for (auto& [name, p] : *params_) p.requires_grad_(false);
+  }
+  ~FrozenParams() {
+    for (auto& [name, p] : *params_) p.requires_grad_(true);
+  }
+  FrozenParams(const FrozenParams&) = delete;
+  FrozenParams& operator=(const FrozenParams&) = delete;
+
+ private:
+  Params* params_;
+};
+
 std::vector<torch::Tensor> ParamList(const Params& params) {
   std::vector<torch::Tensor> list;
   for (const auto& [name, p] : params) list.push_back(p);
@@ -225,31 +241,85 @@ void Trainer::GeneratorStep(const sgan::Batch& batch, std::mt19937* rng) {
   const torch::Tensor noise = config_.noise_dim > 0
                                   ? sgan::SampleNoise(config_, rows, rng)
                                   : torch::Tensor();
-  // All best_k draws in one pass: [12, k * B, 2], sample-major.
-  const torch::Tensor pred_rel =
-      sgan::GeneratorForwardSamples(config_, g_, batch, k, noise);
+  const bool l2 = config_.l2_loss_weight > 0;
+  // Per window: its persons (indicator [B, windows]) and its count of
+  // (person, step) pairs, for sgan's l2_loss(mode='raw') summed per window.
+  torch::Tensor member = torch::zeros({b, windows}, torch::kFloat32);
+  torch::Tensor count = torch::empty({windows}, torch::kFloat32);
+  torch::Tensor window_of = torch::empty({b}, torch::kLong);
+  for (int w = 0; w < windows; ++w) {
+    const auto [start, end] = batch.seq_start_end[w];
+    member.narrow(0, start, end - start).select(1, w).fill_(1.0f);
+    window_of.narrow(0, start, end - start).fill_(w);
+    count[w] = static_cast<float>((end - start) * kPredLen);
+  }
+  // Squared error per (draw, person) summed over steps and coordinates,
+  // then per window: [draws, windows].
+  auto window_errors = [&](const torch::Tensor& pred_rel, int draws) {
+    const torch::Tensor error =
+        (pred_rel - batch.pred_rel.repeat({1, draws, 1}))
+            .pow(2)
+            .sum(torch::IntArrayRef({0, 2}));
+    return error.view({draws, b}).mm(member);
+  };
+
   torch::Tensor loss = torch::zeros({}, torch::kFloat32);
   torch::Tensor l2_total;
-  if (config_.l2_loss_weight > 0) {
-    // sgan's l2_loss(mode='raw') on relative displacements: per person and
-    // draw, the squared error summed over steps and coordinates.
-    const torch::Tensor error = (pred_rel - batch.pred_rel.repeat({1, k, 1}))
-                                    .pow(2)
-                                    .sum(torch::IntArrayRef({0, 2}));
-    // Sum over each window's persons with a [B, windows] indicator matrix.
-    torch::Tensor member = torch::zeros({b, windows}, torch::kFloat32);
-    torch::Tensor count = torch::empty({windows}, torch::kFloat32);
-    for (int w = 0; w < windows; ++w) {
-      const auto [start, end] = batch.seq_start_end[w];
-      member.narrow(0, start, end - start).select(1, w).fill_(1.0f);
-      count[w] = static_cast<float>((end - start) * kPredLen);
+  torch::Tensor last_rel;  // the last draw, which the discriminator scores
+  if (options_.backward_all_samples) {
+    // All best_k draws in one pass with autograd: [12, k * B, 2].
+    const torch::Tensor pred_rel =
+        sgan::GeneratorForwardSamples(config_, g_, batch, k, noise);
+    if (l2) {
+      const torch::Tensor best = std::get<0>(window_errors(pred_rel, k).min(0));
+      l2_total = (best / count).sum() * config_.l2_loss_weight;
     }
-    const torch::Tensor per_window = error.view({k, b}).mm(member);  // [k, W]
-    const torch::Tensor best = std::get<0>(per_window.min(0));       // [W]
-    l2_total = (best / count).sum() * config_.l2_loss_weight;
-    loss = loss + l2_total;
+    last_rel = pred_rel.narrow(1, (k - 1) * b, b);
+  } else {
+    const torch::Tensor context = sgan::GeneratorContext(config_, g_, batch);
+    const torch::Tensor noise_rows =
+        config_.noise_dim > 0
+            ? sgan::NoisePerPerson(config_, batch.seq_start_end, b, k, noise)
+            : torch::Tensor();
+    const torch::Tensor last_obs_rel = batch.obs_rel[kObsLen - 1];
+    // Rows (draw * B + person) decoded again with autograd: each window's
+    // best draw (torch's min picks the first of equal values, as the
+    // reference's min does), then the last draw.
+    const torch::Tensor persons = torch::arange(b, torch::kLong);
+    torch::Tensor selected = persons + static_cast<int64_t>(k - 1) * b;
+    if (l2) {
+      torch::Tensor best_draw;
+      {
+        // The inference path (same numbers to ~1e-7, fused and faster);
+        // only the choice of draws is taken from it.
+        torch::NoGradGuard no_grad;
+        const sgan::FastGenerator fast(config_, g_);
+        const torch::Tensor all =
+            fast.Decode(batch, context.detach(), k, noise);
+        best_draw = std::get<1>(window_errors(all, k).min(0));  // [windows]
+      }
+      selected = torch::cat(
+          {best_draw.index_select(0, window_of) * b + persons, selected});
+    }
+    const int copies = l2 ? 2 : 1;
+    const torch::Tensor pred_rel = sgan::DecodeFrom(
+        g_,
+        sgan::DecoderInitialHidden(config_, context.repeat({copies, 1}),
+                                   noise_rows.defined()
+                                       ? noise_rows.index_select(0, selected)
+                                       : torch::Tensor()),
+        last_obs_rel.repeat({copies, 1}));
+    if (l2) {
+      const torch::Tensor best = window_errors(pred_rel.narrow(1, 0, b), 1);
+      l2_total = (best.view({windows}) / count).sum() * config_.l2_loss_weight;
+    }
+    last_rel = pred_rel.narrow(1, (copies - 1) * b, b);
   }
-  const torch::Tensor last_rel = pred_rel.narrow(1, (k - 1) * b, b);
+  if (l2_total.defined()) loss = loss + l2_total;
+  // The discriminator's own gradients from this step are never used (its
+  // step zeroes them first, as sgan's optimizer_d.zero_grad()), so the
+  // backward pass skips them; the generator's gradients are unchanged.
+  FrozenParams frozen_d(&d_);
   const torch::Tensor last =
       sgan::RelativeToAbsolute(last_rel, batch.obs[kObsLen - 1]);
   const Trajectories fake_traj = Concat(batch, last, last_rel);

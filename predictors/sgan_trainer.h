@@ -55,6 +55,13 @@ struct SganTrainOptions {
   // at::set_num_threads (process-wide) when > 0.  One by default: on a
   // shared 2-core machine extra torch threads spin and slow training down.
   int torch_threads = 1;
+  // The variety loss min_k over best_k draws sends gradients into one draw
+  // per window (and the adversarial term into the last draw), so by default
+  // the draws are decoded without autograd, and only those rows are decoded
+  // again with it: the same loss and gradients (to rounding) for a fraction
+  // of the backward pass.  true: autograd through every draw, as sgan does
+  // (the reference the tests compare with).
+  bool backward_all_samples = false;
   std::ostream* log = nullptr;  // progress lines; nullptr: none
 };
 

@@ -347,10 +347,8 @@ torch::Tensor NoisePerPerson(const SganConfig& config,
   return noise.index_select(0, index);
 }
 
-torch::Tensor GeneratorForwardSamples(const SganConfig& config,
-                                      const Params& params, const Batch& batch,
-                                      int samples, const torch::Tensor& noise) {
-  const int b = batch.num_persons();
+torch::Tensor GeneratorContext(const SganConfig& config, const Params& params,
+                               const Batch& batch) {
   const torch::Tensor encoder_h = Encode(params, "encoder", batch.obs_rel);
   torch::Tensor context = encoder_h;
   if (config.pooling()) {
@@ -360,14 +358,11 @@ torch::Tensor GeneratorForwardSamples(const SganConfig& config,
   }
   if (config.context_mlp())
     context = Mlp2(params, "mlp_decoder_context", context);
-  // The deterministic part is the same for every sample: repeat it.
-  context = context.repeat({samples, 1});
-  torch::Tensor h = context;
-  if (config.noise_dim > 0) {
-    h = torch::cat({context, NoisePerPerson(config, batch.seq_start_end, b,
-                                            samples, noise)},
-                   1);
-  }
+  return context;
+}
+
+torch::Tensor DecodeFrom(const Params& params, torch::Tensor h,
+                         torch::Tensor rel) {
   const torch::Tensor& w_ih = params.at("decoder.decoder.weight_ih_l0");
   const torch::Tensor& w_hh = params.at("decoder.decoder.weight_hh_l0");
   const torch::Tensor& b_ih = params.at("decoder.decoder.bias_ih_l0");
@@ -377,7 +372,6 @@ torch::Tensor GeneratorForwardSamples(const SganConfig& config,
   const torch::Tensor& w_pos = params.at("decoder.hidden2pos.weight");
   const torch::Tensor& b_pos = params.at("decoder.hidden2pos.bias");
   torch::Tensor c = torch::zeros_like(h);
-  torch::Tensor rel = batch.obs_rel[kObsLen - 1].repeat({samples, 1});
   std::vector<torch::Tensor> out;
   for (int t = 0; t < kPredLen; ++t) {
     const torch::Tensor input = Linear(rel, w_emb, b_emb);
@@ -386,6 +380,28 @@ torch::Tensor GeneratorForwardSamples(const SganConfig& config,
     out.push_back(rel);
   }
   return torch::stack(out, 0);
+}
+
+torch::Tensor DecoderInitialHidden(const SganConfig& config,
+                                   const torch::Tensor& context,
+                                   const torch::Tensor& noise_rows) {
+  if (config.noise_dim <= 0) return context;
+  return torch::cat({context, noise_rows}, 1);
+}
+
+torch::Tensor GeneratorForwardSamples(const SganConfig& config,
+                                      const Params& params, const Batch& batch,
+                                      int samples, const torch::Tensor& noise) {
+  const int b = batch.num_persons();
+  // The deterministic part is the same for every sample: repeat it.
+  const torch::Tensor context =
+      GeneratorContext(config, params, batch).repeat({samples, 1});
+  const torch::Tensor noise_rows =
+      config.noise_dim > 0
+          ? NoisePerPerson(config, batch.seq_start_end, b, samples, noise)
+          : torch::Tensor();
+  return DecodeFrom(params, DecoderInitialHidden(config, context, noise_rows),
+                    batch.obs_rel[kObsLen - 1].repeat({samples, 1}));
 }
 
 torch::Tensor GeneratorForward(const SganConfig& config, const Params& params,

@@ -87,6 +87,20 @@ torch::Tensor GeneratorForward(const SganConfig& config, const Params& params,
 torch::Tensor GeneratorForwardSamples(const SganConfig& config,
                                       const Params& params, const Batch& batch,
                                       int samples, const torch::Tensor& noise);
+// The pieces of GeneratorForwardSamples, for a trainer that decodes only
+// some rows with gradients.  The deterministic part per person (encoder,
+// pool_net, context MLP): [B, decoder_h_dim - noise_dim].
+torch::Tensor GeneratorContext(const SganConfig& config, const Params& params,
+                               const Batch& batch);
+// The decoder's initial hidden state [R, decoder_h_dim]: context rows with
+// their noise rows (NoisePerPerson) appended (none when noise_dim is 0).
+torch::Tensor DecoderInitialHidden(const SganConfig& config,
+                                   const torch::Tensor& context,
+                                   const torch::Tensor& noise_rows);
+// 12 decoder steps from hidden state h [R, H] (cell 0) and the last observed
+// displacement rel [R, 2]: pred_rel [12, R, 2].
+torch::Tensor DecodeFrom(const Params& params, torch::Tensor h,
+                         torch::Tensor rel);
 // Discriminator scores [B, 1] of whole trajectories [20, B, 2].
 torch::Tensor DiscriminatorScores(const SganConfig& config,
                                   const Params& params,

@@ -7,7 +7,9 @@
 #   nohup nice -n 19 scripts/train_sgan_models.sh out/sgan_training &
 # Files: OUT_DIR/<scene>_12.json (model + resume state, ~6.6 MB) and
 # OUT_DIR/<scene>.log.  Extra arguments go to `mpteb predict train`.
-# Usage: scripts/train_sgan_models.sh OUT_DIR [MPTEB] [-- ARGS...]
+# SCENES (default "zara1 zara2 univ hotel eth") picks the scenes, e.g. two
+# instances with disjoint lists use both cores.
+# Usage: [SCENES="..."] scripts/train_sgan_models.sh OUT_DIR [MPTEB] [-- ARGS...]
 set -euo pipefail
 out=${1:?usage: scripts/train_sgan_models.sh OUT_DIR [MPTEB] [-- ARGS...]}
 shift
@@ -16,7 +18,7 @@ if [ $# -gt 0 ] && [ "$1" != "--" ]; then mpteb=$1; shift; fi
 if [ $# -gt 0 ] && [ "$1" = "--" ]; then shift; fi
 [ -x "$mpteb" ] || { echo "no $mpteb: run make build first" >&2; exit 1; }
 mkdir -p "$out"
-for scene in zara1 zara2 univ hotel eth; do
+for scene in ${SCENES:-zara1 zara2 univ hotel eth}; do
   file="$out/${scene}_12.json"
   resume=()
   [ -f "$file" ] && resume=(--resume "$file")

@@ -7,6 +7,7 @@
 
 #include <unistd.h>
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <sstream>
@@ -135,6 +136,40 @@ TEST_F(SganTrainerTest, ResumingContinuesExactly) {
   const SganModelFile z = LoadSganModelFile(Path("zero.json"));
   EXPECT_NE(z.training->generator.at("decoder.hidden2pos.weight").values,
             a.training->generator.at("decoder.hidden2pos.weight").values);
+}
+
+TEST_F(SganTrainerTest, DecodingOnlyTheSelectedDrawsGivesTheSameTraining) {
+  // The default decodes the best_k draws without autograd and only each
+  // window's best draw and the last draw with it; autograd through every
+  // draw (sgan's way) must give the same losses and weights to rounding.
+  SganTrainOptions all = TinyOptions(Path("all.json"));
+  all.backward_all_samples = true;
+  const SganTrainResult reference = TrainSocialGan(all, train_, val_);
+  SganTrainOptions selected = TinyOptions(Path("selected.json"));
+  const SganTrainResult result = TrainSocialGan(selected, train_, val_);
+  ASSERT_EQ(reference.history.size(), result.history.size());
+  for (size_t i = 0; i < result.history.size(); ++i) {
+    for (int j = 0; j < 6; ++j) {
+      EXPECT_NEAR(result.history[i][j], reference.history[i][j],
+                  1e-5 * (1.0 + std::abs(reference.history[i][j])))
+          << "check " << i << " column " << j;
+    }
+  }
+  const SganModelFile a = LoadSganModelFile(Path("all.json"));
+  const SganModelFile b = LoadSganModelFile(Path("selected.json"));
+  double max_difference = 0.0;
+  for (const auto& [name, tensor] : a.training->generator) {
+    const TensorData& other = b.training->generator.at(name);
+    ASSERT_EQ(tensor.values.size(), other.values.size()) << name;
+    for (size_t i = 0; i < tensor.values.size(); ++i) {
+      max_difference = std::max(
+          max_difference,
+          static_cast<double>(std::abs(tensor.values[i] - other.values[i])));
+    }
+  }
+  // Four Adam steps of 1e-4 each move weights by up to 4e-4; the two ways
+  // agree far closer than that.
+  EXPECT_LT(max_difference, 1e-6);
 }
 
 TEST_F(SganTrainerTest, RejectsBadRuns) {
