@@ -133,6 +133,11 @@ class SparseLmSolver {
   std::vector<double*> parameters_;
   std::vector<int> vertex_blocks_;
   std::vector<int> vertex_ambient_;
+  // Scratch ambient Jacobians (m x ambient, row-major) of one term, one
+  // per vertex slot, jacobian_stride_ apart; nullptr for fixed vertices.
+  std::vector<double*> jacobian_pointers_;
+  std::vector<double> jacobian_storage_;
+  int jacobian_stride_ = 0;
   std::vector<int> term_pairs_;
   // Block adjacency after OrderBlocks() (CSR, sorted lists).
   std::vector<int> neighbours_first_;
@@ -170,10 +175,8 @@ class SparseLmSolver {
 
   // Scratch for one edge.
   std::vector<double> residuals_;
-  std::vector<std::vector<double>> ambient_jacobians_;
   std::vector<std::vector<double>> tangent_jacobians_;
   std::vector<const double*> tangent_pointers_;
-  std::vector<double*> jacobian_pointers_;
   Eigen::VectorXd h_step_;
 };
 
@@ -462,7 +465,16 @@ void SparseLmSolver::BuildPattern() {
   term_costs_.resize(terms_.size());
   candidate_term_costs_.resize(terms_.size());
   residuals_.resize(max_residuals_);
-  ambient_jacobians_.resize(8);
+  // One scratch Jacobian per vertex slot of an edge, reused by every term
+  // (they stay in the L1 cache; a buffer per term was slower).
+  int max_vertices = 0;
+  for (const Term& term : terms_) {
+    max_vertices = std::max(max_vertices, term.num_vertices);
+  }
+  jacobian_stride_ = max_residuals_ * 16;
+  jacobian_storage_.assign(static_cast<size_t>(jacobian_stride_) * max_vertices,
+                           0.0);
+  jacobian_pointers_.assign(max_vertices, nullptr);
   tangent_jacobians_.resize(8);
   tangent_pointers_.resize(8);
 }
@@ -546,28 +558,25 @@ bool SparseLmSolver::Evaluate(bool linearize, double* cost) {
     }
   }
   double* const values = values_;
-  std::vector<double*>& jacobian_pointers = jacobian_pointers_;
   double total = 0.0;
   for (size_t t = 0; t < terms_.size(); ++t) {
     Term& term = terms_[t];
     const int m = term.num_residuals;
     const int n = term.num_vertices;
     const int* term_blocks = vertex_blocks_.data() + term.first_vertex;
-    const int* term_ambient = vertex_ambient_.data() + term.first_vertex;
-    if (static_cast<int>(ambient_jacobians_.size()) < n) {
-      ambient_jacobians_.resize(n);
+    if (static_cast<int>(tangent_pointers_.size()) < n) {
       tangent_jacobians_.resize(n);
       tangent_pointers_.resize(n);
     }
     double** jacobians = nullptr;
     if (linearize) {
-      jacobian_pointers.assign(n, nullptr);
       for (int k = 0; k < n; ++k) {
-        if (term_blocks[k] < 0) continue;
-        ambient_jacobians_[k].resize(m * term_ambient[k]);
-        jacobian_pointers[k] = ambient_jacobians_[k].data();
+        jacobian_pointers_[k] =
+            term_blocks[k] < 0 ? nullptr
+                               : jacobian_storage_.data() +
+                                     static_cast<size_t>(k) * jacobian_stride_;
       }
-      jacobians = jacobian_pointers.data();
+      jacobians = jacobian_pointers_.data();
     }
     double* r = residuals_.data();
     if (!term.edge->EvaluateWeighted(sqrt_weights_.data() + term.first_weight,
@@ -612,10 +621,8 @@ bool SparseLmSolver::Evaluate(bool linearize, double* cost) {
       const int b = term_blocks[k];
       if (b < 0) continue;
       const Block& block = blocks_[b];
-      std::vector<double>& ja = ambient_jacobians_[k];
-      for (double v : ja) {
-        if (!std::isfinite(v)) return false;
-      }
+      // Non-finite entries are caught after the loop, on J^T J's diagonal.
+      double* const ja = jacobians[k];
       if (term.loss != nullptr) {
         for (int c = 0; c < block.ambient; ++c) {
           double rj = 0.0;
@@ -627,7 +634,7 @@ bool SparseLmSolver::Evaluate(bool linearize, double* cost) {
         }
       }
       if (block.plus_identity) {
-        tangent_pointers_[k] = ja.data();
+        tangent_pointers_[k] = ja;
       } else {
         std::vector<double>& jt = tangent_jacobians_[k];
         jt.assign(m * block.tangent, 0.0);
@@ -665,6 +672,16 @@ bool SparseLmSolver::Evaluate(bool linearize, double* cost) {
     }
   }
   *cost = total;
+  if (linearize) {
+    // Every Jacobian entry J_ij adds J_ij^2 to diagonal entry j and every
+    // residual entry reaches the gradient, so a NaN or infinite entry
+    // anywhere leaves one of these non-finite: one check per parameter
+    // instead of one per entry.
+    if (!gradient_.allFinite()) return false;
+    for (int j = 0; j < num_parameters_; ++j) {
+      if (!std::isfinite(values_[diagonal_slots_[j]])) return false;
+    }
+  }
   return std::isfinite(total);
 }
 
