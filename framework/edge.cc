@@ -1,5 +1,7 @@
 #include "framework/edge.h"
 
+#include <algorithm>
+
 namespace mpteb {
 
 ceres::LossFunction* RobustLoss::MakeLossFunction() const {
@@ -17,16 +19,33 @@ ceres::LossFunction* RobustLoss::MakeLossFunction() const {
 }
 
 EdgeBase::EdgeBase(std::vector<VertexBase*> vertices, int num_residuals)
-    : vertices_(std::move(vertices)),
-      num_residuals_(num_residuals),
-      weights_(num_residuals, 1.0) {
-  CHECK_GT(num_residuals, 0);
-  for (const VertexBase* v : vertices_) CHECK(v != nullptr);
+    : owned_vertices_(std::move(vertices)),
+      owned_weights_(std::max(num_residuals, 0), 1.0),
+      vertices_(owned_vertices_.data()),
+      num_vertices_(static_cast<int>(owned_vertices_.size())),
+      weights_(owned_weights_.data()),
+      num_residuals_(num_residuals) {
+  CheckAndInitialise();
+}
+
+EdgeBase::EdgeBase(VertexBase* const* vertices, int num_vertices,
+                   double* weights, int num_residuals)
+    : vertices_(vertices),
+      num_vertices_(num_vertices),
+      weights_(weights),
+      num_residuals_(num_residuals) {
+  CheckAndInitialise();
+}
+
+void EdgeBase::CheckAndInitialise() {
+  CHECK_GT(num_residuals_, 0);
+  for (int i = 0; i < num_vertices_; ++i) CHECK(vertices_[i] != nullptr);
+  std::fill(weights_, weights_ + num_residuals_, 1.0);
 }
 
 void EdgeBase::SetWeight(double weight) {
   CHECK(std::isfinite(weight) && weight >= 0.0) << "weight " << weight;
-  weights_.assign(num_residuals_, weight);
+  std::fill(weights_, weights_ + num_residuals_, weight);
 }
 
 void EdgeBase::SetWeights(const std::vector<double>& weights) {
@@ -48,13 +67,13 @@ void EdgeBase::AssignWeights(const double* weights, size_t count) {
 
 void EdgeBase::ScaleWeights(double factor) {
   CHECK(std::isfinite(factor) && factor >= 0.0) << "factor " << factor;
-  for (double& w : weights_) w *= factor;
+  for (int i = 0; i < num_residuals_; ++i) weights_[i] *= factor;
 }
 
 std::unique_ptr<ceres::CostFunction> EdgeBase::MakeCostFunction(
     double weight_scale) const {
   CHECK(std::isfinite(weight_scale) && weight_scale >= 0.0) << weight_scale;
-  return MakeWeightedCostFunction(weights_, weight_scale);
+  return MakeWeightedCostFunction(weights().ToVector(), weight_scale);
 }
 
 bool EdgeBase::EvaluateWeighted(const double* sqrt_weights,

@@ -28,6 +28,26 @@ struct RobustLoss {
   ceres::LossFunction* MakeLossFunction() const;
 };
 
+// A read-only view of one of an edge's arrays (its vertices, its weights),
+// which Edge<> keeps inline in the edge object: the planners build hundreds
+// of edges per outer iteration, and one allocation per edge instead of
+// three is measurable.
+template <typename T>
+class EdgeArrayView {
+ public:
+  EdgeArrayView(const T* data, int size) : data_(data), size_(size) {}
+  const T* begin() const { return data_; }
+  const T* end() const { return data_ + size_; }
+  size_t size() const { return static_cast<size_t>(size_); }
+  bool empty() const { return size_ == 0; }
+  const T& operator[](size_t i) const { return data_[i]; }
+  std::vector<T> ToVector() const { return std::vector<T>(begin(), end()); }
+
+ private:
+  const T* data_;
+  int size_;
+};
+
 // A cost term of fixed arity.  Its error e (NumResiduals() values, physical
 // units) is computed by a functor; the solver minimises
 //   cost = 1/2 * rho( sum_i w_i * e_i^2 )
@@ -36,6 +56,7 @@ struct RobustLoss {
 // the functor stays in physical units and can be tested on its own.
 class EdgeBase {
  public:
+  // For edges written directly on EdgeBase: the arrays are owned here.
   EdgeBase(std::vector<VertexBase*> vertices, int num_residuals);
   virtual ~EdgeBase() = default;
   EdgeBase(const EdgeBase&) = delete;
@@ -47,8 +68,13 @@ class EdgeBase {
   virtual const char* Group() const = 0;
 
   int NumResiduals() const { return num_residuals_; }
-  const std::vector<VertexBase*>& vertices() const { return vertices_; }
-  VertexBase* vertex(int i) const { return vertices_.at(i); }
+  EdgeArrayView<VertexBase*> vertices() const {
+    return {vertices_, num_vertices_};
+  }
+  VertexBase* vertex(int i) const {
+    CHECK(i >= 0 && i < num_vertices_) << "vertex " << i;
+    return vertices_[i];
+  }
   // Block size of each vertex as the edge's functor sees it.
   virtual std::vector<int> ParameterBlockSizes() const = 0;
 
@@ -60,7 +86,7 @@ class EdgeBase {
   void SetWeights(std::initializer_list<double> weights);
   // Multiplies every weight (teb's weight_adapt_factor, ablation scales).
   void ScaleWeights(double factor);
-  const std::vector<double>& weights() const { return weights_; }
+  EdgeArrayView<double> weights() const { return {weights_, num_residuals_}; }
 
   void set_loss(const RobustLoss& loss) { loss_ = loss; }
   const RobustLoss& loss() const { return loss_; }
@@ -89,6 +115,11 @@ class EdgeBase {
   double Cost() const;
 
  protected:
+  // For Edge<>: `vertices` and `weights` (num_residuals values, set to 1
+  // here) live in the derived object, constructed before this base.
+  EdgeBase(VertexBase* const* vertices, int num_vertices, double* weights,
+           int num_residuals);
+
   // The cost function with residual i scaled by sqrt(weights[i] * scale).
   virtual std::unique_ptr<ceres::CostFunction> MakeWeightedCostFunction(
       const std::vector<double>& weights, double scale) const = 0;
@@ -96,10 +127,15 @@ class EdgeBase {
  private:
   // CHECKs count == NumResiduals() and every weight finite and >= 0.
   void AssignWeights(const double* weights, size_t count);
+  void CheckAndInitialise();
 
-  std::vector<VertexBase*> vertices_;
+  // Only for the std::vector constructor.
+  std::vector<VertexBase*> owned_vertices_;
+  std::vector<double> owned_weights_;
+  VertexBase* const* vertices_;
+  int num_vertices_;
+  double* weights_;
   int num_residuals_;
-  std::vector<double> weights_;
   RobustLoss loss_;
 };
 
@@ -149,19 +185,38 @@ class WeightedFunctor {
 
 }  // namespace internal
 
+namespace internal {
+
+// Edge<>'s inline arrays; a base class placed before EdgeBase, so that they
+// exist when EdgeBase's constructor takes their addresses.
+template <int kNumVertices, int kNumResiduals>
+struct EdgeStorage {
+  std::array<VertexBase*, kNumVertices> vertex_storage;
+  std::array<double, kNumResiduals> weight_storage;
+};
+
+}  // namespace internal
+
 // An edge whose error is Functor, a Ceres autodiff functor:
 //   template <typename T>
 //   bool operator()(const T* const block_0, ..., T* residuals) const;
 // with one block per vertex type in VertexTypes (each with a kDimension).
 // Concrete edges derive from this and add Name() and Group().
 template <typename Functor, int kNumResiduals, typename... VertexTypes>
-class Edge : public EdgeBase {
+class Edge
+    : private internal::EdgeStorage<sizeof...(VertexTypes), kNumResiduals>,
+      public EdgeBase {
+  using Storage = internal::EdgeStorage<sizeof...(VertexTypes), kNumResiduals>;
+
  public:
   using FunctorType = Functor;
   static constexpr int kResiduals = kNumResiduals;
 
   Edge(const Functor& functor, VertexTypes*... vertices)
-      : EdgeBase({static_cast<VertexBase*>(vertices)...}, kNumResiduals),
+      : Storage{{static_cast<VertexBase*>(vertices)...}, {}},
+        EdgeBase(Storage::vertex_storage.data(),
+                 static_cast<int>(sizeof...(VertexTypes)),
+                 Storage::weight_storage.data(), kNumResiduals),
         functor_(functor) {}
 
   std::vector<int> ParameterBlockSizes() const override {

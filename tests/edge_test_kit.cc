@@ -61,7 +61,7 @@ std::string DescribeValues(const EdgeBase& edge) {
   int draws = 0;
   while (checked < num_points && draws < 20 * num_points) {
     ++draws;
-    sampler(edge.vertices(), &rng);
+    sampler(edge.vertices().ToVector(), &rng);
     if (is_smooth && !is_smooth(edge)) continue;
     ::testing::AssertionResult result = JacobiansMatchNumeric(edge, options);
     if (!result) {
