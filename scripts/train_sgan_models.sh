@@ -5,8 +5,10 @@
 # continues exactly).  Long: ~1.6-2 h of one core per scene; run it in the
 # background, e.g.
 #   nohup nice -n 19 scripts/train_sgan_models.sh out/sgan_training &
-# Files: OUT_DIR/<scene>_12.json (model + resume state, ~6.6 MB) and
-# OUT_DIR/<scene>.log.  Extra arguments go to `mpteb predict train`.
+# Files: OUT_DIR/<scene>_12.json (model + resume state, ~6 MB) and
+# OUT_DIR/<scene>.log; a scene without a file there starts from
+# models/sgan/training/<scene>_12.json.xz when that exists.  Extra
+# arguments go to `mpteb predict train`.
 # SCENES (default "zara1 zara2 univ hotel eth") picks the scenes, e.g. two
 # instances with disjoint lists use both cores.
 # Usage: [SCENES="..."] scripts/train_sgan_models.sh OUT_DIR [MPTEB] [-- ARGS...]
@@ -20,6 +22,12 @@ if [ $# -gt 0 ] && [ "$1" = "--" ]; then shift; fi
 mkdir -p "$out"
 for scene in ${SCENES:-zara1 zara2 univ hotel eth}; do
   file="$out/${scene}_12.json"
+  # A training interrupted in an earlier session and committed to the
+  # repository (models/sgan/training/README.md) continues from there.
+  saved="models/sgan/training/${scene}_12.json.xz"
+  if [ ! -f "$file" ] && [ -f "$saved" ]; then
+    xz -dc "$saved" > "$file.tmp" && mv "$file.tmp" "$file"
+  fi
   resume=()
   [ -f "$file" ] && resume=(--resume "$file")
   echo "$(date) $scene: start" >> "$out/$scene.log"
