@@ -9,6 +9,10 @@
 # OUT_DIR/<scene>.log; a scene without a file there starts from
 # models/sgan/training/<scene>_12.json.xz when that exists.  Extra
 # arguments go to `mpteb predict train`.
+# Note: with kernel.sched_autogroup_enabled=1 (Debian's default) nice only
+# ranks processes within one session, so a trainer started with setsid or
+# from another terminal takes a full share of the cores from builds and
+# benchmarks; pause it with `pkill -STOP -f mpteb` (and -CONT) instead.
 # SCENES (default "zara1 zara2 univ hotel eth") picks the scenes, e.g. two
 # instances with disjoint lists use both cores.
 # Usage: [SCENES="..."] scripts/train_sgan_models.sh OUT_DIR [MPTEB] [-- ARGS...]
