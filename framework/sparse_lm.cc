@@ -28,6 +28,9 @@ constexpr int kMaxConsecutiveInvalidSteps = 5;
 // Largest half-bandwidth factorised as a dense band (a TEB band's is 10:
 // an acceleration edge spans pose, dT, pose, dT, pose).
 constexpr int kMaxBandwidth = 48;
+// Largest ambient size of a free vertex: fixed-size scratch in
+// MoveToCandidate / MaxProjectedGradient and the Jacobian scratch stride.
+constexpr int kMaxAmbient = 16;
 
 using SparseMatrix = Eigen::SparseMatrix<double, Eigen::ColMajor, int>;
 
@@ -132,7 +135,6 @@ class SparseLmSolver {
   // Per term vertex (see Term).
   std::vector<double*> parameters_;
   std::vector<int> vertex_blocks_;
-  std::vector<int> vertex_ambient_;
   // Scratch ambient Jacobians (m x ambient, row-major) of one term, one
   // per vertex slot, jacobian_stride_ apart; nullptr for fixed vertices.
   std::vector<double*> jacobian_pointers_;
@@ -208,7 +210,6 @@ void SparseLmSolver::BuildTerms() {
     max_residuals_ = std::max(max_residuals_, term.num_residuals);
     for (VertexBase* v : edge->vertices()) {
       parameters_.push_back(v->data());
-      vertex_ambient_.push_back(v->Dimension());
       if (v->fixed()) {
         vertex_blocks_.push_back(-1);
         continue;
@@ -221,8 +222,7 @@ void SparseLmSolver::BuildTerms() {
         block.ambient = v->Dimension();
         block.tangent = v->manifold() == nullptr ? v->Dimension()
                                                  : v->manifold()->TangentSize();
-        // Fixed-size scratch in MoveToCandidate / MaxProjectedGradient.
-        CHECK_LE(block.ambient, 16) << name << ": vertex too large";
+        CHECK_LE(block.ambient, kMaxAmbient) << name << ": vertex too large";
         CHECK(!v->HasBounds()) << "bounded vertices are solved by Ceres";
         block.offset = num_parameters_;
         num_parameters_ += block.tangent;
@@ -471,12 +471,12 @@ void SparseLmSolver::BuildPattern() {
   for (const Term& term : terms_) {
     max_vertices = std::max(max_vertices, term.num_vertices);
   }
-  jacobian_stride_ = max_residuals_ * 16;
+  jacobian_stride_ = max_residuals_ * kMaxAmbient;
   jacobian_storage_.assign(static_cast<size_t>(jacobian_stride_) * max_vertices,
                            0.0);
   jacobian_pointers_.assign(max_vertices, nullptr);
-  tangent_jacobians_.resize(8);
-  tangent_pointers_.resize(8);
+  tangent_jacobians_.resize(max_vertices);
+  tangent_pointers_.resize(max_vertices);
 }
 
 template <int kResiduals>
@@ -564,10 +564,6 @@ bool SparseLmSolver::Evaluate(bool linearize, double* cost) {
     const int m = term.num_residuals;
     const int n = term.num_vertices;
     const int* term_blocks = vertex_blocks_.data() + term.first_vertex;
-    if (static_cast<int>(tangent_pointers_.size()) < n) {
-      tangent_jacobians_.resize(n);
-      tangent_pointers_.resize(n);
-    }
     double** jacobians = nullptr;
     if (linearize) {
       for (int k = 0; k < n; ++k) {
@@ -784,14 +780,14 @@ double SparseLmSolver::ModelCostChange() {
 double SparseLmSolver::MoveToCandidate() {
   int cursor = 0;
   double squared_norm = 0.0;
-  double candidate[16];
+  double candidate[kMaxAmbient];
   for (const Block& block : blocks_) {
     double* x = block.vertex->data();
     std::copy(x, x + block.ambient, backup_.begin() + cursor);
     cursor += block.ambient;
     const double* delta = step_.data() + block.offset;
     const ceres::Manifold* manifold = block.vertex->manifold();
-    CHECK_LE(block.ambient, 16);
+    CHECK_LE(block.ambient, kMaxAmbient);
     if (manifold == nullptr) {
       for (int i = 0; i < block.ambient; ++i) candidate[i] = x[i] + delta[i];
     } else {
@@ -817,8 +813,8 @@ void SparseLmSolver::RestoreBackup() {
 double SparseLmSolver::MaxProjectedGradient() const {
   // Ceres' gradient test: |x - Plus(x, -g)|_inf.
   double max_norm = 0.0;
-  double moved[16];
-  double negative[16];
+  double moved[kMaxAmbient];
+  double negative[kMaxAmbient];
   for (const Block& block : blocks_) {
     const double* x = block.vertex->data();
     for (int i = 0; i < block.tangent; ++i) {
