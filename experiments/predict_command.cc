@@ -1,5 +1,5 @@
-// `mpteb predict eval` and `mpteb predict train`: the motion predictors on
-// the ETH/UCY benchmark (see predictors/README.md).
+// `mpteb predict eval`, `mpteb predict train` and `mpteb predict export`:
+// the motion predictors on the ETH/UCY benchmark (see predictors/README.md).
 
 #include <cstdio>
 #include <iostream>
@@ -11,6 +11,7 @@
 #include "predictors/evaluation.h"
 #include "predictors/json_reader.h"
 #include "predictors/predictor_factory.h"
+#include "predictors/sgan_model_file.h"
 #include "predictors/sgan_trainer.h"
 #include "predictors/trajectory_dataset.h"
 
@@ -47,6 +48,11 @@ struct TrainCommandOptions {
   int threads = 1;
   double fake_target_max = 0.0;
   bool backward_all_samples = false;
+};
+
+struct ExportCommandOptions {
+  std::string model;
+  std::string out;
 };
 
 std::string DataRoot(const std::string& option) {
@@ -134,6 +140,28 @@ int RunTrain(const TrainCommandOptions& options) {
       static_cast<long long>(result.num_iterations), result.seconds,
       result.best_val_ade, static_cast<long long>(result.best_iteration),
       options.out.c_str());
+  return 0;
+}
+
+int RunExport(const ExportCommandOptions& options) {
+  const SganModelFile model = ExportSganGenerator(options.model, options.out);
+  int64_t values = 0;
+  for (const auto& entry : model.generator) values += entry.second.size();
+  std::printf(
+      "wrote %s: the generator of %s (%zu tensors, %lld values, "
+      "pooling %s)\n",
+      options.out.c_str(), options.model.c_str(), model.generator.size(),
+      static_cast<long long>(values), model.config.pooling_type.c_str());
+  if (model.training.has_value()) {
+    const SganTrainingState& t = *model.training;
+    std::printf(
+        "trained on %s: best validation ADE %.4f at iteration %lld (trained "
+        "%lld of %lld iterations)\n",
+        t.scene.c_str(), t.best_val_ade,
+        static_cast<long long>(t.best_iteration),
+        static_cast<long long>(t.iteration),
+        static_cast<long long>(t.num_iterations));
+  }
   return 0;
 }
 
@@ -250,6 +278,23 @@ void AddPredictCommand(CLI::App& app, CommandAction* selected) {
                       "same gradients)");
   train_cmd->callback(
       [train, selected] { *selected = [train] { return RunTrain(*train); }; });
+
+  auto export_options = std::make_shared<ExportCommandOptions>();
+  CLI::App* export_cmd = predict->add_subcommand(
+      "export",
+      "Write a model file's generator alone (no discriminator, no training "
+      "state): the file prediction needs");
+  export_cmd
+      ->add_option("--model", export_options->model,
+                   "model file written by 'predict train' (or a released one)")
+      ->required();
+  export_cmd
+      ->add_option("--out", export_options->out,
+                   "generator file to write (.json)")
+      ->required();
+  export_cmd->callback([export_options, selected] {
+    *selected = [export_options] { return RunExport(*export_options); };
+  });
 }
 
 }  // namespace mpteb

@@ -607,4 +607,20 @@ void SaveSganModelFile(const SganModelFile& model, const std::string& path) {
   }
 }
 
+SganModelFile ExportSganGenerator(const std::string& in_path,
+                                  const std::string& out_path) {
+  std::error_code error;
+  if (std::filesystem::equivalent(in_path, out_path, error)) {
+    throw InputError(out_path +
+                     ": is the model file being exported; choose another");
+  }
+  SganModelFile model = LoadSganModelFile(in_path);
+  SganModelFile generator_only;
+  generator_only.config = model.config;
+  generator_only.source_sha256 = model.source_sha256;
+  generator_only.generator = model.generator;
+  SaveSganModelFile(generator_only, out_path);
+  return model;
+}
+
 }  // namespace mpteb

@@ -124,6 +124,15 @@ SganModelFile LoadSganModelFile(const std::string& path);
 // when the file cannot be written.
 void SaveSganModelFile(const SganModelFile& model, const std::string& path);
 
+// Writes the generator of the model file `in_path` (its best-validation
+// weights for a trained file) and its arguments to `out_path`, without the
+// discriminator and the training state: what prediction needs, ~0.6 MB for
+// SGAN-20VP-20 instead of ~6 MB.  The result loads like a released file.
+// Returns what was read.  InputError as LoadSganModelFile and
+// SaveSganModelFile; also when the two paths are the same file.
+SganModelFile ExportSganGenerator(const std::string& in_path,
+                                  const std::string& out_path);
+
 // Checks `tensors` against `shapes`; InputError "<source>: <section>: ..."
 // naming the tensor.
 void CheckTensors(const TensorMap& tensors,

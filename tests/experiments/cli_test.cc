@@ -15,6 +15,7 @@ namespace {
 
 using ::testing::HasSubstr;
 using ::testing::MatchesRegex;
+using ::testing::Not;
 
 struct ToolRun {
   int exit_code = -1;
@@ -103,6 +104,46 @@ TEST(MptebTool, PlanPrintsARealResultAndWritesFiles) {
   EXPECT_EQ(magic[1], 'P');
   EXPECT_EQ(magic[2], 'N');
   EXPECT_EQ(magic[3], 'G');
+}
+
+TEST(MptebTool, PredictEvalEndsWithTheAdeFdeLine) {
+  const ToolRun run = RunTool("predict eval --model linear --scene eth --json");
+  EXPECT_EQ(run.exit_code, 0) << run.err;
+  EXPECT_THAT(run.out, HasSubstr("\"scene\": \"eth\""));
+  EXPECT_THAT(run.out, MatchesRegex("(.|\n)*\nADE [0-9]+\\.[0-9]{3} FDE "
+                                    "[0-9]+\\.[0-9]{3}\n"));
+  const ToolRun bad = RunTool("predict eval --model linear --scene mars");
+  EXPECT_EQ(bad.exit_code, 1);
+  EXPECT_EQ(CountLines(bad.err), 1) << bad.err;
+  EXPECT_THAT(bad.err, HasSubstr("mars"));
+}
+
+TEST(MptebTool, PredictExportWritesTheGeneratorAlone) {
+  const std::string out = ::testing::TempDir() + "/mpteb_export_" +
+                          std::to_string(getpid()) + ".json";
+  const ToolRun run = RunTool(
+      "predict export --model " + std::string(MPTEB_SOURCE_DIR) +
+      "/models/sgan_official/sgan-20v-20_eth_12_model.json --out " + out);
+  EXPECT_EQ(run.exit_code, 0) << run.err;
+  EXPECT_THAT(run.out, HasSubstr("18 tensors"));
+  EXPECT_THAT(run.out, HasSubstr("pooling none"));
+  FILE* f = fopen(out.c_str(), "r");
+  ASSERT_NE(f, nullptr);
+  std::string text;
+  std::array<char, 4096> buffer;
+  size_t n;
+  while ((n = fread(buffer.data(), 1, buffer.size(), f)) > 0) {
+    text.append(buffer.data(), n);
+  }
+  fclose(f);
+  std::remove(out.c_str());
+  EXPECT_THAT(text, HasSubstr("\"decoder.hidden2pos.weight\""));
+  EXPECT_THAT(text, Not(HasSubstr("\"training\"")));
+  const ToolRun missing =
+      RunTool("predict export --model /nonexistent.json --out " + out);
+  EXPECT_EQ(missing.exit_code, 1);
+  EXPECT_EQ(CountLines(missing.err), 1) << missing.err;
+  EXPECT_THAT(missing.err, HasSubstr("/nonexistent.json"));
 }
 
 TEST(MptebTool, BadSceneFileIsExitCodeOne) {

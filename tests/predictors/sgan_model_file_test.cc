@@ -74,15 +74,12 @@ TEST_F(SganModelFileTest, ReadsTheReleasedFiles) {
             (std::vector<int>{64, 32}));
 }
 
-TEST_F(SganModelFileTest, RoundTripsExactly) {
+// A released model with a discriminator and a training state, as the
+// trainer writes them (random discriminator and optimiser values).
+SganModelFile TrainedLikeModel(const SganTrainingState& base) {
   SganModelFile model =
       LoadSganModelFile(kModels + "sgan-20v-20_hotel_12_model.json");
-  SganTrainingState state;
-  state.scene = "hotel";
-  state.seed = 18446744073709551615ULL;  // survives as a string
-  state.iteration = 12;
-  state.best_iteration = 10;
-  state.best_val_ade = 0.5;
+  SganTrainingState state = base;
   state.generator = model.generator;
   std::mt19937 rng(3);
   for (const auto& [name, shape] : DiscriminatorShapes(model.config)) {
@@ -93,14 +90,25 @@ TEST_F(SganModelFileTest, RoundTripsExactly) {
     }
     state.discriminator[name] = t;
   }
-  state.g_adam.step = 12;
   state.g_adam.exp_avg = model.generator;
   state.g_adam.exp_avg_sq = model.generator;
   state.d_adam.exp_avg = state.discriminator;
   state.d_adam.exp_avg_sq = state.discriminator;
-  state.history.push_back({10, 1.0, 2.0, 3.0, 0.5, 1.25});
   model.discriminator = state.discriminator;
   model.training = state;
+  return model;
+}
+
+TEST_F(SganModelFileTest, RoundTripsExactly) {
+  SganTrainingState state;
+  state.scene = "hotel";
+  state.seed = 18446744073709551615ULL;  // survives as a string
+  state.iteration = 12;
+  state.best_iteration = 10;
+  state.best_val_ade = 0.5;
+  state.g_adam.step = 12;
+  state.history.push_back({10, 1.0, 2.0, 3.0, 0.5, 1.25});
+  const SganModelFile model = TrainedLikeModel(state);
   SaveSganModelFile(model, Path("round.json"));
   const SganModelFile back = LoadSganModelFile(Path("round.json"));
   EXPECT_EQ(back.generator.at("decoder.hidden2pos.weight").values,
@@ -115,6 +123,38 @@ TEST_F(SganModelFileTest, RoundTripsExactly) {
   EXPECT_EQ(back.config.pooling_type, "none");
   EXPECT_EQ(back.config.dataset_name, model.config.dataset_name);
   EXPECT_FALSE(std::filesystem::exists(Path("round.json.tmp")));
+}
+
+TEST_F(SganModelFileTest, ExportKeepsOnlyTheGenerator) {
+  SganTrainingState state;
+  state.scene = "hotel";
+  state.iteration = 30;
+  state.best_iteration = 20;
+  SganModelFile model = TrainedLikeModel(state);
+  // The latest weights differ from the best ones ("tensors"): the export
+  // must take the best.
+  model.training->generator.at("decoder.hidden2pos.bias").values[0] += 1.0f;
+  SaveSganModelFile(model, Path("trained.json"));
+  const SganModelFile read =
+      ExportSganGenerator(Path("trained.json"), Path("generator.json"));
+  EXPECT_EQ(read.training->best_iteration, 20);
+  const SganModelFile exported = LoadSganModelFile(Path("generator.json"));
+  EXPECT_TRUE(exported.discriminator.empty());
+  EXPECT_FALSE(exported.training.has_value());
+  ASSERT_EQ(exported.generator.size(), model.generator.size());
+  for (const auto& [name, tensor] : model.generator) {
+    EXPECT_EQ(exported.generator.at(name).shape, tensor.shape) << name;
+    EXPECT_EQ(exported.generator.at(name).values, tensor.values) << name;
+  }
+  EXPECT_EQ(exported.config.pooling_type, model.config.pooling_type);
+  EXPECT_EQ(exported.config.noise_mix_type, model.config.noise_mix_type);
+  EXPECT_LT(std::filesystem::file_size(Path("generator.json")),
+            std::filesystem::file_size(Path("trained.json")) / 3);
+  // Exporting onto the input is refused, and leaves the input intact.
+  EXPECT_THROW(
+      ExportSganGenerator(Path("trained.json"), Path("./trained.json")),
+      InputError);
+  EXPECT_TRUE(LoadSganModelFile(Path("trained.json")).training.has_value());
 }
 
 TEST_F(SganModelFileTest, NamesAWronglyShapedTensor) {
