@@ -48,6 +48,7 @@ struct TrainCommandOptions {
   int threads = 1;
   double fake_target_max = 0.0;
   bool backward_all_samples = false;
+  bool always_backward = false;
 };
 
 struct ExportCommandOptions {
@@ -130,6 +131,7 @@ int RunTrain(const TrainCommandOptions& options) {
   train_options.print_every = options.print_every;
   train_options.fake_target_max = options.fake_target_max;
   train_options.backward_all_samples = options.backward_all_samples;
+  train_options.always_backward = options.always_backward;
   train_options.torch_threads = options.threads;
   train_options.log = &std::cout;
   const SganTrainResult result = TrainSocialGan(train_options, train, val);
@@ -140,6 +142,11 @@ int RunTrain(const TrainCommandOptions& options) {
       static_cast<long long>(result.num_iterations), result.seconds,
       result.best_val_ade, static_cast<long long>(result.best_iteration),
       options.out.c_str());
+  std::printf(
+      "discriminator scores all 0 (backward skipped): %lld discriminator "
+      "steps, %lld generator steps\n",
+      static_cast<long long>(result.zero_gradient_d_steps),
+      static_cast<long long>(result.zero_gradient_g_steps));
   return 0;
 }
 
@@ -276,6 +283,10 @@ void AddPredictCommand(CLI::App& app, CommandAction* selected) {
   train_cmd->add_flag("--backward-all-samples", train->backward_all_samples,
                       "autograd through all best-k draws, as sgan (slower; "
                       "same gradients)");
+  train_cmd->add_flag("--always-backward", train->always_backward,
+                      "run every backward pass, also when all discriminator "
+                      "scores are 0 and its gradients exactly 0 (slower; "
+                      "same weights)");
   train_cmd->callback(
       [train, selected] { *selected = [train] { return RunTrain(*train); }; });
 

@@ -95,6 +95,23 @@ void ZeroGrad(const Params& params) {
   }
 }
 
+// Gives every parameter without a gradient a zero one: what a backward
+// pass whose gradients are all zero leaves (so that Adam steps them).
+void DefineZeroGrad(const Params& params) {
+  for (const auto& [name, p] : params) {
+    if (!p.grad().defined()) {
+      p.mutable_grad() = torch::zeros_like(p).detach();
+    }
+  }
+}
+
+// True when every discriminator score is exactly 0: they come out of a
+// ReLU, whose backward pass gives 0 wherever its output is 0 (PyTorch's
+// threshold_backward), so no gradient flows through any of them.
+bool AllZero(const torch::Tensor& scores) {
+  return (scores == 0).all().item<bool>();
+}
+
 // Turns off requires_grad on a set of parameters for its lifetime.
 class FrozenParams {
  public:
@@ -176,6 +193,8 @@ class Trainer {
   int64_t permutation_epoch_ = -1;
   int num_batches_ = 0;
   double d_loss_ = 0.0, g_l2_loss_ = 0.0, g_adv_loss_ = 0.0;
+  int64_t zero_gradient_d_steps_ = 0, zero_gradient_g_steps_ = 0;
+  bool d_scores_were_zero_ = false, g_scores_were_zero_ = false;
 };
 
 std::vector<const TrajectoryWindow*> Trainer::BatchWindows(
@@ -217,10 +236,25 @@ void Trainer::DiscriminatorStep(const sgan::Batch& batch, std::mt19937* rng) {
       sgan::RelativeToAbsolute(fake_rel, batch.obs[kObsLen - 1]);
   const Trajectories real_traj = Concat(batch, batch.pred, batch.pred_rel);
   const Trajectories fake_traj = Concat(batch, fake, fake_rel);
-  const torch::Tensor scores_fake = sgan::DiscriminatorScores(
-      config_, d_, fake_traj.traj, fake_traj.traj_rel, batch.groups);
-  const torch::Tensor scores_real = sgan::DiscriminatorScores(
-      config_, d_, real_traj.traj, real_traj.traj_rel, batch.groups);
+  torch::Tensor scores_fake, scores_real;
+  auto score = [&] {
+    scores_fake = sgan::DiscriminatorScores(config_, d_, fake_traj.traj,
+                                            fake_traj.traj_rel, batch.groups);
+    scores_real = sgan::DiscriminatorScores(config_, d_, real_traj.traj,
+                                            real_traj.traj_rel, batch.groups);
+    return !options_.always_backward && AllZero(scores_real) &&
+           AllZero(scores_fake);
+  };
+  // While the discriminator is dead (its last step's scores all 0), score
+  // without autograd first: the same numbers, without recording a graph
+  // that no backward pass would use.
+  bool zero = false;
+  if (d_scores_were_zero_) {
+    torch::NoGradGuard no_grad;
+    zero = score();
+  }
+  if (!zero) zero = score();
+  d_scores_were_zero_ = zero;
   std::uniform_real_distribution<double> real_target(0.7, 1.2);
   std::uniform_real_distribution<double> unit(0.0, 1.0);
   const double y_real = real_target(*rng);
@@ -228,7 +262,12 @@ void Trainer::DiscriminatorStep(const sgan::Batch& batch, std::mt19937* rng) {
   const torch::Tensor loss =
       BceLoss(scores_real, y_real) + BceLoss(scores_fake, y_fake);
   ZeroGrad(d_);
-  loss.backward();
+  if (zero) {
+    DefineZeroGrad(d_);
+    ++zero_gradient_d_steps_;
+  } else {
+    loss.backward();
+  }
   d_adam_->Step(d_);
   d_loss_ = loss.item<double>();
 }
@@ -323,13 +362,33 @@ void Trainer::GeneratorStep(const sgan::Batch& batch, std::mt19937* rng) {
   const torch::Tensor last =
       sgan::RelativeToAbsolute(last_rel, batch.obs[kObsLen - 1]);
   const Trajectories fake_traj = Concat(batch, last, last_rel);
-  const torch::Tensor scores_fake = sgan::DiscriminatorScores(
-      config_, d_, fake_traj.traj, fake_traj.traj_rel, batch.groups);
+  torch::Tensor scores_fake;
+  auto score = [&] {
+    scores_fake = sgan::DiscriminatorScores(config_, d_, fake_traj.traj,
+                                            fake_traj.traj_rel, batch.groups);
+    return !options_.always_backward && AllZero(scores_fake);
+  };
+  bool zero = false;
+  if (g_scores_were_zero_) {
+    torch::NoGradGuard no_grad;  // as in the discriminator step
+    zero = score();
+  }
+  if (!zero) zero = score();
+  g_scores_were_zero_ = zero;
   std::uniform_real_distribution<double> real_target(0.7, 1.2);
   const torch::Tensor adv = BceLoss(scores_fake, real_target(*rng));
   loss = loss + adv;
   ZeroGrad(g_);
-  loss.backward();
+  if (zero) {
+    // The adversarial term adds exact zeros to the gradients: back-propagate
+    // the variety loss alone (not through the discriminator and the last
+    // draw).
+    if (l2_total.defined()) l2_total.backward();
+    DefineZeroGrad(g_);
+    ++zero_gradient_g_steps_;
+  } else {
+    loss.backward();
+  }
   if (config_.clipping_threshold_g > 0) {
     torch::nn::utils::clip_grad_norm_(ParamList(g_),
                                       config_.clipping_threshold_g);
@@ -572,6 +631,8 @@ SganTrainResult Trainer::Run() {
   result.last_g_l2_loss = g_l2_loss_;
   result.last_g_adv_loss = g_adv_loss_;
   result.history = state_.history;
+  result.zero_gradient_d_steps = zero_gradient_d_steps_;
+  result.zero_gradient_g_steps = zero_gradient_g_steps_;
   result.seconds = std::chrono::duration<double>(
                        std::chrono::steady_clock::now() - start_time)
                        .count();

@@ -62,6 +62,15 @@ struct SganTrainOptions {
   // of the backward pass.  true: autograd through every draw, as sgan does
   // (the reference the tests compare with).
   bool backward_all_samples = false;
+  // The discriminator's scores pass through a final ReLU (sgan's make_mlp).
+  // When every score of a step is 0 (a "dead" discriminator, the usual
+  // state after the first iterations, see predictors/README.md), every
+  // gradient through the scores is exactly 0: the discriminator step then
+  // skips its backward pass (Adam still steps, with zero gradients, as
+  // sgan's optimizer does), and the generator step back-propagates the
+  // variety loss alone.  The weights are bitwise those of the full backward
+  // passes.  true: always run the full backward passes.
+  bool always_backward = false;
   std::ostream* log = nullptr;  // progress lines; nullptr: none
 };
 
@@ -76,6 +85,11 @@ struct SganTrainResult {
   double last_g_l2_loss = 0.0;
   double last_g_adv_loss = 0.0;
   double seconds = 0.0;
+  // Steps of this run (not counting resumed ones) whose discriminator
+  // scores were all 0, so that the backward pass through the discriminator
+  // was skipped (see always_backward).
+  int64_t zero_gradient_d_steps = 0;
+  int64_t zero_gradient_g_steps = 0;
   // iteration, d_loss, g_l2_loss, g_adv_loss, val_ade, val_fde per check
   std::vector<std::array<double, 6>> history;
 };

@@ -4,15 +4,19 @@
 # stopped at any time and started again (`mpteb predict train --resume`
 # continues exactly).  Long: ~1.6-2 h of one core per scene; run it in the
 # background, e.g.
-#   nohup nice -n 19 scripts/train_sgan_models.sh out/sgan_training &
+#   setsid nohup scripts/train_sgan_models.sh out/sgan_training > log 2>&1 &
 # Files: OUT_DIR/<scene>_12.json (model + resume state, ~6 MB) and
 # OUT_DIR/<scene>.log; a scene without a file there starts from
 # models/sgan/training/<scene>_12.json.xz when that exists.  Extra
 # arguments go to `mpteb predict train`.
 # Note: with kernel.sched_autogroup_enabled=1 (Debian's default) nice only
-# ranks processes within one session, so a trainer started with setsid or
-# from another terminal takes a full share of the cores from builds and
-# benchmarks; pause it with `pkill -STOP -f mpteb` (and -CONT) instead.
+# ranks processes within one session: a trainer started with setsid or from
+# another terminal takes a full share of the cores from builds whatever its
+# nice value.  Started as a session leader (`setsid scripts/...`), the
+# script therefore gives its own session's autogroup nice 19
+# (/proc/self/autogroup), so that builds and tests in other sessions get
+# the cores first.  For benchmarks pause it anyway (`pkill -STOP -f
+# mpteb_train`, then -CONT): it still shares caches and memory bandwidth.
 # SCENES (default "zara1 zara2 univ hotel eth") picks the scenes, e.g. two
 # instances with disjoint lists use both cores.
 # Usage: [SCENES="..."] scripts/train_sgan_models.sh OUT_DIR [MPTEB] [-- ARGS...]
@@ -24,6 +28,11 @@ if [ $# -gt 0 ] && [ "$1" != "--" ]; then mpteb=$1; shift; fi
 if [ $# -gt 0 ] && [ "$1" = "--" ]; then shift; fi
 [ -x "$mpteb" ] || { echo "no $mpteb: run make build first" >&2; exit 1; }
 mkdir -p "$out"
+# Only as a session leader: otherwise the autogroup is the caller's session
+# (its shell, its builds), which must keep its priority.
+if [ "$(ps -o sid= -p $$ | tr -d ' ')" = "$$" ] && [ -w /proc/self/autogroup ]; then
+  echo 19 > /proc/self/autogroup || true
+fi
 for scene in ${SCENES:-zara1 zara2 univ hotel eth}; do
   file="$out/${scene}_12.json"
   # A training interrupted in an earlier session and committed to the

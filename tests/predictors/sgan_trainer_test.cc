@@ -172,6 +172,67 @@ TEST_F(SganTrainerTest, DecodingOnlyTheSelectedDrawsGivesTheSameTraining) {
   EXPECT_LT(max_difference, 1e-6);
 }
 
+// Every latest weight and Adam moment of two trained files, compared
+// bitwise; returns the number of differing values.
+int64_t CountDifferences(const SganModelFile& a, const SganModelFile& b) {
+  int64_t differences = 0;
+  auto compare = [&](const TensorMap& x, const TensorMap& y) {
+    for (const auto& [name, tensor] : x) {
+      const std::vector<float>& other = y.at(name).values;
+      EXPECT_EQ(tensor.values.size(), other.size()) << name;
+      for (size_t i = 0; i < std::min(tensor.values.size(), other.size());
+           ++i) {
+        differences += tensor.values[i] != other[i];
+      }
+    }
+  };
+  compare(a.training->generator, b.training->generator);
+  compare(a.training->discriminator, b.training->discriminator);
+  compare(a.training->g_adam.exp_avg, b.training->g_adam.exp_avg);
+  compare(a.training->d_adam.exp_avg, b.training->d_adam.exp_avg);
+  compare(a.training->d_adam.exp_avg_sq, b.training->d_adam.exp_avg_sq);
+  return differences;
+}
+
+TEST_F(SganTrainerTest, SkippingZeroGradientsGivesTheSameWeights) {
+  // Two iterations with a live discriminator (so that its Adam moments are
+  // not zero), then the discriminator is killed (a last bias of -1e3: every
+  // score is ReLU(negative) = 0) and training resumes with and without
+  // skipping the backward passes whose gradients are all zero.
+  SganTrainOptions first = TinyOptions(Path("alive.json"));
+  first.max_iterations = 2;
+  const SganTrainResult alive = TrainSocialGan(first, train_, val_);
+  ASSERT_EQ(alive.zero_gradient_d_steps, 0)
+      << "the discriminator must start alive";
+  SganModelFile file = LoadSganModelFile(Path("alive.json"));
+  file.training->discriminator.at("real_classifier.2.bias").values[0] = -1e3f;
+  SaveSganModelFile(file, Path("dead.json"));
+
+  SganTrainOptions full = TinyOptions(Path("full.json"));
+  full.resume_path = Path("dead.json");
+  full.max_iterations = 5;
+  full.always_backward = true;
+  const SganTrainResult reference = TrainSocialGan(full, train_, val_);
+  EXPECT_EQ(reference.zero_gradient_d_steps, 0);
+  EXPECT_EQ(reference.zero_gradient_g_steps, 0);
+  SganTrainOptions skip = TinyOptions(Path("skip.json"));
+  skip.resume_path = Path("dead.json");
+  skip.max_iterations = 5;
+  const SganTrainResult result = TrainSocialGan(skip, train_, val_);
+  // Three iterations; a pass of 3 batches ends with a discriminator step
+  // alone (sgan's loop), so there are more discriminator steps.
+  EXPECT_GE(result.zero_gradient_d_steps, 3);
+  EXPECT_EQ(result.zero_gradient_g_steps, 3);
+  EXPECT_EQ(result.history, reference.history);
+  const SganModelFile a = LoadSganModelFile(Path("full.json"));
+  const SganModelFile b = LoadSganModelFile(Path("skip.json"));
+  EXPECT_EQ(CountDifferences(a, b), 0);
+  // The dead discriminator still moves: Adam steps it with zero gradients.
+  EXPECT_GT(CountDifferences(file, b), 0);
+  EXPECT_NE(file.training->discriminator.at("real_classifier.0.weight").values,
+            b.training->discriminator.at("real_classifier.0.weight").values);
+}
+
 TEST_F(SganTrainerTest, RejectsBadRuns) {
   SganTrainOptions options = TinyOptions(Path("bad.json"));
   options.config.batch_size = 64;  // 12 windows: one batch only
