@@ -30,9 +30,15 @@ test: build
 	cd $(BUILD_DIR) && ctest --output-on-failure -j$(JOBS)
 
 # AddressSanitizer + UndefinedBehaviorSanitizer over the tests of every part
-# that does not link libtorch.
+# that does not link libtorch.  -O1 -g1 (line tables, enough for the
+# sanitizers' stack traces) instead of RelWithDebInfo's -O2 -g: a test file
+# compiles in about half the time (edge_obstacle_test.cc: 19-26 s against
+# 35-50 s), and the sanitizer build was most of CI's time.
+SANITIZE_FLAGS ?= -O1 -g1 -DNDEBUG
 test-sanitize: deps
 	cmake -S . -B $(SANITIZE_DIR) -DCMAKE_BUILD_TYPE=RelWithDebInfo \
+	  -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="$(SANITIZE_FLAGS)" \
+	  -DCMAKE_C_FLAGS_RELWITHDEBINFO="$(SANITIZE_FLAGS)" \
 	  -DMPTEB_SANITIZE=ON -DMPTEB_WITH_TORCH=OFF -DMPTEB_BUILD_BENCHMARKS=OFF
 	cmake --build $(SANITIZE_DIR) -j$(JOBS)
 	cd $(SANITIZE_DIR) && ASAN_OPTIONS=detect_leaks=1 \
