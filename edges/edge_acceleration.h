@@ -55,6 +55,10 @@ inline void CheckAccelerationLimits(const AccelerationLimits& limits) {
 // Differences from teb: only the SafeNorm chord and the smooth arc factor of
 // EdgeVelocity (finite Jacobians at coincident poses).
 struct AccelerationCost {
+  // Every residual is one of teb's penalties: 0 only on its constant
+  // branch, so Linearize skips the Jacobian there (framework/edge.h).
+  static constexpr bool kHinge = true;
+
   AccelerationLimits limits;
 
   template <typename T>
@@ -111,6 +115,10 @@ class EdgeAcceleration final
 // Registry name "acceleration_start".  Differences from teb: as
 // EdgeAcceleration.
 struct AccelerationStartCost {
+  // Every residual is one of teb's penalties: 0 only on its constant
+  // branch, so Linearize skips the Jacobian there (framework/edge.h).
+  static constexpr bool kHinge = true;
+
   AccelerationLimits limits;
   double start_v = 0.0;
   double start_omega = 0.0;
@@ -171,6 +179,10 @@ class EdgeAccelerationStart final
 // (rad/s), usually 0 to stop at the goal.  Registry name
 // "acceleration_goal".  Differences from teb: as EdgeAcceleration.
 struct AccelerationGoalCost {
+  // Every residual is one of teb's penalties: 0 only on its constant
+  // branch, so Linearize skips the Jacobian there (framework/edge.h).
+  static constexpr bool kHinge = true;
+
   AccelerationLimits limits;
   double goal_v = 0.0;
   double goal_omega = 0.0;

@@ -48,6 +48,10 @@ struct DynamicObstacleParams {
 // Differences from teb: autodiff; the footprint distance is clamped at 0 on
 // overlap (see RobotFootprint).
 struct DynamicObstacleCost {
+  // Every residual is one of teb's penalties: 0 only on its constant
+  // branch, so Linearize skips the Jacobian there (framework/edge.h).
+  static constexpr bool kHinge = true;
+
   const Obstacle* obstacle = nullptr;
   const RobotFootprint* footprint = nullptr;
   double time = 0.0;

@@ -29,6 +29,10 @@ namespace mpteb {
 // weight_inflation}.
 // Differences from teb: as EdgeObstacle.
 struct InflatedObstacleCost {
+  // Every residual is one of teb's penalties: 0 only on its constant
+  // branch, so Linearize skips the Jacobian there (framework/edge.h).
+  static constexpr bool kHinge = true;
+
   const Obstacle* obstacle = nullptr;
   const RobotFootprint* footprint = nullptr;
   ObstacleParams params;

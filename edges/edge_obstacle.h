@@ -50,6 +50,10 @@ inline void CheckObstacleEdgeArguments(const Obstacle* obstacle,
 // footprint distance is clamped at 0 on overlap (see RobotFootprint), where
 // teb's circle footprints go negative; no obstacle_cost_exponent.
 struct ObstacleCost {
+  // Every residual is one of teb's penalties: 0 only on its constant
+  // branch, so Linearize skips the Jacobian there (framework/edge.h).
+  static constexpr bool kHinge = true;
+
   const Obstacle* obstacle = nullptr;
   const RobotFootprint* footprint = nullptr;
   ObstacleParams params;

@@ -65,6 +65,11 @@ struct PredictedHumanParams {
 // exists.  Registry name "predicted_human", group "social"; the planner's
 // weights {weight_predicted_human, weight_predicted_human_inflation}.
 struct PredictedHumanCost {
+  // Every residual is one of teb's penalties times a constant: 0 only on
+  // the penalty's constant branch, so Linearize skips the Jacobian there
+  // (framework/edge.h).
+  static constexpr bool kHinge = true;
+
   const RobotFootprint* footprint = nullptr;
   // The person's disc centred at the origin (a point for radius 0).
   Obstacle person;

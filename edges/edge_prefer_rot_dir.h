@@ -22,6 +22,10 @@ namespace mpteb {
 // Same error as teb (the hinge is already smooth away from dth = 0; the
 // wrap at dth = +-pi jumps from one side to the other, as in teb).
 struct PreferRotDirCost {
+  // Every residual is one of teb's penalties: 0 only on its constant
+  // branch, so Linearize skips the Jacobian there (framework/edge.h).
+  static constexpr bool kHinge = true;
+
   // +1 prefers left (counter-clockwise), -1 right.
   double sign = 1.0;
 

@@ -33,6 +33,10 @@ namespace mpteb {
 // planner sets the weights {weight_obstacle, weight_inflation}.
 // Registry name "segment_obstacle".
 struct SegmentObstacleCost {
+  // Every residual is one of teb's penalties: 0 only on its constant
+  // branch, so Linearize skips the Jacobian there (framework/edge.h).
+  static constexpr bool kHinge = true;
+
   const Obstacle* obstacle = nullptr;
   const RobotFootprint* footprint = nullptr;
   double s = 0.5;

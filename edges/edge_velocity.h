@@ -43,6 +43,10 @@ struct VelocityLimits {
 // smooth at zero rotation, so coincident poses give finite Jacobians (teb's
 // numeric Jacobians never met the sqrt at 0); otherwise the same error.
 struct VelocityCost {
+  // Every residual is one of teb's penalties: 0 only on its constant
+  // branch, so Linearize skips the Jacobian there (framework/edge.h).
+  static constexpr bool kHinge = true;
+
   VelocityLimits limits;
 
   template <typename T>

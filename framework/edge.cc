@@ -95,6 +95,16 @@ bool EdgeBase::EvaluateWeighted(const double* sqrt_weights,
   return true;
 }
 
+EdgeBase::Linearization EdgeBase::Linearize(const double* sqrt_weights,
+                                            double const* const* parameters,
+                                            double* residuals,
+                                            double** jacobians) const {
+  CHECK(jacobians != nullptr);
+  return EvaluateWeighted(sqrt_weights, parameters, residuals, jacobians)
+             ? Linearization::kEvaluated
+             : Linearization::kFailed;
+}
+
 std::vector<double> EdgeBase::ComputeError() const {
   std::vector<double> error(num_residuals_);
   ComputeError(error.data());

@@ -2,10 +2,11 @@
 #define MPTEB_FRAMEWORK_EDGE_H_
 
 #include <array>
-#include <initializer_list>
 #include <cmath>
+#include <initializer_list>
 #include <memory>
 #include <tuple>
+#include <type_traits>
 #include <utility>
 #include <vector>
 
@@ -108,6 +109,24 @@ class EdgeBase {
                                 double const* const* parameters,
                                 double* residuals, double** jacobians) const;
 
+  // What Linearize did.
+  enum class Linearization {
+    kFailed,        // the functor returned false
+    kEvaluated,     // residuals and Jacobians written
+    kZeroJacobian,  // residuals written, all exactly 0; Jacobians are 0 and
+                    // were not written
+  };
+  // For the solver: EvaluateWeighted with Jacobians, except that an edge
+  // whose functor declares itself a hinge (see Edge<>) first evaluates its
+  // residuals alone and, when every one is exactly 0, skips the autodiff
+  // pass: a hinge's Jacobian is 0 there, so the term adds nothing to J^T J
+  // or the gradient and the solver skips it too.  Most hinge terms of a
+  // band (limits not reached, obstacles beyond their inflation) are such.
+  // jacobians must be non-null.  This default is EvaluateWeighted.
+  virtual Linearization Linearize(const double* sqrt_weights,
+                                  double const* const* parameters,
+                                  double* residuals, double** jacobians) const;
+
   // e at the vertices' current values.
   virtual void ComputeError(double* error) const = 0;
   std::vector<double> ComputeError() const;
@@ -163,6 +182,13 @@ class BorrowedWeightedFunctor {
   const double* sqrt_weights_;
 };
 
+// Functor::kHinge, false when the functor does not declare it.
+template <typename Functor, typename = void>
+struct IsHinge : std::false_type {};
+template <typename Functor>
+struct IsHinge<Functor, std::void_t<decltype(Functor::kHinge)>>
+    : std::bool_constant<Functor::kHinge> {};
+
 // The same owning its functor and weights, for a ceres::CostFunction that
 // may outlive the edge.
 template <typename Functor, int kNumResiduals>
@@ -202,6 +228,16 @@ struct EdgeStorage {
 //   bool operator()(const T* const block_0, ..., T* residuals) const;
 // with one block per vertex type in VertexTypes (each with a kDimension).
 // Concrete edges derive from this and add Name() and Group().
+//
+// A functor whose every residual is a hinge, written so that a residual is
+// exactly 0 only on a branch that returns a constant 0 (teb's penalties in
+// framework/penalties.h, optionally times a constant), declares
+//   static constexpr bool kHinge = true;
+// Then wherever all its residuals are 0 its autodiff Jacobian is 0 as well,
+// and Linearize skips computing it.  A wrong declaration loses gradient
+// silently: each declaring edge's test checks it (EXPECT_HINGE in
+// tests/edges/edge_test_kit.h), and the planners' tests compare bands
+// solved with and without the skip (OptimizerOptions::skip_zero_hinges).
 template <typename Functor, int kNumResiduals, typename... VertexTypes>
 class Edge
     : private internal::EdgeStorage<sizeof...(VertexTypes), kNumResiduals>,
@@ -256,6 +292,29 @@ class Edge
     }
     return ceres::internal::AutoDifferentiate<kNumResiduals, Dims>(
         weighted, parameters, kNumResiduals, residuals, jacobians);
+  }
+
+  Linearization Linearize(const double* sqrt_weights,
+                          double const* const* parameters, double* residuals,
+                          double** jacobians) const override {
+    if constexpr (internal::IsHinge<Functor>::value) {
+      using Dims =
+          ceres::internal::StaticParameterDims<VertexTypes::kDimension...>;
+      const internal::BorrowedWeightedFunctor<Functor, kNumResiduals> weighted(
+          &functor_, sqrt_weights);
+      if (!ceres::internal::VariadicEvaluate<Dims>(weighted, parameters,
+                                                   residuals)) {
+        return Linearization::kFailed;
+      }
+      bool all_zero = true;
+      for (int i = 0; i < kNumResiduals; ++i) {
+        all_zero = all_zero && residuals[i] == 0.0;
+      }
+      if (all_zero) return Linearization::kZeroJacobian;
+    }
+    return EvaluateWeighted(sqrt_weights, parameters, residuals, jacobians)
+               ? Linearization::kEvaluated
+               : Linearization::kFailed;
   }
 
   using EdgeBase::ComputeError;

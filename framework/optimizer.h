@@ -31,6 +31,10 @@ struct OptimizerOptions {
   // Gauss-Newton step, which the hinge penalties of a planner reject: a TEB
   // solve then spends its few iterations shrinking the region).
   double initial_trust_region_radius = 1e4;
+  // SolveSparseLm: skip the Jacobian and the J^T J update of a hinge term
+  // whose residuals are all 0 (EdgeBase::Linearize).  The same steps either
+  // way; false is for the tests that show it.
+  bool skip_zero_hinges = true;
   // Ceres progress to stdout.
   bool verbose = false;
 };

@@ -575,9 +575,16 @@ bool SparseLmSolver::Evaluate(bool linearize, double* cost) {
       jacobians = jacobian_pointers_.data();
     }
     double* r = residuals_.data();
-    if (!term.edge->EvaluateWeighted(sqrt_weights_.data() + term.first_weight,
-                                     parameters_.data() + term.first_vertex, r,
-                                     jacobians)) {
+    const double* sqrt_weights = sqrt_weights_.data() + term.first_weight;
+    const double* const* parameters = parameters_.data() + term.first_vertex;
+    bool zero_jacobian = false;
+    if (linearize && options_.skip_zero_hinges) {
+      const EdgeBase::Linearization done =
+          term.edge->Linearize(sqrt_weights, parameters, r, jacobians);
+      if (done == EdgeBase::Linearization::kFailed) return false;
+      zero_jacobian = done == EdgeBase::Linearization::kZeroJacobian;
+    } else if (!term.edge->EvaluateWeighted(sqrt_weights, parameters, r,
+                                            jacobians)) {
       return false;
     }
     double squared_norm = 0.0;
@@ -610,7 +617,8 @@ bool SparseLmSolver::Evaluate(bool linearize, double* cost) {
     }
     costs[t] = term_cost;
     total += term_cost;
-    if (!linearize) continue;
+    // A hinge at rest: residuals and Jacobians 0, nothing to add.
+    if (!linearize || zero_jacobian) continue;
 
     // Tangent-space Jacobians J_k (m x tangent_k, row-major), corrected.
     for (int k = 0; k < n; ++k) {

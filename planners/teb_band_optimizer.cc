@@ -38,6 +38,7 @@ OptimizerOptions SolverOptions(const TebConfig& config) {
   options.backend = config.solver_backend == "ceres"
                         ? OptimizerOptions::Backend::kCeres
                         : OptimizerOptions::Backend::kSparseLm;
+  options.skip_zero_hinges = config.skip_zero_hinges;
   return options;
 }
 

@@ -111,6 +111,7 @@ const std::vector<Field>& Fields() {
       {"stall_v_eps", &TebConfig::stall_v_eps, 0, 100},
       {"stall_recovery_cycles", &TebConfig::stall_recovery_cycles, 1, 1000000},
       {"segment_obstacle_edges", &TebConfig::segment_obstacle_edges},
+      {"skip_zero_hinges", &TebConfig::skip_zero_hinges},
   };
   return *fields;
 }

@@ -139,6 +139,10 @@ struct TebConfig {
   // "ceres" (ceres::Solve); dogleg always runs in Ceres.
   std::string solver_backend = "sparse_lm";
   int num_threads = 1;
+  // sparse_lm: no Jacobian and no J^T J update for a penalty term at rest
+  // (every residual 0; OptimizerOptions::skip_zero_hinges).  The same band
+  // either way; off is for checking an edge newly declared a hinge.
+  bool skip_zero_hinges = true;
 
   // Overrides the fields named in `map` (InputError for an unknown key, with
   // the nearest known one, or a value out of range), then Validate()s.

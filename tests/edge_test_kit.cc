@@ -1,5 +1,6 @@
 #include "tests/edge_test_kit.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstring>
 #include <memory>
@@ -145,6 +146,87 @@ std::string DescribeValues(const EdgeBase& edge) {
     }
   }
   return ::testing::AssertionSuccess();
+}
+
+::testing::AssertionResult HingeSkipIsExact(const EdgeBase& edge,
+                                            const VertexSampler& sampler,
+                                            int num_points, unsigned seed) {
+  const int m = edge.NumResiduals();
+  std::vector<double> sqrt_weights;
+  for (double w : edge.weights()) sqrt_weights.push_back(std::sqrt(w));
+  const std::vector<int> sizes = edge.ParameterBlockSizes();
+  std::vector<const double*> parameters;
+  for (const VertexBase* v : edge.vertices()) parameters.push_back(v->data());
+  // Full evaluation, and Linearize's into storage pre-filled with NaN so
+  // that a Jacobian it should have written and did not shows.
+  std::vector<std::vector<double>> full(sizes.size()), lin(sizes.size());
+  std::vector<double*> full_ptrs, lin_ptrs;
+  for (size_t k = 0; k < sizes.size(); ++k) {
+    full[k].resize(m * sizes[k]);
+    lin[k].resize(m * sizes[k]);
+    full_ptrs.push_back(full[k].data());
+    lin_ptrs.push_back(lin[k].data());
+  }
+  std::vector<double> full_r(m), lin_r(m);
+  std::mt19937 rng(seed);
+  int zero = 0;
+  int active = 0;
+  for (int p = 0; p < num_points; ++p) {
+    sampler(edge.vertices().ToVector(), &rng);
+    if (!edge.EvaluateWeighted(sqrt_weights.data(), parameters.data(),
+                               full_r.data(), full_ptrs.data())) {
+      return ::testing::AssertionFailure()
+             << DescribeValues(edge) << ": evaluation failed";
+    }
+    for (auto& j : lin) std::fill(j.begin(), j.end(), std::nan(""));
+    const EdgeBase::Linearization done = edge.Linearize(
+        sqrt_weights.data(), parameters.data(), lin_r.data(), lin_ptrs.data());
+    bool all_zero = true;
+    for (int i = 0; i < m; ++i) all_zero = all_zero && full_r[i] == 0.0;
+    if (all_zero) {
+      ++zero;
+      for (size_t k = 0; k < sizes.size(); ++k) {
+        for (size_t c = 0; c < full[k].size(); ++c) {
+          if (full[k][c] != 0.0) {
+            return ::testing::AssertionFailure()
+                   << DescribeValues(edge) << ": every residual 0 but "
+                   << "Jacobian block " << k << " entry " << c << " = "
+                   << full[k][c] << ": not a hinge";
+          }
+        }
+      }
+      if (done != EdgeBase::Linearization::kZeroJacobian) {
+        return ::testing::AssertionFailure()
+               << DescribeValues(edge)
+               << ": every residual 0 but Linearize did not skip (does the "
+                  "functor declare kHinge?)";
+      }
+      continue;
+    }
+    ++active;
+    if (done != EdgeBase::Linearization::kEvaluated ||
+        std::memcmp(full_r.data(), lin_r.data(), m * sizeof(double)) != 0) {
+      return ::testing::AssertionFailure()
+             << DescribeValues(edge)
+             << ": Linearize's residuals differ from EvaluateWeighted's";
+    }
+    for (size_t k = 0; k < sizes.size(); ++k) {
+      if (std::memcmp(full[k].data(), lin[k].data(),
+                      full[k].size() * sizeof(double)) != 0) {
+        return ::testing::AssertionFailure()
+               << DescribeValues(edge) << ": Linearize's Jacobian block " << k
+               << " differs from EvaluateWeighted's";
+      }
+    }
+  }
+  if (10 * zero < num_points || 10 * active < num_points) {
+    return ::testing::AssertionFailure()
+           << edge.Name() << ": " << zero << " points at rest and " << active
+           << " active of " << num_points
+           << "; the sampler should straddle the hinges";
+  }
+  return ::testing::AssertionSuccess()
+         << zero << " points at rest, " << active << " active";
 }
 
 void SamplePose(VertexBase* pose, std::mt19937* rng, double half_width) {

@@ -65,6 +65,17 @@ using SmoothnessPredicate = std::function<bool(const EdgeBase& edge)>;
 // Error and all Jacobians (of the bare functor, ambient) are finite.
 ::testing::AssertionResult ErrorAndJacobiansFinite(const EdgeBase& edge);
 
+// For an edge whose functor declares kHinge (framework/edge.h): at
+// `num_points` random points, wherever every weighted residual is 0 the
+// autodiff Jacobian is exactly 0 and Linearize returns kZeroJacobian, and
+// elsewhere Linearize returns kEvaluated with residuals and Jacobians
+// bitwise equal to EvaluateWeighted's.  Fails at the first point that
+// breaks this, or if fewer than a tenth of the points fell on either side
+// (the sampler should straddle the hinges).
+::testing::AssertionResult HingeSkipIsExact(const EdgeBase& edge,
+                                            const VertexSampler& sampler,
+                                            int num_points, unsigned seed);
+
 // Samplers for the common vertex types: uniform boxes.
 void SamplePose(VertexBase* pose, std::mt19937* rng, double half_width = 3.0);
 void SampleTimeDiff(VertexBase* dt, std::mt19937* rng, double min = 0.05,

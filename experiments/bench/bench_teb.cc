@@ -58,6 +58,16 @@ void BM_TebStandardSceneCeres(benchmark::State& state) {
 }
 BENCHMARK(BM_TebStandardSceneCeres)->Unit(benchmark::kMillisecond);
 
+// The same call with every penalty term linearised even at rest
+// (skip_zero_hinges: false): the baseline for that skip, same run, same
+// band.
+void BM_TebStandardSceneNoHingeSkip(benchmark::State& state) {
+  Scene scene = StandardScene();
+  scene.config.skip_zero_hinges = false;
+  RunColdPlans(state, scene);
+}
+BENCHMARK(BM_TebStandardSceneNoHingeSkip)->Unit(benchmark::kMillisecond);
+
 // The same call with mpteb's additions off (no segment obstacle edges, no
 // retiming, teb's straight-line start): the baseline for what they cost and
 // buy, in the same run.

@@ -322,5 +322,22 @@ TEST(EdgeAcceleration, NegativeLimitsAreProgrammerErrors) {
       "acc_lim_theta");
 }
 
+TEST(EdgeAcceleration, LinearizeSkipsOnlyAtRest) {
+  ThreePoses band;
+  EdgeAcceleration edge(band.p[0], band.p[1], band.p[2], band.dt[0], band.dt[1],
+                        AccelerationLimits());
+  EXPECT_TRUE(
+      testing::HingeSkipIsExact(edge, testing::SampleSlowBand, 200, 62));
+  TwoPoses two;
+  EdgeAccelerationStart start(two.p1, two.p2, two.dt, AccelerationLimits(), 0.2,
+                              0.1);
+  EXPECT_TRUE(
+      testing::HingeSkipIsExact(start, testing::SampleSlowBand, 200, 63));
+  EdgeAccelerationGoal goal(two.p1, two.p2, two.dt, AccelerationLimits(), 0.2,
+                            0.0);
+  EXPECT_TRUE(
+      testing::HingeSkipIsExact(goal, testing::SampleSlowBand, 200, 64));
+}
+
 }  // namespace
 }  // namespace mpteb

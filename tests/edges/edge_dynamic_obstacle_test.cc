@@ -155,5 +155,34 @@ TEST(EdgeDynamicObstacle, NegativeTimeIsAProgrammerError) {
                "time");
 }
 
+TEST(EdgeDynamicObstacle, LinearizeSkipsOnlyAtRest) {
+  unsigned seed = 190;
+  for (const auto& f : testing::TestFootprints()) {
+    for (auto o : testing::TestObstacles()) {
+      o.obstacle.velocity = Eigen::Vector2d(-0.5, 0.25);
+      for (Eigen::Vector2d& p : o.obstacle.points) {
+        p -= 2.0 * o.obstacle.velocity;
+      }
+      Graph graph;
+      VertexPose* pose = graph.AddVertex<VertexPose>();
+      EdgeDynamicObstacle edge(pose, &o.obstacle, &f.footprint, 2.0,
+                               DynamicObstacleParams());
+      EXPECT_TRUE(testing::HingeSkipIsExact(
+          edge,
+          [](const std::vector<VertexBase*>& v, std::mt19937* rng) {
+            // Wider than SamplePoseNearObstacles: the dynamic inflation
+            // distance (0.6) is the minimum distance's (0.5) plus 0.1, so
+            // that sampler's points are mostly inside it.
+            std::uniform_real_distribution<double> x(-1.0, 2.5), y(-1.5, 1.5);
+            testing::SamplePose(v[0], rng);
+            v[0]->data()[0] = x(*rng);
+            v[0]->data()[1] = y(*rng);
+          },
+          100, ++seed))
+          << f.name << " vs " << o.name;
+    }
+  }
+}
+
 }  // namespace
 }  // namespace mpteb

@@ -113,5 +113,24 @@ TEST(EdgeInflatedObstacle, FiniteAtDegenerateInputs) {
   }
 }
 
+TEST(EdgeInflatedObstacle, LinearizeSkipsOnlyAtRest) {
+  unsigned seed = 180;
+  for (const auto& f : testing::TestFootprints()) {
+    for (const auto& o : testing::TestObstacles()) {
+      Graph graph;
+      VertexPose* pose = graph.AddVertex<VertexPose>();
+      EdgeInflatedObstacle edge(pose, &o.obstacle, &f.footprint,
+                                ObstacleParams());
+      EXPECT_TRUE(testing::HingeSkipIsExact(
+          edge,
+          [](const std::vector<VertexBase*>& v, std::mt19937* rng) {
+            testing::SamplePoseNearObstacles(v[0]->data(), rng);
+          },
+          100, ++seed))
+          << f.name << " vs " << o.name;
+    }
+  }
+}
+
 }  // namespace
 }  // namespace mpteb

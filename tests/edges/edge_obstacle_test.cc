@@ -142,5 +142,23 @@ TEST(EdgeObstacle, NullArgumentsAreProgrammerErrors) {
                "footprint");
 }
 
+TEST(EdgeObstacle, LinearizeSkipsOnlyAtRest) {
+  unsigned seed = 170;
+  for (const auto& f : testing::TestFootprints()) {
+    for (const auto& o : testing::TestObstacles()) {
+      Graph graph;
+      VertexPose* pose = graph.AddVertex<VertexPose>();
+      EdgeObstacle edge(pose, &o.obstacle, &f.footprint, ObstacleParams());
+      EXPECT_TRUE(testing::HingeSkipIsExact(
+          edge,
+          [](const std::vector<VertexBase*>& v, std::mt19937* rng) {
+            testing::SamplePoseNearObstacles(v[0]->data(), rng);
+          },
+          100, ++seed))
+          << f.name << " vs " << o.name;
+    }
+  }
+}
+
 }  // namespace
 }  // namespace mpteb

@@ -206,5 +206,29 @@ TEST(EdgePredictedHuman, BadArgumentsAreProgrammerErrors) {
                "person_radius");
 }
 
+TEST(EdgePredictedHuman, LinearizeSkipsOnlyAtRest) {
+  unsigned seed = 420;
+  for (const auto& f : testing::TestFootprints()) {
+    Graph graph;
+    VertexPose* pose = graph.AddVertex<VertexPose>();
+    VertexHuman* human = graph.AddVertex<VertexHuman>();
+    PredictedHumanParams params;
+    params.person_radius = 0.3;
+    params.sample_weight = 0.4;
+    EdgePredictedHuman edge(pose, human, &f.footprint, params);
+    EXPECT_TRUE(testing::HingeSkipIsExact(
+        edge,
+        [](const std::vector<VertexBase*>& v, std::mt19937* rng) {
+          std::uniform_real_distribution<double> offset(-2.5, 2.5);
+          testing::SampleHuman(v[1], rng, 1.0);
+          testing::SamplePose(v[0], rng);
+          v[0]->data()[0] = v[1]->data()[0] + offset(*rng);
+          v[0]->data()[1] = v[1]->data()[1] + offset(*rng);
+        },
+        100, ++seed))
+        << f.name;
+  }
+}
+
 }  // namespace
 }  // namespace mpteb

@@ -79,5 +79,16 @@ TEST(EdgePreferRotDir, FiniteAtDegenerateInputs) {
   EXPECT_TRUE(testing::ErrorAndJacobiansFinite(edge));
 }
 
+TEST(EdgePreferRotDir, LinearizeSkipsOnlyAtRest) {
+  TwoPoses band;
+  EdgePreferRotDir edge(band.p1, band.p2, true);
+  EXPECT_TRUE(testing::HingeSkipIsExact(
+      edge,
+      [](const std::vector<VertexBase*>& v, std::mt19937* rng) {
+        testing::SampleAll(v, rng);
+      },
+      100, 66));
+}
+
 }  // namespace
 }  // namespace mpteb

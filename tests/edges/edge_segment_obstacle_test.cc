@@ -109,5 +109,25 @@ TEST(EdgeSegmentObstacle, FiniteAtDegenerateInputs) {
   EXPECT_TRUE(testing::ErrorNear(edge, {0.55, 0.6}, 1e-6));
 }
 
+TEST(EdgeSegmentObstacle, LinearizeSkipsOnlyAtRest) {
+  Graph graph;
+  VertexPose* a = graph.AddVertex<VertexPose>();
+  VertexPose* b = graph.AddVertex<VertexPose>();
+  const Obstacle obstacle = Obstacle::Circle(0.0, 0.0, 0.3);
+  const RobotFootprint footprint = RobotFootprint::Circular(0.2);
+  EdgeSegmentObstacle edge(a, b, &obstacle, &footprint, 0.4, ObstacleParams());
+  EXPECT_TRUE(testing::HingeSkipIsExact(
+      edge,
+      [](const std::vector<VertexBase*>& v, std::mt19937* rng) {
+        std::uniform_real_distribution<double> xy(-1.5, 1.5), th(-2.5, 2.5);
+        for (VertexBase* p : v) {
+          p->data()[0] = xy(*rng);
+          p->data()[1] = xy(*rng);
+          p->data()[2] = th(*rng);
+        }
+      },
+      200, 65));
+}
+
 }  // namespace
 }  // namespace mpteb

@@ -199,5 +199,13 @@ TEST(EdgeVelocity, NegativeLimitsAreProgrammerErrors) {
   EXPECT_DEATH(EdgeVelocity(band.p1, band.p2, band.dt, limits), "max_vel_x");
 }
 
+TEST(EdgeVelocity, LinearizeSkipsOnlyAtRest) {
+  Band band(0.0, 0.0, 0.0, 0.1, 0.0, 0.0, 0.5);
+  EdgeVelocity edge(band.p1, band.p2, band.dt, VelocityLimits());
+  edge.SetWeights({2.0, 1.0});
+  EXPECT_TRUE(
+      testing::HingeSkipIsExact(edge, testing::SampleSlowBand, 200, 61));
+}
+
 }  // namespace
 }  // namespace mpteb

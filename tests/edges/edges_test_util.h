@@ -66,6 +66,37 @@ inline void SamplePoseNearObstacles(double* pose, std::mt19937* rng) {
   pose[2] = theta(*rng);
 }
 
+// A slow band for HingeSkipIsExact: the poses in order (any time_diff
+// vertices among them drawn from [0.5, 1]), each a step of 0 to 0.35 m
+// ahead of the one before along its heading, up to 0.05 m sideways, turning
+// by up to 0.25 rad; the velocity and acceleration penalties of teb's
+// defaults are at rest at some of these points and active at others.
+inline void SampleSlowBand(const std::vector<VertexBase*>& vertices,
+                           std::mt19937* rng) {
+  std::uniform_real_distribution<double> ahead(0.0, 0.35), side(-0.05, 0.05),
+      turn(-0.25, 0.25), dt(0.5, 1.0), start(-2.0, 2.0), heading(-M_PI, M_PI);
+  const double* previous = nullptr;
+  for (VertexBase* v : vertices) {
+    double* x = v->data();
+    if (v->Dimension() == 1) {
+      x[0] = dt(*rng);
+      continue;
+    }
+    if (previous == nullptr) {
+      x[0] = start(*rng);
+      x[1] = start(*rng);
+      x[2] = heading(*rng);
+    } else {
+      const double a = ahead(*rng), b = side(*rng);
+      const double c = std::cos(previous[2]), s = std::sin(previous[2]);
+      x[0] = previous[0] + a * c - b * s;
+      x[1] = previous[1] + a * s + b * c;
+      x[2] = std::remainder(previous[2] + turn(*rng), 2.0 * M_PI);
+    }
+    previous = x;
+  }
+}
+
 // How far the kit's numeric differences reach from a coordinate of value x.
 // Ceres' Ridders differences (ceres/internal/numeric_diff.h) start from the
 // step max(r, r |x|) * 2^(extrapolations / 2), r the kit's relative initial

@@ -97,5 +97,83 @@ TEST(EdgeTestKit, ComplainsWhenThePredicateRejectsEverything) {
       [](const EdgeBase&) { return false; }, 10, 1));
 }
 
+// max(x, 0) declared a hinge, rightly; x declared a hinge wrongly (its
+// residual is 0 at x = 0 with slope 1); max(x, 0) with the declaration
+// forgotten.
+struct TrueHingeCost {
+  static constexpr bool kHinge = true;
+  template <typename T>
+  bool operator()(const T* const pose, T* residual) const {
+    residual[0] = pose[0] > T(0.0) ? pose[0] : T(0.0);
+    return true;
+  }
+};
+
+// y with its value taken away and its derivative kept: 0 with slope 1.
+inline double ZeroWithSlope(double) { return 0.0; }
+template <typename T, int N>
+ceres::Jet<T, N> ZeroWithSlope(const ceres::Jet<T, N>& y) {
+  return ceres::Jet<T, N>(T(0.0), y.v);
+}
+
+struct FalseHingeCost {
+  static constexpr bool kHinge = true;
+  template <typename T>
+  bool operator()(const T* const pose, T* residual) const {
+    residual[0] = pose[0] > T(0.0) ? pose[0] : T(0.0);
+    // Where the first residual rests this one is 0 too, but not its slope.
+    residual[1] = pose[0] > T(0.0) ? T(0.0) : ZeroWithSlope(pose[1]);
+    return true;
+  }
+};
+
+struct UndeclaredHingeCost {
+  template <typename T>
+  bool operator()(const T* const pose, T* residual) const {
+    residual[0] = pose[0] > T(0.0) ? pose[0] : T(0.0);
+    return true;
+  }
+};
+
+template <typename Cost, int kResiduals>
+class HingeEdge final : public Edge<Cost, kResiduals, VertexPose> {
+ public:
+  explicit HingeEdge(VertexPose* pose)
+      : Edge<Cost, kResiduals, VertexPose>(Cost{}, pose) {}
+  const char* Name() const override { return "test_hinge"; }
+  const char* Group() const override { return "test"; }
+};
+
+void SampleSignedX(const std::vector<VertexBase*>& v, std::mt19937* rng) {
+  testing::SamplePose(v[0], rng);
+}
+
+TEST(EdgeTestKit, HingeSkipChecksTheDeclaration) {
+  Graph graph;
+  VertexPose* pose = graph.AddVertex<VertexPose>();
+  HingeEdge<TrueHingeCost, 1> hinge(pose);
+  EXPECT_TRUE(testing::HingeSkipIsExact(hinge, SampleSignedX, 50, 3));
+  // At rest Linearize skips, and says so.
+  pose->Set(-1.0, 0.0, 0.0);
+  double sqrt_weight = 1.0, residual = 1.0, jacobian[3] = {7, 7, 7};
+  const double* parameters[1] = {pose->data()};
+  double* jacobians[1] = {jacobian};
+  EXPECT_EQ(hinge.Linearize(&sqrt_weight, parameters, &residual, jacobians),
+            EdgeBase::Linearization::kZeroJacobian);
+  EXPECT_EQ(residual, 0.0);
+  EXPECT_EQ(jacobian[0], 7.0);  // untouched
+
+  // A residual 0 with a nonzero Jacobian: the kit must catch the false
+  // declaration.
+  HingeEdge<FalseHingeCost, 2> wrong(pose);
+  EXPECT_FALSE(testing::HingeSkipIsExact(wrong, SampleSignedX, 50, 3));
+  // A hinge left undeclared is never skipped: the kit reports it.
+  HingeEdge<UndeclaredHingeCost, 1> undeclared(pose);
+  EXPECT_FALSE(testing::HingeSkipIsExact(undeclared, SampleSignedX, 50, 3));
+  EXPECT_EQ(
+      undeclared.Linearize(&sqrt_weight, parameters, &residual, jacobians),
+      EdgeBase::Linearization::kEvaluated);
+}
+
 }  // namespace
 }  // namespace mpteb

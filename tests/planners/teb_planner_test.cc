@@ -269,6 +269,77 @@ TEST(TebPlanner, EdgeConfigSwitchesOffObstacles) {
   }
 }
 
+// The solver's skip of penalty terms at rest (TebConfig::skip_zero_hinges)
+// must not change a single bit of the band: on the standard scene and on
+// random scenes with every obstacle type, warm-started for a few cycles.
+TEST(TebPlanner, SkippingZeroHingesGivesTheSameBand) {
+  std::mt19937 rng(7);
+  std::uniform_real_distribution<double> coord(-4.0, 4.0);
+  std::uniform_real_distribution<double> radius(0.1, 0.6);
+  std::vector<Scene> scenes = {StandardScene()};
+  for (int trial = 0; trial < 20; ++trial) {
+    Scene scene = StandardScene();
+    scene.config.footprint = RobotFootprint::Circular(0.2);
+    scene.request.start = {-5.0, coord(rng) / 4.0, 0.0};
+    scene.request.goal = {5.0, coord(rng) / 4.0, 0.0};
+    scene.request.obstacles.clear();
+    for (int i = 0; i < 4; ++i) {
+      const double x = coord(rng), y = coord(rng) / 2.0, r = radius(rng);
+      switch (i) {
+        case 0:
+          scene.request.obstacles.push_back(Obstacle::Point(x, y));
+          break;
+        case 1:
+          scene.request.obstacles.push_back(Obstacle::Circle(x, y, r));
+          break;
+        case 2:
+          scene.request.obstacles.push_back(
+              Obstacle::Segment(x, y, x + r, y - r));
+          break;
+        default:
+          scene.request.obstacles.push_back(
+              Obstacle::Polygon({{x - r, y - r}, {x + r, y - r}, {x, y + r}}));
+          break;
+      }
+    }
+    scenes.push_back(scene);
+  }
+  int compared = 0;
+  for (size_t s = 0; s < scenes.size(); ++s) {
+    TebConfig skip = scenes[s].config;
+    TebConfig full = skip;
+    ASSERT_TRUE(skip.skip_zero_hinges);
+    full.skip_zero_hinges = false;
+    TebPlanner with_skip(skip), without_skip(full);
+    PlanRequest request = scenes[s].request;
+    for (int cycle = 0; cycle < 3; ++cycle) {
+      const PlanResult a = with_skip.Plan(request);
+      const PlanResult b = without_skip.Plan(request);
+      ASSERT_EQ(a.status, b.status) << "scene " << s << " cycle " << cycle;
+      ASSERT_EQ(a.trajectory.size(), b.trajectory.size()) << s;
+      for (size_t i = 0; i < a.trajectory.size(); ++i) {
+        const TrajectoryPoint& p = a.trajectory[i];
+        const TrajectoryPoint& q = b.trajectory[i];
+        ASSERT_TRUE(p.t == q.t && p.x == q.x && p.y == q.y &&
+                    p.theta == q.theta)
+            << "scene " << s << " cycle " << cycle << " pose " << i << ": ("
+            << p.x << ", " << p.y << ", " << p.theta << ") vs (" << q.x << ", "
+            << q.y << ", " << q.theta << ")";
+      }
+      ASSERT_EQ(a.v, b.v);
+      ASSERT_EQ(a.omega, b.omega);
+      ++compared;
+      if (a.trajectory.size() < 6) break;
+      // Drive along the band, as a robot would, and re-plan warm.
+      request.start = {a.trajectory[3].x, a.trajectory[3].y,
+                       a.trajectory[3].theta};
+      request.start_v = a.trajectory[3].v;
+      request.start_omega = a.trajectory[3].omega;
+    }
+  }
+  EXPECT_GT(compared, 40);
+}
+
 // 1000 seeded random scenes: never a crash, never a NaN, never an "ok" band
 // that collides.
 TEST(TebPlanner, RandomScenesNeverOkWhenColliding) {
