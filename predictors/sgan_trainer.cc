@@ -6,6 +6,7 @@
 #include <chrono>
 #include <cmath>
 #include <iomanip>
+#include <mutex>
 #include <numeric>
 #include <ostream>
 #include <sstream>
@@ -566,6 +567,7 @@ SganTrainResult Trainer::Run() {
         // counting an iteration.
         std::mt19937 rng(static_cast<uint32_t>(
             MixSeed(MixSeed(state_.seed, kLeftoverStream), state_.epoch)));
+        const std::unique_lock<std::mutex> blas = sgan::LockBlasIfUnsafe();
         DiscriminatorStep(sgan::MakeBatch(BatchWindows(state_.batch_cursor)),
                           &rng);
       }
@@ -574,8 +576,15 @@ SganTrainResult Trainer::Run() {
     }
     std::mt19937 rng(static_cast<uint32_t>(
         MixSeed(MixSeed(state_.seed, kIterationStream), state_.iteration)));
-    DiscriminatorStep(sgan::MakeBatch(BatchWindows(state_.batch_cursor)), &rng);
-    GeneratorStep(sgan::MakeBatch(BatchWindows(state_.batch_cursor + 1)), &rng);
+    {
+      // Not for the trainer itself (one thread), for predictors that other
+      // threads of the process may run meanwhile.
+      const std::unique_lock<std::mutex> blas = sgan::LockBlasIfUnsafe();
+      DiscriminatorStep(sgan::MakeBatch(BatchWindows(state_.batch_cursor)),
+                        &rng);
+      GeneratorStep(sgan::MakeBatch(BatchWindows(state_.batch_cursor + 1)),
+                    &rng);
+    }
     state_.batch_cursor += 2;
     ++state_.iteration;
     step_seconds +=
@@ -602,7 +611,10 @@ SganTrainResult Trainer::Run() {
     if (state_.iteration % options_.checkpoint_every == 0 ||
         state_.iteration == stop) {
       double ade = 0.0, fde = 0.0;
-      Validate(&ade, &fde);
+      {
+        const std::unique_lock<std::mutex> blas = sgan::LockBlasIfUnsafe();
+        Validate(&ade, &fde);
+      }
       state_.history.push_back({static_cast<double>(state_.iteration), d_loss_,
                                 g_l2_loss_, g_adv_loss_, ade, fde});
       // sgan keeps a new best on ties too.

@@ -1,7 +1,10 @@
 #include "predictors/social_gan.h"
 
+#include <dlfcn.h>
+
 #include <cmath>
 #include <filesystem>
+#include <mutex>
 
 #include "framework/input_error.h"
 #include "glog/logging.h"
@@ -576,6 +579,24 @@ torch::Tensor FastGenerator::Decode(const Batch& batch,
       .view({kPredLen, rows, 2});
 }
 
+bool BlasNeedsLock() {
+  static const bool needs = [] {
+    // The symbol is OpenBLAS's own; found in whichever libopenblas the
+    // process loaded through libblas.so.3.
+    using GetParallel = int (*)();
+    const auto get_parallel = reinterpret_cast<GetParallel>(
+        dlsym(RTLD_DEFAULT, "openblas_get_parallel"));
+    return get_parallel != nullptr && get_parallel() == 0;
+  }();
+  return needs;
+}
+
+std::unique_lock<std::mutex> LockBlasIfUnsafe() {
+  static std::mutex mutex;
+  if (!BlasNeedsLock()) return std::unique_lock<std::mutex>();
+  return std::unique_lock<std::mutex>(mutex);
+}
+
 }  // namespace sgan
 
 class SocialGanPredictor::Impl {
@@ -638,6 +659,7 @@ SceneFutures SocialGanPredictor::PredictScene(const ObservedScene& scene,
   CHECK_GE(num_samples, 1);
   SceneFutures futures(scene.size());
   if (scene.size() == 0) return futures;
+  const std::unique_lock<std::mutex> blas = sgan::LockBlasIfUnsafe();
   c10::InferenceMode inference;
   const sgan::Batch batch = sgan::MakeSceneBatch(scene);
   std::mt19937 rng(static_cast<uint32_t>(MixSeed(seed, 1)));
@@ -680,6 +702,7 @@ std::vector<float> SocialGanPredictor::ForwardWithNoise(
   const int b = seq_start_end.back().second;
   CHECK_EQ(static_cast<int>(obs_traj.size()), kObsLen * b * 2);
   CHECK_EQ(obs_traj_rel.size(), obs_traj.size());
+  const std::unique_lock<std::mutex> blas = sgan::LockBlasIfUnsafe();
   c10::InferenceMode inference;
   sgan::Batch batch;
   batch.obs = sgan::FromVector(obs_traj, {kObsLen, b, 2});

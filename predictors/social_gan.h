@@ -7,6 +7,7 @@
 // everything public goes through social_gan_predictor.h and sgan_trainer.h.
 
 #include <map>
+#include <mutex>
 #include <random>
 #include <string>
 #include <utility>
@@ -159,6 +160,20 @@ class FastGenerator {
 torch::Tensor NoisePerPerson(const SganConfig& config,
                              const SeqStartEnd& seq_start_end, int num_persons,
                              int samples, const torch::Tensor& noise);
+
+// Held around every torch computation of the predictors and the trainer
+// when the BLAS library that torch calls is not safe to call from two
+// threads at once; otherwise an empty lock.  Debian's serial OpenBLAS
+// (libopenblas0-serial, which scripts/install_deps.sh installs, the fastest
+// here) behaves as built without USE_LOCKING: two threads in sgemm_ at once
+// share its work buffers and get wrong products (measured with 0.3.21: 5-9 of
+// 20000 concurrent 200x64 by 64x128 products differed, and two Social GAN
+// predictors in two threads put people up to 4 m off).  Detected as an
+// OpenBLAS whose openblas_get_parallel() is 0 (sequential build); the
+// pthread and OpenMP builds, ATLAS and the reference BLAS run unlocked.
+std::unique_lock<std::mutex> LockBlasIfUnsafe();
+// True when LockBlasIfUnsafe takes a real lock (for logs and tests).
+bool BlasNeedsLock();
 
 }  // namespace sgan
 }  // namespace mpteb

@@ -7,6 +7,7 @@
 #include <algorithm>
 #include <cmath>
 #include <string>
+#include <thread>
 #include <vector>
 
 #include "gtest/gtest.h"
@@ -217,6 +218,51 @@ TEST(SocialGanPredictorTest, PredictsTheRobotAsAnAgent) {
   EXPECT_EQ(out.robot->samples.size(), 5u);
   EXPECT_EQ(out.people.size(), 4u);
   EXPECT_TRUE(out.robot->samples[0].allFinite());
+}
+
+// Episodes run in parallel (`mpteb experiment --jobs`), each with its own
+// predictor: the futures must not depend on what the other threads do.
+TEST(SocialGanPredictorTest, ConcurrentPredictorsGiveTheSameFutures) {
+  const PredictorInput input = WalkingPeople();
+  constexpr int kCalls = 300;
+  std::vector<PredictorOutput> expected;
+  {
+    const SocialGanPredictor predictor(
+        ModelPath("sgan-20vp-20_zara1_12_model"));
+    for (int call = 0; call < kCalls; ++call) {
+      expected.push_back(predictor.Predict(input, 20, call));
+    }
+  }
+  std::vector<int> mismatches(2, 0);
+  std::vector<double> max_difference(2, 0.0);
+  std::vector<std::thread> threads;
+  for (int t = 0; t < 2; ++t) {
+    threads.emplace_back([&, t] {
+      const SocialGanPredictor predictor(
+          ModelPath("sgan-20vp-20_zara1_12_model"));
+      for (int call = 0; call < kCalls; ++call) {
+        const PredictorOutput out = predictor.Predict(input, 20, call);
+        for (size_t a = 0; a < out.people.size(); ++a) {
+          for (size_t k = 0; k < out.people[a].samples.size(); ++k) {
+            if (out.people[a].samples[k] !=
+                expected[call].people[a].samples[k]) {
+              ++mismatches[t];
+              max_difference[t] = std::max(max_difference[t],
+                                           (out.people[a].samples[k] -
+                                            expected[call].people[a].samples[k])
+                                               .cwiseAbs()
+                                               .maxCoeff());
+            }
+          }
+        }
+      }
+    });
+  }
+  for (std::thread& t : threads) t.join();
+  EXPECT_EQ(mismatches[0], 0)
+      << "largest difference " << max_difference[0] << " m";
+  EXPECT_EQ(mismatches[1], 0)
+      << "largest difference " << max_difference[1] << " m";
 }
 
 }  // namespace
