@@ -67,8 +67,10 @@ void ReportResult(benchmark::State& state, const PlanResult& result) {
   state.counters["social_edges"] = social;
 }
 
-void RunWarmCycles(benchmark::State& state, const MptebConfig& config) {
-  const Scene scene = StandardScene();
+void RunWarmCycles(benchmark::State& state, const MptebConfig& config,
+                   bool skip_zero_hinges = true) {
+  Scene scene = StandardScene();
+  scene.config.skip_zero_hinges = skip_zero_hinges;
   const PlanRequest request = CrowdedStandardScene(scene);
   MptebPlanner planner(scene.config, config);
   PlanResult result = planner.Plan(request);  // the previous cycle
@@ -84,6 +86,13 @@ void BM_MptebCycle(benchmark::State& state) {
   RunWarmCycles(state, MptebConfig());
 }
 BENCHMARK(BM_MptebCycle)->Unit(benchmark::kMillisecond);
+
+// The same with every penalty term linearised even at rest
+// (skip_zero_hinges: false): the baseline for that skip, same run.
+void BM_MptebCycleNoHingeSkip(benchmark::State& state) {
+  RunWarmCycles(state, MptebConfig(), /*skip_zero_hinges=*/false);
+}
+BENCHMARK(BM_MptebCycleNoHingeSkip)->Unit(benchmark::kMillisecond);
 
 // On one band (base_planner teb): what the social terms cost by themselves.
 void BM_MptebCycleOneBand(benchmark::State& state) {
