@@ -35,6 +35,11 @@ if [ "$(ps -o sid= -p $$ | tr -d ' ')" = "$$" ] && [ -w /proc/self/autogroup ]; 
 fi
 for scene in ${SCENES:-zara1 zara2 univ hotel eth}; do
   file="$out/${scene}_12.json"
+  # A scene whose model is committed (models/sgan/README.md) is finished.
+  if [ ! -f "$file" ] && [ -f "models/sgan/${scene}_12.json" ]; then
+    echo "$(date) $scene: models/sgan/${scene}_12.json exists, skipped" >> "$out/$scene.log"
+    continue
+  fi
   # A training interrupted in an earlier session and committed to the
   # repository (models/sgan/training/README.md) continues from there.
   saved="models/sgan/training/${scene}_12.json.xz"
