@@ -235,8 +235,8 @@ struct EdgeStorage {
 //   static constexpr bool kHinge = true;
 // Then wherever all its residuals are 0 its autodiff Jacobian is 0 as well,
 // and Linearize skips computing it.  A wrong declaration loses gradient
-// silently: each declaring edge's test checks it (EXPECT_HINGE in
-// tests/edges/edge_test_kit.h), and the planners' tests compare bands
+// silently: each declaring edge's test checks it (HingeSkipIsExact in
+// tests/edge_test_kit.h), and the planners' tests compare bands
 // solved with and without the skip (OptimizerOptions::skip_zero_hinges).
 template <typename Functor, int kNumResiduals, typename... VertexTypes>
 class Edge
@@ -298,12 +298,9 @@ class Edge
                           double const* const* parameters, double* residuals,
                           double** jacobians) const override {
     if constexpr (internal::IsHinge<Functor>::value) {
-      using Dims =
-          ceres::internal::StaticParameterDims<VertexTypes::kDimension...>;
-      const internal::BorrowedWeightedFunctor<Functor, kNumResiduals> weighted(
-          &functor_, sqrt_weights);
-      if (!ceres::internal::VariadicEvaluate<Dims>(weighted, parameters,
-                                                   residuals)) {
+      // Residuals alone first (EvaluateWeighted without Jacobians).
+      if (!Edge::EvaluateWeighted(sqrt_weights, parameters, residuals,
+                                  nullptr)) {
         return Linearization::kFailed;
       }
       bool all_zero = true;

@@ -579,6 +579,9 @@ torch::Tensor FastGenerator::Decode(const Batch& batch,
       .view({kPredLen, rows, 2});
 }
 
+namespace {
+
+// True when LockBlasIfUnsafe must take a real lock.
 bool BlasNeedsLock() {
   static const bool needs = [] {
     // The symbol is OpenBLAS's own; found in whichever libopenblas the
@@ -590,6 +593,8 @@ bool BlasNeedsLock() {
   }();
   return needs;
 }
+
+}  // namespace
 
 std::unique_lock<std::mutex> LockBlasIfUnsafe() {
   static std::mutex mutex;

@@ -172,8 +172,6 @@ torch::Tensor NoisePerPerson(const SganConfig& config,
 // OpenBLAS whose openblas_get_parallel() is 0 (sequential build); the
 // pthread and OpenMP builds, ATLAS and the reference BLAS run unlocked.
 std::unique_lock<std::mutex> LockBlasIfUnsafe();
-// True when LockBlasIfUnsafe takes a real lock (for logs and tests).
-bool BlasNeedsLock();
 
 }  // namespace sgan
 }  // namespace mpteb
