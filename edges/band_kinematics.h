@@ -47,15 +47,16 @@ T ArcOverChord(const T& angle) {
 template <typename T>
 T BandLinearVelocity(const T* pose1, const T* pose2, const T& dt,
                      bool exact_arc_length) {
-  using std::cos;
-  using std::sin;
   const T dx = pose2[0] - pose1[0];
   const T dy = pose2[1] - pose1[1];
   T dist = SafeNorm(dx, dy);
   if (exact_arc_length) {
     dist *= ArcOverChord(NormalizeAngle(pose2[2] - pose1[2]));
   }
-  const T forward = dx * cos(pose1[2]) + dy * sin(pose1[2]);
+  T s;
+  T c;
+  SinCos(pose1[2], &s, &c);
+  const T forward = dx * c + dy * s;
   return dist / dt * FastSigmoid(T(100.0) * forward);
 }
 

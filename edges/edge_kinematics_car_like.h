@@ -43,12 +43,13 @@ struct KinematicsCarLikeCost {
   bool operator()(const T* const pose1, const T* const pose2,
                   T* residual) const {
     using std::abs;
-    using std::cos;
     using std::sin;
     const T dx = pose2[0] - pose1[0];
     const T dy = pose2[1] - pose1[1];
-    residual[0] = (cos(pose1[2]) + cos(pose2[2])) * dy -
-                  (sin(pose1[2]) + sin(pose2[2])) * dx;
+    T s1, c1, s2, c2;
+    SinCos(pose1[2], &s1, &c1);
+    SinCos(pose2[2], &s2, &c2);
+    residual[0] = (c1 + c2) * dy - (s1 + s2) * dx;
     const T dist = SafeNorm(dx, dy);
     const T chord_factor =
         T(2.0) * abs(sin(NormalizeAngle(pose2[2] - pose1[2]) / T(2.0)));

@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "framework/edge.h"
+#include "framework/geometry.h"
 #include "framework/penalties.h"
 #include "vertices/vertex_pose.h"
 
@@ -29,13 +30,12 @@ struct KinematicsDiffDriveCost {
   template <typename T>
   bool operator()(const T* const pose1, const T* const pose2,
                   T* residual) const {
-    using std::cos;
-    using std::sin;
     const T dx = pose2[0] - pose1[0];
     const T dy = pose2[1] - pose1[1];
-    const T c1 = cos(pose1[2]);
-    const T s1 = sin(pose1[2]);
-    residual[0] = (c1 + cos(pose2[2])) * dy - (s1 + sin(pose2[2])) * dx;
+    T s1, c1, s2, c2;
+    SinCos(pose1[2], &s1, &c1);
+    SinCos(pose2[2], &s2, &c2);
+    residual[0] = (c1 + c2) * dy - (s1 + s2) * dx;
     residual[1] = PenaltyBoundFromBelow(dx * c1 + dy * s1, 0.0, 0.0);
     return true;
   }

@@ -5,6 +5,7 @@
 
 #include "Eigen/Core"
 #include "framework/edge.h"
+#include "framework/geometry.h"
 #include "vertices/vertex_human.h"
 #include "vertices/vertex_pose.h"
 
@@ -81,10 +82,9 @@ struct PrioritySideCost {
   template <typename T>
   bool operator()(const T* const pose, const T* const human,
                   T* residual) const {
-    using std::cos;
-    using std::sin;
-    const T lateral = cos(pose[2]) * (human[1] - pose[1]) -
-                      sin(pose[2]) * (human[0] - pose[0]);
+    T s, c;
+    SinCos(pose[2], &s, &c);
+    const T lateral = c * (human[1] - pose[1]) - s * (human[0] - pose[0]);
     T u = T(margin) - T(side) * lateral;
     if (u < T(0.0)) u = T(0.0);
     const double cap = 2.0 * margin;

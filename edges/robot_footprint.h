@@ -227,8 +227,6 @@ T RobotFootprint::Distance(const T* pose, const Obstacle& obstacle,
                            double time) const {
   using footprint_internal::Point2;
   using footprint_internal::PointObstacleDistance;
-  using std::cos;
-  using std::sin;
   // Moving the obstacle by +v t is moving the robot by -v t, so the
   // obstacle's shape is used as stored (and, for the circle footprints,
   // never copied).
@@ -240,8 +238,9 @@ T RobotFootprint::Distance(const T* pose, const Obstacle& obstacle,
     case Type::kCircular:
       return PointObstacleDistance(x, y, obstacle) - T(radius);
     case Type::kTwoCircles: {
-      const T c = cos(pose[2]);
-      const T s = sin(pose[2]);
+      T s;
+      T c;
+      SinCos(pose[2], &s, &c);
       const T front = PointObstacleDistance(x + T(front_offset) * c,
                                             y + T(front_offset) * s, obstacle) -
                       T(front_radius);
@@ -251,8 +250,9 @@ T RobotFootprint::Distance(const T* pose, const Obstacle& obstacle,
       return front < rear ? front : rear;
     }
     case Type::kPolygon: {
-      const T c = cos(pose[2]);
-      const T s = sin(pose[2]);
+      T s;
+      T c;
+      SinCos(pose[2], &s, &c);
       std::vector<Point2<T>> robot;
       robot.reserve(vertices.size());
       for (const Eigen::Vector2d& v : vertices) {

@@ -29,4 +29,6 @@ mpteb_add_library(framework
     Ceres::ceres
     Eigen3::Eigen
     yaml-cpp
+  PRIVATE_DEPS
+    TBB::tbbmalloc
 )

@@ -1,8 +1,31 @@
 #include "framework/edge.h"
 
 #include <algorithm>
+#include <new>
+
+#if !defined(__SANITIZE_ADDRESS__)
+#include "oneapi/tbb/scalable_allocator.h"
+#endif
 
 namespace mpteb {
+
+void* EdgeBase::operator new(size_t size) {
+#if defined(__SANITIZE_ADDRESS__)
+  return ::operator new(size);
+#else
+  void* pointer = scalable_malloc(size);
+  if (pointer == nullptr) throw std::bad_alloc();
+  return pointer;
+#endif
+}
+
+void EdgeBase::operator delete(void* pointer) noexcept {
+#if defined(__SANITIZE_ADDRESS__)
+  ::operator delete(pointer);
+#else
+  scalable_free(pointer);
+#endif
+}
 
 ceres::LossFunction* RobustLoss::MakeLossFunction() const {
   switch (type) {

@@ -63,6 +63,15 @@ class EdgeBase {
   EdgeBase(const EdgeBase&) = delete;
   EdgeBase& operator=(const EdgeBase&) = delete;
 
+  // Edges come and go by the thousand per planning call (a planner
+  // rebuilds its graph every outer iteration, ~500 edges each time), more
+  // than glibc's per-thread cache holds, so most went through its slow
+  // paths (~400 instructions per new/delete pair).  They are allocated by
+  // TBB's scalable allocator instead, which keeps per-thread bins per size.
+  // Sanitizer builds use the global operators, so that ASan sees edges.
+  static void* operator new(size_t size);
+  static void operator delete(void* pointer) noexcept;
+
   // Registry name ("velocity") and group ("kinematics"); cost reports and
   // ablation switches use them.
   virtual const char* Name() const = 0;

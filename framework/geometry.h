@@ -6,6 +6,8 @@
 // degenerate inputs (coincident points, zero-length segments).
 
 #include <cmath>
+#include <cstdint>
+#include <cstring>
 
 #include "Eigen/Core"
 #include "ceres/jet.h"
@@ -35,6 +37,59 @@ double Value(const ceres::Jet<T, N>& x) {
   return Value(x.a);
 }
 }  // namespace geometry_internal
+
+namespace geometry_internal {
+// Per-thread memo of sin and cos, direct-mapped on the angle's bits.  Every
+// slot starts as angle +0.0 (bits 0, which hash to slot 0): sin 0, cos 1,
+// exact, so a look-up never sees a wrong pair.  Constant-initialised, so
+// the thread_local needs no guard.
+struct SinCosMemo {
+  static constexpr int kBits = 8;
+  static constexpr int kSize = 1 << kBits;
+  constexpr SinCosMemo() {
+    for (int i = 0; i < kSize; ++i) cos[i] = 1.0;
+  }
+  uint64_t key[kSize] = {};
+  double sin[kSize] = {};
+  double cos[kSize] = {};
+};
+}  // namespace geometry_internal
+
+// *s = sin(angle), *c = cos(angle).  The band's terms take sin and cos of
+// the same pose angles many times per solver evaluation (the velocity,
+// acceleration and kinematics terms of one pose all do, in the residual
+// pass and again in the Jacobian pass): sincos was 13% of a TEB planning
+// call.  A double goes through a small per-thread memo keyed by its bits,
+// so a repeated angle is a table look-up; the values are std::sin's and
+// std::cos's own, bit for bit, so no result depends on the memo.  A Jet
+// takes its value's pair from the double version and forms the
+// derivatives as ceres' sin(Jet) and cos(Jet) do, so it is bit for bit
+// theirs too.
+inline void SinCos(double angle, double* s, double* c) {
+  static thread_local geometry_internal::SinCosMemo memo;
+  uint64_t bits;
+  std::memcpy(&bits, &angle, sizeof(bits));
+  const int slot =
+      static_cast<int>((bits * 0x9E3779B97F4A7C15ull) >>
+                       (64 - geometry_internal::SinCosMemo::kBits));
+  if (memo.key[slot] != bits) {
+    memo.key[slot] = bits;
+    memo.sin[slot] = std::sin(angle);
+    memo.cos[slot] = std::cos(angle);
+  }
+  *s = memo.sin[slot];
+  *c = memo.cos[slot];
+}
+
+template <typename T, int N>
+void SinCos(const ceres::Jet<T, N>& angle, ceres::Jet<T, N>* s,
+            ceres::Jet<T, N>* c) {
+  T sin_a;
+  T cos_a;
+  SinCos(angle.a, &sin_a, &cos_a);
+  *s = ceres::Jet<T, N>(sin_a, cos_a * angle.v);
+  *c = ceres::Jet<T, N>(cos_a, -sin_a * angle.v);
+}
 
 // Wraps an angle to (-pi, pi]: angle - 2 pi k with the integer k chosen on
 // the value, so the derivative is exactly 1.  (atan2(sin, cos) gives the

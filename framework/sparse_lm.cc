@@ -40,9 +40,9 @@ struct Block {
   int offset = 0;
   int tangent = 0;
   int ambient = 0;
-  // ambient x tangent, row-major, at the current point; unused when
-  // plus_identity.
-  std::vector<double> plus_jacobian;
+  // Offset in plus_jacobians_ of the block's ambient x tangent PlusJacobian
+  // (row-major, at the current point); unused when plus_identity.
+  int plus_offset = 0;
   bool plus_identity = true;
 };
 
@@ -97,13 +97,35 @@ inline void AddDiagonalBlockProduct(const double* j, const int* slots,
   }
 }
 
+// Copies n doubles; the usual block sizes (dT 1, pose 3) without a call to
+// memcpy (a solve copies every block several times per iteration).
+inline void CopySmall(const double* from, int n, double* to) {
+  switch (n) {
+    case 1:
+      to[0] = from[0];
+      return;
+    case 3:
+      to[0] = from[0];
+      to[1] = from[1];
+      to[2] = from[2];
+      return;
+    default:
+      std::copy(from, from + n, to);
+  }
+}
+
+// One solve's state.  SolveSparseLm keeps one per thread and reuses it, so
+// that its arrays keep their capacity from solve to solve (a TEB planning
+// call makes one solve per outer iteration, all of about the same size):
+// once warm, a solve allocates nothing but the result.  Solve() resets
+// everything it reads.
 class SparseLmSolver {
  public:
-  SparseLmSolver(const OptimizerOptions& options, Graph* graph,
-                 const EdgeConfig* config);
-  OptimizerResult Solve();
+  OptimizerResult Solve(const OptimizerOptions& options, Graph* graph,
+                        const EdgeConfig* config);
 
  private:
+  void Reset();
   void BuildTerms();
   // Renumbers the blocks in reverse Cuthill-McKee order.
   void OrderBlocks();
@@ -125,10 +147,11 @@ class SparseLmSolver {
   double MaxProjectedGradient() const;
   double StateNorm() const;
 
-  const OptimizerOptions& options_;
-  Graph* graph_;
-  const EdgeConfig* config_;
+  OptimizerOptions options_;
+  Graph* graph_ = nullptr;
+  const EdgeConfig* config_ = nullptr;
   std::vector<Block> blocks_;
+  std::vector<double> plus_jacobians_;
   std::vector<Term> terms_;
   std::vector<Pair> pairs_;
   std::vector<int> slots_;
@@ -180,17 +203,43 @@ class SparseLmSolver {
   std::vector<std::vector<double>> tangent_jacobians_;
   std::vector<const double*> tangent_pointers_;
   Eigen::VectorXd h_step_;
+
+  // Scratch of BuildTerms, OrderBlocks and BuildPattern.
+  std::vector<int> block_of_;
+  std::vector<int> first_;
+  std::vector<int> raw_;
+  std::vector<int> fill_;
+  std::vector<int> mark_;
+  std::vector<int> adjacency_first_;
+  std::vector<int> adjacency_;
+  std::vector<int> order_;
+  std::vector<char> visited_;
+  std::vector<int> new_index_;
+  std::vector<Block> reordered_;
+  std::vector<int> column_begin_;
+  std::vector<int> outer_;
+  std::vector<int> inner_;
 };
 
-SparseLmSolver::SparseLmSolver(const OptimizerOptions& options, Graph* graph,
-                               const EdgeConfig* config)
-    : options_(options), graph_(graph), config_(config) {}
+void SparseLmSolver::Reset() {
+  blocks_.clear();
+  terms_.clear();
+  pairs_.clear();
+  parameters_.clear();
+  vertex_blocks_.clear();
+  term_pairs_.clear();
+  sqrt_weights_.clear();
+  num_parameters_ = 0;
+  max_residuals_ = 0;
+  analyzed_ = false;
+}
 
 void SparseLmSolver::BuildTerms() {
   // Block index per vertex id (ids are unique within the graph).
   int max_id = -1;
   for (const auto& v : graph_->vertices()) max_id = std::max(max_id, v->id());
-  std::vector<int> block_of(max_id + 1, -1);
+  std::vector<int>& block_of = block_of_;
+  block_of.assign(max_id + 1, -1);
   terms_.reserve(graph_->NumEdges());
   sqrt_weights_.reserve(3 * graph_->NumEdges());
   for (const auto& edge : graph_->edges()) {
@@ -251,7 +300,8 @@ void SparseLmSolver::OrderBlocks() {
   // with more fill.
   const int num_blocks = static_cast<int>(blocks_.size());
   // Adjacency of the blocks (CSR, duplicates removed).
-  std::vector<int> first(num_blocks + 1, 0);
+  std::vector<int>& first = first_;
+  first.assign(num_blocks + 1, 0);
   for (const Term& term : terms_) {
     const int* blocks = vertex_blocks_.data() + term.first_vertex;
     int free = 0;
@@ -261,8 +311,10 @@ void SparseLmSolver::OrderBlocks() {
     }
   }
   for (int b = 0; b < num_blocks; ++b) first[b + 1] += first[b];
-  std::vector<int> raw(first[num_blocks]);
-  std::vector<int> fill(first.begin(), first.end() - 1);
+  std::vector<int>& raw = raw_;
+  raw.resize(first[num_blocks]);
+  std::vector<int>& fill = fill_;
+  fill.assign(first.begin(), first.end() - 1);
   for (const Term& term : terms_) {
     const int* blocks = vertex_blocks_.data() + term.first_vertex;
     for (int k = 0; k < term.num_vertices; ++k) {
@@ -272,23 +324,34 @@ void SparseLmSolver::OrderBlocks() {
       }
     }
   }
-  std::vector<int> adjacency_first(num_blocks + 1, 0);
-  std::vector<int> adjacency;
-  adjacency.reserve(raw.size());
+  // Each list sorted and without duplicates: the distinct neighbours are
+  // picked with a mark per block (a pose appears in some ten edges with
+  // each neighbour), then the short list is sorted.
+  std::vector<int>& adjacency_first = adjacency_first_;
+  adjacency_first.assign(num_blocks + 1, 0);
+  std::vector<int>& adjacency = adjacency_;
+  adjacency.clear();
+  std::vector<int>& mark = mark_;
+  mark.assign(num_blocks, -1);
   for (int b = 0; b < num_blocks; ++b) {
-    std::sort(raw.begin() + first[b], raw.begin() + first[b + 1]);
-    const auto end =
-        std::unique(raw.begin() + first[b], raw.begin() + first[b + 1]);
-    adjacency.insert(adjacency.end(), raw.begin() + first[b], end);
+    const size_t begin = adjacency.size();
+    for (int e = first[b]; e < first[b + 1]; ++e) {
+      if (mark[raw[e]] != b) {
+        mark[raw[e]] = b;
+        adjacency.push_back(raw[e]);
+      }
+    }
+    std::sort(adjacency.begin() + begin, adjacency.end());
     adjacency_first[b + 1] = static_cast<int>(adjacency.size());
   }
   auto degree = [&](int b) {
     return adjacency_first[b + 1] - adjacency_first[b];
   };
 
-  std::vector<int> order;
-  order.reserve(num_blocks);
-  std::vector<char> visited(num_blocks, 0);
+  std::vector<int>& order = order_;
+  order.clear();
+  std::vector<char>& visited = visited_;
+  visited.assign(num_blocks, 0);
   for (;;) {
     // Start each component at an unvisited block of least degree.
     int start = -1;
@@ -309,15 +372,24 @@ void SparseLmSolver::OrderBlocks() {
           order.push_back(n);
         }
       }
-      std::stable_sort(order.begin() + begin, order.end(),
-                       [&](int x, int y) { return degree(x) < degree(y); });
+      // By degree, ties in the order found (a stable insertion sort: the
+      // lists are short, and std::stable_sort allocates).
+      for (size_t i = begin + 1; i < order.size(); ++i) {
+        const int moving = order[i];
+        size_t j = i;
+        for (; j > begin && degree(order[j - 1]) > degree(moving); --j) {
+          order[j] = order[j - 1];
+        }
+        order[j] = moving;
+      }
     }
   }
   std::reverse(order.begin(), order.end());
 
-  std::vector<int> new_index(num_blocks);
-  std::vector<Block> reordered;
-  reordered.reserve(num_blocks);
+  std::vector<int>& new_index = new_index_;
+  new_index.resize(num_blocks);
+  std::vector<Block>& reordered = reordered_;
+  reordered.clear();
   int offset = 0;
   for (int i = 0; i < num_blocks; ++i) {
     new_index[order[i]] = i;
@@ -325,7 +397,7 @@ void SparseLmSolver::OrderBlocks() {
     reordered.back().offset = offset;
     offset += reordered.back().tangent;
   }
-  blocks_ = std::move(reordered);
+  blocks_.swap(reordered);
   for (int& b : vertex_blocks_) {
     if (b >= 0) b = new_index[b];
   }
@@ -348,7 +420,8 @@ void SparseLmSolver::BuildPattern() {
   // The upper triangle, block by block: column block b holds the row
   // blocks a <= b it shares an edge with, ascending, the diagonal last.
   const int num_blocks = static_cast<int>(blocks_.size());
-  std::vector<int> column_begin(num_blocks + 1, 0);
+  std::vector<int>& column_begin = column_begin_;
+  column_begin.assign(num_blocks + 1, 0);
   pairs_.clear();
   int slot_count = 0;
   for (int b = 0; b < num_blocks; ++b) {
@@ -400,9 +473,10 @@ void SparseLmSolver::BuildPattern() {
     }
   } else {
     // Compressed columns; rows ascend within a column.
-    std::vector<int> outer(num_parameters_ + 1, 0);
-    std::vector<int> inner;
-    inner.reserve(slot_count * 3);
+    std::vector<int>& outer = outer_;
+    outer.assign(num_parameters_ + 1, 0);
+    std::vector<int>& inner = inner_;
+    inner.clear();
     for (int b = 0; b < num_blocks; ++b) {
       const Block& column_block = blocks_[b];
       for (int c = 0; c < column_block.tangent; ++c) {
@@ -430,6 +504,8 @@ void SparseLmSolver::BuildPattern() {
   }
 
   auto find_pair = [&](int row, int col) {
+    // The diagonal block is its column's last.
+    if (row == col) return column_begin[col + 1] - 1;
     int lo = column_begin[col];
     int hi = column_begin[col + 1];
     while (lo < hi) {
@@ -477,6 +553,14 @@ void SparseLmSolver::BuildPattern() {
   jacobian_pointers_.assign(max_vertices, nullptr);
   tangent_jacobians_.resize(max_vertices);
   tangent_pointers_.resize(max_vertices);
+  int plus_size = 0;
+  for (Block& block : blocks_) {
+    block.plus_offset = plus_size;
+    if (block.vertex->manifold() != nullptr) {
+      plus_size += block.ambient * block.tangent;
+    }
+  }
+  plus_jacobians_.resize(plus_size);
 }
 
 template <int kResiduals>
@@ -538,9 +622,8 @@ bool SparseLmSolver::Evaluate(bool linearize, double* cost) {
     for (Block& block : blocks_) {
       const ceres::Manifold* manifold = block.vertex->manifold();
       if (manifold == nullptr) continue;
-      block.plus_jacobian.resize(block.ambient * block.tangent);
-      if (!manifold->PlusJacobian(block.vertex->data(),
-                                  block.plus_jacobian.data())) {
+      double* plus_jacobian = plus_jacobians_.data() + block.plus_offset;
+      if (!manifold->PlusJacobian(block.vertex->data(), plus_jacobian)) {
         return false;
       }
       // Most manifolds here (pose, dT) have the identity as PlusJacobian;
@@ -548,8 +631,7 @@ bool SparseLmSolver::Evaluate(bool linearize, double* cost) {
       block.plus_identity = block.ambient == block.tangent;
       for (int a = 0; a < block.ambient && block.plus_identity; ++a) {
         for (int c = 0; c < block.tangent; ++c) {
-          if (block.plus_jacobian[a * block.tangent + c] !=
-              (a == c ? 1.0 : 0.0)) {
+          if (plus_jacobian[a * block.tangent + c] != (a == c ? 1.0 : 0.0)) {
             block.plus_identity = false;
             break;
           }
@@ -643,12 +725,14 @@ bool SparseLmSolver::Evaluate(bool linearize, double* cost) {
         std::vector<double>& jt = tangent_jacobians_[k];
         jt.assign(m * block.tangent, 0.0);
         tangent_pointers_[k] = jt.data();
+        const double* plus_jacobian =
+            plus_jacobians_.data() + block.plus_offset;
         for (int i = 0; i < m; ++i) {
           for (int c = 0; c < block.tangent; ++c) {
             double sum = 0.0;
             for (int a = 0; a < block.ambient; ++a) {
               sum += ja[i * block.ambient + a] *
-                     block.plus_jacobian[a * block.tangent + c];
+                     plus_jacobian[a * block.tangent + c];
             }
             jt[i * block.tangent + c] = sum;
           }
@@ -791,7 +875,7 @@ double SparseLmSolver::MoveToCandidate() {
   double candidate[kMaxAmbient];
   for (const Block& block : blocks_) {
     double* x = block.vertex->data();
-    std::copy(x, x + block.ambient, backup_.begin() + cursor);
+    CopySmall(x, block.ambient, backup_.data() + cursor);
     cursor += block.ambient;
     const double* delta = step_.data() + block.offset;
     const ceres::Manifold* manifold = block.vertex->manifold();
@@ -804,7 +888,7 @@ double SparseLmSolver::MoveToCandidate() {
     for (int i = 0; i < block.ambient; ++i) {
       squared_norm += (candidate[i] - x[i]) * (candidate[i] - x[i]);
     }
-    std::copy(candidate, candidate + block.ambient, x);
+    CopySmall(candidate, block.ambient, x);
   }
   return std::sqrt(squared_norm);
 }
@@ -812,8 +896,7 @@ double SparseLmSolver::MoveToCandidate() {
 void SparseLmSolver::RestoreBackup() {
   int cursor = 0;
   for (const Block& block : blocks_) {
-    std::copy(backup_.begin() + cursor,
-              backup_.begin() + cursor + block.ambient, block.vertex->data());
+    CopySmall(backup_.data() + cursor, block.ambient, block.vertex->data());
     cursor += block.ambient;
   }
 }
@@ -850,7 +933,12 @@ double SparseLmSolver::StateNorm() const {
   return std::sqrt(sum);
 }
 
-OptimizerResult SparseLmSolver::Solve() {
+OptimizerResult SparseLmSolver::Solve(const OptimizerOptions& options,
+                                      Graph* graph, const EdgeConfig* config) {
+  options_ = options;
+  graph_ = graph;
+  config_ = config;
+  Reset();
   OptimizerResult result;
   BuildTerms();
   if (terms_.empty()) {
@@ -1006,10 +1094,29 @@ OptimizerResult SparseLmSolver::Solve() {
       result.status = OptimizerStatus::kFailed;
       break;
   }
+  // Summed per Name() pointer first (each edge type returns its static
+  // kName), so the map and its string keys are touched once per type.
+  struct TypeCost {
+    const char* name;
+    EdgeTypeCost cost;
+  };
+  std::vector<TypeCost> per_type;
   for (size_t t = 0; t < terms_.size(); ++t) {
-    EdgeTypeCost& entry = result.cost_per_edge_type[terms_[t].edge->Name()];
-    entry.cost += term_costs_[t];
-    ++entry.count;
+    const char* name = terms_[t].edge->Name();
+    auto it =
+        std::find_if(per_type.begin(), per_type.end(),
+                     [name](const TypeCost& e) { return e.name == name; });
+    if (it == per_type.end()) {
+      per_type.push_back({name, EdgeTypeCost()});
+      it = per_type.end() - 1;
+    }
+    it->cost.cost += term_costs_[t];
+    ++it->cost.count;
+  }
+  for (const TypeCost& e : per_type) {
+    EdgeTypeCost& entry = result.cost_per_edge_type[e.name];
+    entry.cost += e.cost.cost;
+    entry.count += e.cost.count;
   }
   return result;
 }
@@ -1019,8 +1126,8 @@ OptimizerResult SparseLmSolver::Solve() {
 OptimizerResult SolveSparseLm(const OptimizerOptions& options, Graph* graph,
                               const EdgeConfig* config) {
   CHECK(graph != nullptr);
-  SparseLmSolver solver(options, graph, config);
-  return solver.Solve();
+  static thread_local SparseLmSolver solver;
+  return solver.Solve(options, graph, config);
 }
 
 }  // namespace mpteb

@@ -1,6 +1,10 @@
 #include "framework/geometry.h"
 
 #include <cmath>
+#include <cstring>
+#include <limits>
+#include <thread>
+#include <vector>
 
 #include "ceres/jet.h"
 #include "framework/obstacles.h"
@@ -11,6 +15,80 @@ namespace mpteb {
 namespace {
 
 using Jet2 = ceres::Jet<double, 2>;
+
+bool SameBits(double a, double b) {
+  return std::memcmp(&a, &b, sizeof(a)) == 0;
+}
+
+TEST(SinCos, GivesStdSinAndCosBitForBit) {
+  // Many more angles than the memo has slots, each twice (a hit after a
+  // miss, or a miss after its slot was taken), and the special values.
+  std::vector<double> angles = {0.0,
+                                -0.0,
+                                M_PI,
+                                -M_PI,
+                                1e-300,
+                                1e300,
+                                std::numeric_limits<double>::infinity(),
+                                -std::numeric_limits<double>::infinity(),
+                                std::numeric_limits<double>::quiet_NaN()};
+  for (int i = 0; i < 3000; ++i) angles.push_back(std::sin(i * 12.9898) * 40.0);
+  for (int pass = 0; pass < 2; ++pass) {
+    for (double angle : angles) {
+      double s = 1.0;
+      double c = 1.0;
+      SinCos(angle, &s, &c);
+      if (std::isnan(std::sin(angle))) {
+        EXPECT_TRUE(std::isnan(s) && std::isnan(c)) << angle;
+        continue;
+      }
+      EXPECT_TRUE(SameBits(s, std::sin(angle))) << angle;
+      EXPECT_TRUE(SameBits(c, std::cos(angle))) << angle;
+    }
+  }
+}
+
+TEST(SinCos, GivesCeresSinAndCosOfAJetBitForBit) {
+  for (double a : {0.0, 0.3, -2.9, 1e-8, 40.0}) {
+    Jet2 angle(a);
+    angle.v << 0.7, -1.3;
+    Jet2 s;
+    Jet2 c;
+    SinCos(angle, &s, &c);
+    const Jet2 sin_ceres = sin(angle);
+    const Jet2 cos_ceres = cos(angle);
+    EXPECT_TRUE(SameBits(s.a, sin_ceres.a)) << a;
+    EXPECT_TRUE(SameBits(c.a, cos_ceres.a)) << a;
+    for (int k = 0; k < 2; ++k) {
+      EXPECT_TRUE(SameBits(s.v[k], sin_ceres.v[k])) << a << " " << k;
+      EXPECT_TRUE(SameBits(c.v[k], cos_ceres.v[k])) << a << " " << k;
+    }
+  }
+}
+
+TEST(SinCos, EachThreadHasItsOwnMemo) {
+  // Two threads on overlapping angles: each sees exact values (a shared
+  // table would race).
+  auto run = [](double offset, int* wrong) {
+    for (int i = 0; i < 20000; ++i) {
+      const double angle = offset + (i % 500) * 0.01;
+      double s;
+      double c;
+      SinCos(angle, &s, &c);
+      if (!SameBits(s, std::sin(angle)) || !SameBits(c, std::cos(angle))) {
+        ++*wrong;
+      }
+    }
+  };
+  int wrong_a = 0;
+  int wrong_b = 0;
+  std::thread a(run, 0.0, &wrong_a);
+  std::thread b(run, 0.005, &wrong_b);
+  a.join();
+  b.join();
+  EXPECT_EQ(wrong_a, 0);
+  EXPECT_EQ(wrong_b, 0);
+}
 
 TEST(SafeNorm, MatchesHypotAwayFromZero) {
   EXPECT_DOUBLE_EQ(SafeNorm(3.0, 4.0), 5.0);

@@ -4,6 +4,7 @@
 #include <functional>
 #include <memory>
 #include <string>
+#include <thread>
 #include <vector>
 
 #include "ceres/manifold.h"
@@ -175,9 +176,9 @@ void BuildPlanar(Graph* graph) {
 
 // A hub linked to every leaf: after any ordering the hub's row spans the
 // matrix, so the band is too wide and the sparse LDL^T solves it.
-void BuildStar(Graph* graph) {
+void BuildStar(Graph* graph, int leaves = 40) {
   VertexPlanar* hub = graph->AddVertex<VertexPlanar>(0.1, 0.2, 0.3);
-  for (int i = 0; i < 40; ++i) {
+  for (int i = 0; i < leaves; ++i) {
     VertexPlanar* leaf =
         graph->AddVertex<VertexPlanar>(0.05 * i, -0.03 * i, 0.5);
     graph->AddEdge<EdgePull>(leaf, 0.1 * i, 1.0, 0.0);
@@ -227,13 +228,15 @@ TEST(SparseLm, BandedAndSparseFactorisationsBothTakeCeresSteps) {
   const Solved chain = SolveWith(Backend::kSparseLm, Iterations(3),
                                  [](Graph* g) { BuildChain(g, 30, false); });
   EXPECT_EQ(chain.result.linear_solver, "banded_cholesky");
-  const Solved star = SolveWith(Backend::kSparseLm, Iterations(3), BuildStar);
+  const Solved star = SolveWith(Backend::kSparseLm, Iterations(3),
+                                [](Graph* g) { BuildStar(g); });
   EXPECT_EQ(star.result.linear_solver, "sparse_ldlt");
   for (int iterations : {1, 3, 20}) {
     SCOPED_TRACE(iterations);
-    ExpectSameAsCeres(Iterations(iterations), BuildStar);
+    ExpectSameAsCeres(Iterations(iterations), [](Graph* g) { BuildStar(g); });
   }
-  const Solved ceres = SolveWith(Backend::kCeres, Iterations(1), BuildStar);
+  const Solved ceres =
+      SolveWith(Backend::kCeres, Iterations(1), [](Graph* g) { BuildStar(g); });
   EXPECT_EQ(ceres.result.linear_solver, "ceres");
 }
 
@@ -299,6 +302,50 @@ TEST(SparseLm, CostPerEdgeTypeAndEdgeConfigAsCeres) {
   const Solved off =
       SolveWith(Backend::kSparseLm, Iterations(3), build, &config);
   EXPECT_EQ(off.result.cost_per_edge_type.count("shortest_path"), 0u);
+}
+
+TEST(SparseLm, ASolveAfterOthersGivesAFreshSolvesNumbers) {
+  // SolveSparseLm reuses one solver per thread: whatever it solved before
+  // (larger, smaller, sparse, with a manifold, failed) must not show.
+  auto chain = [](Graph* g) { BuildChain(g, 14, true); };
+  auto star = [](Graph* g) { BuildStar(g, 25); };
+  Solved fresh;
+  Solved fresh_star;
+  std::thread first(
+      [&] { fresh = SolveWith(Backend::kSparseLm, Iterations(6), chain); });
+  first.join();
+  std::thread second(
+      [&] { fresh_star = SolveWith(Backend::kSparseLm, Iterations(6), star); });
+  second.join();
+  ASSERT_TRUE(fresh.result.usable());
+  ASSERT_TRUE(fresh_star.result.usable());
+  SolveWith(Backend::kSparseLm, Iterations(4),
+            [](Graph* g) { BuildChain(g, 60, false); });
+  SolveWith(Backend::kSparseLm, Iterations(4), [](Graph* g) { BuildStar(g); });
+  const Solved again_star = SolveWith(Backend::kSparseLm, Iterations(6), star);
+  EXPECT_EQ(again_star.result.linear_solver, "sparse_ldlt");
+  EXPECT_EQ(again_star.values, fresh_star.values);
+  EXPECT_EQ(again_star.result.final_cost, fresh_star.result.final_cost);
+  SolveWith(Backend::kSparseLm, Iterations(4), BuildPlanar);
+  SolveWith(Backend::kSparseLm, Iterations(4), [](Graph* g) {
+    g->AddEdge<EdgeGuarded>(g->AddVertex<VertexScalar>(0.0));
+  });
+  SolveWith(Backend::kSparseLm, Iterations(4),
+            [](Graph* g) { BuildChain(g, 5, false); });
+  const Solved again = SolveWith(Backend::kSparseLm, Iterations(6), chain);
+  ASSERT_EQ(again.values.size(), fresh.values.size());
+  for (size_t i = 0; i < again.values.size(); ++i) {
+    EXPECT_EQ(again.values[i], fresh.values[i]) << "coordinate " << i;
+  }
+  EXPECT_EQ(again.result.final_cost, fresh.result.final_cost);
+  EXPECT_EQ(again.result.summary.num_successful_steps,
+            fresh.result.summary.num_successful_steps);
+  EXPECT_EQ(again.result.cost_per_edge_type.size(),
+            fresh.result.cost_per_edge_type.size());
+  for (const auto& [name, entry] : fresh.result.cost_per_edge_type) {
+    EXPECT_EQ(again.result.cost_per_edge_type.at(name).cost, entry.cost);
+    EXPECT_EQ(again.result.cost_per_edge_type.at(name).count, entry.count);
+  }
 }
 
 TEST(SparseLm, GraphsWithoutWorkAreNotErrors) {
