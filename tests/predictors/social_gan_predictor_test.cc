@@ -11,7 +11,9 @@
 #include <vector>
 
 #include "gtest/gtest.h"
+#include "predictors/evaluation.h"
 #include "predictors/json_reader.h"
+#include "predictors/trajectory_dataset.h"
 
 namespace mpteb {
 namespace {
@@ -263,6 +265,24 @@ TEST(SocialGanPredictorTest, ConcurrentPredictorsGiveTheSameFutures) {
       << "largest difference " << max_difference[0] << " m";
   EXPECT_EQ(mismatches[1], 0)
       << "largest difference " << max_difference[1] << " m";
+}
+
+// The five models trained by this project (models/sgan/, issue 6) load as
+// generators, and hotel's gives the test figures of models/sgan/README.md
+// (the smallest of the scenes that are not eth; ~1.5 s).
+TEST(TrainedModelsTest, LoadAndHotelGivesItsReadmeFigures) {
+  for (const std::string scene : {"eth", "hotel", "univ", "zara1", "zara2"}) {
+    const SocialGanPredictor predictor(kSourceDir + "/models/sgan/" + scene +
+                                       "_12.json");
+    EXPECT_EQ(predictor.Name(), scene + "_12");
+  }
+  const SocialGanPredictor hotel(kSourceDir + "/models/sgan/hotel_12.json");
+  const TrajectoryDataset dataset =
+      TrajectoryDataset::LoadDirectory(kSourceDir + "/data/eth_ucy/hotel/test");
+  const EvaluationResult result = EvaluateAdeFde(hotel, dataset, {});
+  EXPECT_EQ(result.num_persons, 1053);
+  EXPECT_NEAR(result.ade, 0.582, 0.0005);
+  EXPECT_NEAR(result.fde, 1.175, 0.0005);
 }
 
 }  // namespace
