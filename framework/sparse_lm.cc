@@ -114,6 +114,78 @@ inline void CopySmall(const double* from, int n, double* to) {
   }
 }
 
+// Column j of a band's Cholesky factor L (rows j + 1 .. j + count), then its
+// rank-1 update of the trailing band: a(j + i, j + k) -= L(j + i, j) L(j + k,
+// j) for 0 < k <= i.  The band is stored by rows, row r holding columns r - w
+// .. r, the diagonal last.  kW, kCount > 0: w and count known at compile time,
+// so that the short loops unroll; the arithmetic, hence every rounding, is the
+// same either way.
+template <int kW, int kCount>
+inline void EliminateBandColumn(double* a, int j, int runtime_w,
+                                int runtime_count, double inverse) {
+  const int w = kW > 0 ? kW : runtime_w;
+  const int count = kCount > 0 ? kCount : runtime_count;
+  const int width = w + 1;
+  double column[kMaxBandwidth];
+  for (int i = 1; i <= count; ++i) {
+    double& l = a[static_cast<size_t>(j + i) * width + (w - i)];
+    l *= inverse;
+    column[i - 1] = l;
+  }
+  for (int i = 1; i <= count; ++i) {
+    const double lij = column[i - 1];
+    if (lij == 0.0) continue;
+    double* row_i = a + static_cast<size_t>(j + i) * width + (w + 1 - i);
+    for (int k = 0; k < i; ++k) row_i[k] -= lij * column[k];
+  }
+}
+
+// L L^T of the band in place (right-looking, as LAPACK's dpbtf2: the
+// updates are independent multiply-adds, not a chain of dependent dot
+// products; the diagonal slot keeps 1 / L_jj), then L L^T x = rhs.  False
+// when the band is not positive definite.  kW > 0: w == kW.
+template <int kW>
+bool SolveBand(double* a, int n, int runtime_w, const double* rhs, double* x) {
+  const int w = kW > 0 ? kW : runtime_w;
+  const int width = w + 1;
+  for (int j = 0; j < n; ++j) {
+    double* row_j = a + static_cast<size_t>(j) * width;
+    const double d = row_j[w];
+    if (!(d > 0.0) || !std::isfinite(d)) return false;
+    const double inverse = 1.0 / std::sqrt(d);
+    row_j[w] = inverse;
+    const int count = std::min(n - 1 - j, w);
+    if (kW > 0 && count == kW) {
+      EliminateBandColumn<kW, kW>(a, j, w, count, inverse);
+    } else {
+      EliminateBandColumn<kW, 0>(a, j, w, count, inverse);
+    }
+  }
+  for (int i = 0; i < n; ++i) {  // L y = rhs
+    const double* row_i = a + static_cast<size_t>(i) * width;
+    double sum = rhs[i];
+    if (kW > 0 && i >= w) {
+      for (int k = 0; k < w; ++k) sum -= row_i[k] * x[i - w + k];
+    } else {
+      for (int k = std::max(0, i - w); k < i; ++k)
+        sum -= row_i[k - i + w] * x[k];
+    }
+    x[i] = sum * row_i[w];
+  }
+  for (int i = n - 1; i >= 0; --i) {  // L^T x = y
+    const double* row_i = a + static_cast<size_t>(i) * width;
+    x[i] *= row_i[w];
+    const double xi = x[i];
+    if (kW > 0 && i >= w) {
+      for (int k = 0; k < w; ++k) x[i - w + k] -= row_i[k] * xi;
+    } else {
+      for (int k = std::max(0, i - w); k < i; ++k)
+        x[k] -= row_i[k - i + w] * xi;
+    }
+  }
+  return true;
+}
+
 // One solve's state.  SolveSparseLm keeps one per thread and reuses it, so
 // that its arrays keep their capacity from solve to solve (a TEB planning
 // call makes one solve per outer iteration, all of about the same size):
@@ -780,57 +852,19 @@ bool SparseLmSolver::ComputeStep(double radius) {
   // D'_jj / (radius s_j^2).
   rhs_ = -gradient_;
   if (banded_) {
-    // Cholesky L L^T of the band in place, then two triangular solves.
     const int n = num_parameters_;
     const int w = bandwidth_;
-    const int width = w + 1;
     work_ = band_;
     double* a = work_.data();
     for (int j = 0; j < n; ++j) {
       a[diagonal_slots_[j]] +=
           lm_diagonal_[j] / (radius * scale_[j] * scale_[j]);
     }
-    // Right-looking (as LAPACK's dpbtf2): column j of L, then its rank-1
-    // update of the trailing band; the updates are independent multiply-
-    // adds, not a chain of dependent dot products.  The diagonal slot keeps
-    // 1 / L_jj.
-    double column[kMaxBandwidth];
-    for (int j = 0; j < n; ++j) {
-      double* row_j = a + static_cast<size_t>(j) * width;
-      const double d = row_j[w];
-      if (!(d > 0.0) || !std::isfinite(d)) return false;
-      const double inverse = 1.0 / std::sqrt(d);
-      row_j[w] = inverse;
-      const int last = std::min(n - 1, j + w);
-      for (int i = j + 1; i <= last; ++i) {
-        double& l = a[static_cast<size_t>(i) * width + (j - i + w)];
-        l *= inverse;
-        column[i - j - 1] = l;
-      }
-      for (int i = j + 1; i <= last; ++i) {
-        const double lij = column[i - j - 1];
-        if (lij == 0.0) continue;
-        // a(i, k) -= L_ij L_kj for k in (j, i].
-        double* row_i = a + static_cast<size_t>(i) * width + (j + 1 - i + w);
-        for (int k = 0; k < i - j; ++k) row_i[k] -= lij * column[k];
-      }
-    }
-    double* x = step_.data();
-    for (int i = 0; i < n; ++i) {  // L y = rhs
-      const double* row_i = a + static_cast<size_t>(i) * width;
-      double sum = rhs_[i];
-      for (int k = std::max(0, i - w); k < i; ++k)
-        sum -= row_i[k - i + w] * x[k];
-      x[i] = sum * row_i[w];
-    }
-    for (int i = n - 1; i >= 0; --i) {  // L^T x = y
-      const double* row_i = a + static_cast<size_t>(i) * width;
-      x[i] *= row_i[w];
-      const double xi = x[i];
-      for (int k = std::max(0, i - w); k < i; ++k)
-        x[k] -= row_i[k - i + w] * xi;
-    }
-    return step_.allFinite();
+    // A TEB band's half-bandwidth is 10 (see kMaxBandwidth); other widths
+    // take the same arithmetic with run-time loop bounds.
+    const bool ok = w == 10 ? SolveBand<10>(a, n, w, rhs_.data(), step_.data())
+                            : SolveBand<0>(a, n, w, rhs_.data(), step_.data());
+    return ok && step_.allFinite();
   }
   system_ = hessian_;
   double* values = system_.valuePtr();

@@ -8,8 +8,11 @@
 #include <vector>
 
 #include "ceres/manifold.h"
+#include "edges/edge_acceleration.h"
+#include "edges/edge_kinematics_diff_drive.h"
 #include "edges/edge_shortest_path.h"
 #include "edges/edge_time_optimal.h"
+#include "edges/edge_velocity.h"
 #include "experiments/chain_scene.h"
 #include "framework/edge.h"
 #include "framework/edge_config.h"
@@ -174,6 +177,38 @@ void BuildPlanar(Graph* graph) {
   graph->AddEdge<EdgeSpring>(b, c);
 }
 
+// A TEB band's terms (velocity, acceleration, kinematics, time) on a
+// zig-zag start: the acceleration terms span pose, dT, pose, dT, pose, so
+// the band's half-bandwidth is 10, the solver's specialised case.
+void BuildKinematicChain(Graph* graph) {
+  const int num_poses = 16;
+  std::vector<VertexPose*> poses;
+  std::vector<VertexTimeDiff*> dts;
+  for (int i = 0; i < num_poses; ++i) {
+    const double y =
+        (i == 0 || i == num_poses - 1) ? 0.0 : (i % 2 ? 0.15 : -0.15);
+    poses.push_back(graph->AddVertex<VertexPose>(0.25 * i, y, 0.05 * i));
+  }
+  poses.front()->set_fixed(true);
+  poses.back()->set_fixed(true);
+  for (int i = 0; i + 1 < num_poses; ++i) {
+    dts.push_back(graph->AddVertex<VertexTimeDiff>(0.4, 0.05));
+    graph->AddEdge<EdgeTimeOptimal>(dts.back())->SetWeight(1.0);
+    graph
+        ->AddEdge<EdgeVelocity>(poses[i], poses[i + 1], dts[i],
+                                VelocityLimits())
+        ->SetWeights({2.0, 2.0});
+    graph->AddEdge<EdgeKinematicsDiffDrive>(poses[i], poses[i + 1])
+        ->SetWeights({100.0, 1.0});
+  }
+  for (int i = 0; i + 2 < num_poses; ++i) {
+    graph
+        ->AddEdge<EdgeAcceleration>(poses[i], poses[i + 1], poses[i + 2],
+                                    dts[i], dts[i + 1], AccelerationLimits())
+        ->SetWeights({1.0, 1.0});
+  }
+}
+
 // A hub linked to every leaf: after any ordering the hub's row spans the
 // matrix, so the band is too wide and the sparse LDL^T solves it.
 void BuildStar(Graph* graph, int leaves = 40) {
@@ -238,6 +273,13 @@ TEST(SparseLm, BandedAndSparseFactorisationsBothTakeCeresSteps) {
   const Solved ceres =
       SolveWith(Backend::kCeres, Iterations(1), [](Graph* g) { BuildStar(g); });
   EXPECT_EQ(ceres.result.linear_solver, "ceres");
+  const Solved band =
+      SolveWith(Backend::kSparseLm, Iterations(1), BuildKinematicChain);
+  EXPECT_EQ(band.result.linear_solver, "banded_cholesky");
+  for (int iterations : {1, 2, 5}) {
+    SCOPED_TRACE(iterations);
+    ExpectSameAsCeres(Iterations(iterations), BuildKinematicChain, 1e-7);
+  }
 }
 
 TEST(SparseLm, RetriesAStepThatCannotBeEvaluated) {
