@@ -186,6 +186,33 @@ bool SolveBand(double* a, int n, int runtime_w, const double* rhs, double* x) {
   return true;
 }
 
+// y = A x for the symmetric band A stored as in SolveBand (row i: columns
+// i - w .. i).  kW > 0: w == kW, for unrolled loops; same arithmetic.
+template <int kW>
+void BandTimesVector(const double* a, int n, int runtime_w, const double* x,
+                     double* y) {
+  const int w = kW > 0 ? kW : runtime_w;
+  std::fill(y, y + n, 0.0);
+  for (int i = 0; i < n; ++i) {
+    const double* row_i = a + static_cast<size_t>(i) * (w + 1);
+    double yi = y[i];
+    if (kW > 0 && i >= w) {
+      for (int k = 0; k < w; ++k) {
+        const double v = row_i[k];
+        yi += v * x[i - w + k];
+        y[i - w + k] += v * x[i];
+      }
+    } else {
+      for (int j = std::max(0, i - w); j < i; ++j) {
+        const double v = row_i[j - i + w];
+        yi += v * x[j];
+        y[j] += v * x[i];
+      }
+    }
+    y[i] = yi + row_i[w] * x[i];
+  }
+}
+
 // One solve's state.  SolveSparseLm keeps one per thread and reuses it, so
 // that its arrays keep their capacity from solve to solve (a TEB planning
 // call makes one solve per outer iteration, all of about the same size):
@@ -887,15 +914,10 @@ double SparseLmSolver::ModelCostChange() {
   if (banded_) {
     const int n = num_parameters_;
     const int w = bandwidth_;
-    h_step_.setZero();
-    for (int i = 0; i < n; ++i) {
-      const double* row_i = band_.data() + static_cast<size_t>(i) * (w + 1);
-      for (int j = std::max(0, i - w); j < i; ++j) {
-        const double v = row_i[j - i + w];
-        h_step_[i] += v * step_[j];
-        h_step_[j] += v * step_[i];
-      }
-      h_step_[i] += row_i[w] * step_[i];
+    if (w == 10) {
+      BandTimesVector<10>(band_.data(), n, w, step_.data(), h_step_.data());
+    } else {
+      BandTimesVector<0>(band_.data(), n, w, step_.data(), h_step_.data());
     }
   } else {
     h_step_.noalias() = hessian_.selfadjointView<Eigen::Upper>() * step_;
