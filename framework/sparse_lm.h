@@ -27,6 +27,12 @@ namespace mpteb {
 // projected line search for them) and multi-threaded evaluation stay with
 // Ceres: Optimizer sends those graphs there.  Tested to take Ceres' steps
 // (tests/framework/sparse_lm_test.cc).
+//
+// Each thread keeps one solver's arrays from call to call (a planner calls
+// this once per outer iteration with graphs of about the same size), so a
+// warm call allocates little; calls on different threads are independent,
+// and a call's result does not depend on what the thread solved before
+// (tested).
 OptimizerResult SolveSparseLm(const OptimizerOptions& options, Graph* graph,
                               const EdgeConfig* config);
 
