@@ -25,8 +25,10 @@ constexpr double kMaxRadius = 1e16;
 constexpr double kMinRadius = 1e-32;
 constexpr double kMinRelativeDecrease = 1e-3;
 constexpr int kMaxConsecutiveInvalidSteps = 5;
-// Largest half-bandwidth factorised as a dense band (a TEB band's is 10:
-// an acceleration edge spans pose, dT, pose, dT, pose).
+// A TEB band's half-bandwidth (an acceleration edge spans pose, dT, pose,
+// dT, pose): the band kernels are specialised for it.
+constexpr int kTebBandwidth = 10;
+// Largest half-bandwidth factorised as a dense band.
 constexpr int kMaxBandwidth = 48;
 // Largest ambient size of a free vertex: fixed-size scratch in
 // MoveToCandidate / MaxProjectedGradient and the Jacobian scratch stride.
@@ -213,6 +215,12 @@ void BandTimesVector(const double* a, int n, int runtime_w, const double* x,
   }
 }
 
+// Cost and count of the terms of one edge type (by Name() pointer).
+struct TypeCost {
+  const char* name;
+  EdgeTypeCost cost;
+};
+
 // One solve's state.  SolveSparseLm keeps one per thread and reuses it, so
 // that its arrays keep their capacity from solve to solve (a TEB planning
 // call makes one solve per outer iteration, all of about the same size):
@@ -269,6 +277,7 @@ class SparseLmSolver {
   std::vector<double> term_costs_;
   std::vector<double> sqrt_weights_;
   std::vector<double> candidate_term_costs_;
+  std::vector<TypeCost> type_costs_;
   int num_parameters_ = 0;
   int max_residuals_ = 0;
 
@@ -887,10 +896,12 @@ bool SparseLmSolver::ComputeStep(double radius) {
       a[diagonal_slots_[j]] +=
           lm_diagonal_[j] / (radius * scale_[j] * scale_[j]);
     }
-    // A TEB band's half-bandwidth is 10 (see kMaxBandwidth); other widths
-    // take the same arithmetic with run-time loop bounds.
-    const bool ok = w == 10 ? SolveBand<10>(a, n, w, rhs_.data(), step_.data())
-                            : SolveBand<0>(a, n, w, rhs_.data(), step_.data());
+    // Other widths than TEB's take the same arithmetic with run-time loop
+    // bounds.
+    const bool ok =
+        w == kTebBandwidth
+            ? SolveBand<kTebBandwidth>(a, n, w, rhs_.data(), step_.data())
+            : SolveBand<0>(a, n, w, rhs_.data(), step_.data());
     return ok && step_.allFinite();
   }
   system_ = hessian_;
@@ -914,8 +925,9 @@ double SparseLmSolver::ModelCostChange() {
   if (banded_) {
     const int n = num_parameters_;
     const int w = bandwidth_;
-    if (w == 10) {
-      BandTimesVector<10>(band_.data(), n, w, step_.data(), h_step_.data());
+    if (w == kTebBandwidth) {
+      BandTimesVector<kTebBandwidth>(band_.data(), n, w, step_.data(),
+                                     h_step_.data());
     } else {
       BandTimesVector<0>(band_.data(), n, w, step_.data(), h_step_.data());
     }
@@ -1152,11 +1164,8 @@ OptimizerResult SparseLmSolver::Solve(const OptimizerOptions& options,
   }
   // Summed per Name() pointer first (each edge type returns its static
   // kName), so the map and its string keys are touched once per type.
-  struct TypeCost {
-    const char* name;
-    EdgeTypeCost cost;
-  };
-  std::vector<TypeCost> per_type;
+  std::vector<TypeCost>& per_type = type_costs_;
+  per_type.clear();
   for (size_t t = 0; t < terms_.size(); ++t) {
     const char* name = terms_[t].edge->Name();
     auto it =
