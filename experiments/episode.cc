@@ -284,6 +284,28 @@ void WriteTrajectoryCsv(const sim::EpisodeLog& log, const std::string& path) {
   }
 }
 
+// One row per control cycle: what the planner saw, said and commanded.
+// The reason is quoted (it may hold commas).
+void WriteCyclesCsv(const std::vector<CycleRecord>& cycles,
+                    const std::string& path) {
+  std::ofstream out(path);
+  if (!out) throw InputError(path + ": cannot write file");
+  out << "t,x,y,theta,v,omega,status,cmd_v,cmd_omega,planning_ms,"
+         "prediction_ms,num_people,reason\n";
+  out.precision(9);
+  for (const CycleRecord& c : cycles) {
+    std::string reason = c.reason;
+    for (size_t i = reason.find('"'); i != std::string::npos;
+         i = reason.find('"', i + 2)) {
+      reason.insert(i, 1, '"');
+    }
+    out << c.t << "," << c.pose.x << "," << c.pose.y << "," << c.pose.theta
+        << "," << c.v << "," << c.omega << "," << ToString(c.status) << ","
+        << c.cmd_v << "," << c.cmd_omega << "," << c.planning_ms << ","
+        << c.prediction_ms << "," << c.num_people << ",\"" << reason << "\"\n";
+  }
+}
+
 }  // namespace
 
 double EpisodeResult::Metric(const std::string& name) const {
@@ -498,6 +520,7 @@ EpisodeResult RunEpisode(const EpisodeOptions& options) {
     record.planning_ms = planning_ms;
     record.prediction_ms = prediction_ms;
     record.num_people = static_cast<int>(tracks.size());
+    record.reason = plan.reason;
     result.cycles.push_back(record);
 
     if (options.render && !options.out_dir.empty()) {
@@ -600,6 +623,7 @@ EpisodeResult RunEpisode(const EpisodeOptions& options) {
     }
     WriteMetricsJson(result, options.out_dir + "/metrics.json");
     WriteTrajectoryCsv(log, options.out_dir + "/trajectory.csv");
+    WriteCyclesCsv(result.cycles, options.out_dir + "/cycles.csv");
     if (options.render) {
       sim::WritePng(options.out_dir + "/episode.png",
                     sim::RenderEpisode(sim.world(), log, shown));

@@ -47,6 +47,7 @@ struct CycleRecord {
   double planning_ms = 0.0;    // wall time of Plan()
   double prediction_ms = 0.0;  // wall time of the predictor
   int num_people = 0;          // tracks given to the planner
+  std::string reason;          // the planner's reason, when it gave one
 };
 
 struct EpisodeResult {

@@ -52,10 +52,11 @@ int RunRun(RunOptions options) {
     std::printf("  %-28s %.6g\n", name.c_str(), value);
   }
   if (!o.out_dir.empty()) {
-    std::printf("wrote: %s/metrics.json %s/trajectory.csv%s%s%s\n",
-                o.out_dir.c_str(), o.out_dir.c_str(), o.render ? " " : "",
-                o.render ? o.out_dir.c_str() : "",
-                o.render ? "/episode.png" : "");
+    std::printf(
+        "wrote: %s/metrics.json %s/trajectory.csv %s/cycles.csv%s%s%s\n",
+        o.out_dir.c_str(), o.out_dir.c_str(), o.out_dir.c_str(),
+        o.render ? " " : "", o.render ? o.out_dir.c_str() : "",
+        o.render ? "/episode.png" : "");
   }
   return 0;
 }
