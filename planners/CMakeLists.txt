@@ -24,6 +24,7 @@ mpteb_add_library(planners
     h_signature.cc
     homotopy_planner.cc
     initial_path.cc
+    meeting_point.cc
     mpteb_config.cc
     mpteb_planner.cc
     planner.cc
@@ -40,6 +41,7 @@ mpteb_add_library(planners
     h_signature.h
     homotopy_planner.h
     initial_path.h
+    meeting_point.h
     mpteb_config.h
     mpteb_planner.h
     planner.h

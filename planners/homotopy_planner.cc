@@ -14,6 +14,7 @@
 #include "oneapi/tbb/task_arena.h"
 #include "planners/band_checks.h"
 #include "planners/initial_path.h"
+#include "planners/meeting_point.h"
 #include "planners/teb_planner.h"
 
 namespace mpteb {
@@ -219,6 +220,24 @@ TebBandOptimizer* HomotopyTebPlanner::Optimizer(int i) {
   return optimizers_[i].get();
 }
 
+void HomotopyTebPlanner::AppendPeopleAtMeetingPoints(
+    const PlanRequest& request, Obstacles* obstacles) const {
+  // The nominal robot follows the global plan from where it is now (or the
+  // straight line to the goal) at teb's acceleration and speed limits.
+  std::vector<Eigen::Vector2d> route = {request.start.position()};
+  for (const Pose2d& p : request.global_plan) route.push_back(p.position());
+  if (request.global_plan.empty()) route.push_back(request.goal.position());
+  for (const PredictedPerson& p : request.people) {
+    const MeetingPoint meeting =
+        FindMeetingPoint(p, route, request.start_v, config_.max_vel_x,
+                         config_.acc_lim_x, meeting_horizon_);
+    Obstacle o =
+        Obstacle::Circle(meeting.person.x(), meeting.person.y(), p.radius);
+    o.id = p.id;
+    obstacles->push_back(o);
+  }
+}
+
 PlanResult HomotopyTebPlanner::Plan(const PlanRequest& request) {
   const auto start_time = std::chrono::steady_clock::now();
   PlanResult result;
@@ -240,11 +259,16 @@ PlanResult HomotopyTebPlanner::Plan(const PlanRequest& request) {
   if (config_.include_dynamic_obstacles && people_in_bands_) {
     AppendPeopleAsObstacles(request.people, &obstacles);
   }
-  // What the classes go around: also the people (at their current
-  // positions) when they have no terms of their own in the bands.
+  // What the classes go around: also the people when they have no terms of
+  // their own in the bands, at their current positions or (with
+  // SetPeopleAtMeetingPoints) where the robot would meet them.
   Obstacles class_obstacles = obstacles;
   if (config_.include_dynamic_obstacles && !people_in_bands_) {
-    AppendPeopleAsObstacles(request.people, &class_obstacles);
+    if (meeting_horizon_ > 0.0) {
+      AppendPeopleAtMeetingPoints(request, &class_obstacles);
+    } else {
+      AppendPeopleAsObstacles(request.people, &class_obstacles);
+    }
   }
 
   // Candidate paths, one per class, around the inflated obstacles (dynamic

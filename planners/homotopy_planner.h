@@ -131,6 +131,16 @@ class HomotopyTebPlanner : public LocalPlanner {
   // shape the classes (at their current positions); a caller with its own
   // terms for people (MP-TEB, through the edge hook) sets this.
   void SetPeopleInBands(bool in_bands) { people_in_bands_ = in_bands; }
+  // With people not in the bands: horizon > 0 puts each person in the class
+  // search where a robot following the global plan at max_vel_x (from its
+  // current speed, at acc_lim_x) would come closest to the person's mean
+  // prediction within `horizon` s (FindMeetingPoint), instead of at their
+  // current position; 0 (the default): current positions.  A class is then
+  // a side to pass the person on where the two meet, which is the decision
+  // the band has to make; around the current position of someone still
+  // metres away it says little (and in a corridor the graph may hold no
+  // class at all until they are close).
+  void SetPeopleAtMeetingPoints(double horizon) { meeting_horizon_ = horizon; }
   // How often the stall recovery dropped the warm band (TebConfig::stall_*).
   int stall_resets() const { return stall_.resets(); }
 
@@ -150,12 +160,15 @@ class HomotopyTebPlanner : public LocalPlanner {
 
  private:
   TebBandOptimizer* Optimizer(int i);
+  void AppendPeopleAtMeetingPoints(const PlanRequest& request,
+                                   Obstacles* obstacles) const;
 
   TebConfig config_;
   const EdgeConfig* edge_config_;
   int num_threads_;
   TebBandOptimizer::EdgeHook edge_hook_;
   bool people_in_bands_ = true;
+  double meeting_horizon_ = 0.0;
   StallDetector stall_;
   // One per band; [0] holds the band chosen last cycle when has_current_.
   // Pointers, because each optimiser keeps &config_ and its edges point at

@@ -31,8 +31,8 @@ const std::vector<DoubleField>& DoubleFields() {
       {"weight_priority_side", &MptebConfig::weight_priority_side, 0.0, 1e6},
       {"priority_margin", &MptebConfig::priority_margin, 1e-3, 100.0},
       {"priority_range", &MptebConfig::priority_range, 1e-3, 1000.0},
-      {"priority_oncoming_angle_deg",
-       &MptebConfig::priority_oncoming_angle_deg, 0.0, 180.0},
+      {"priority_oncoming_angle_deg", &MptebConfig::priority_oncoming_angle_deg,
+       0.0, 180.0},
       {"weight_personal_space", &MptebConfig::weight_personal_space, 0.0, 1e6},
       {"personal_space_sigma_front", &MptebConfig::personal_space_sigma_front,
        1e-3, 100.0},
@@ -42,6 +42,7 @@ const std::vector<DoubleField>& DoubleFields() {
        1e-3, 100.0},
       {"people_range", &MptebConfig::people_range, 0.0, kInf},
       {"social_horizon", &MptebConfig::social_horizon, 0.0, kInf},
+      {"class_meeting_horizon", &MptebConfig::class_meeting_horizon, 0.0, 60.0},
   };
   return fields;
 }

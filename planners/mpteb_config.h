@@ -63,6 +63,18 @@ struct MptebConfig {
   double social_horizon = 6.0;  // s
   // At most this many of each person's predicted samples (the first ones).
   int max_samples = 3;
+  // hteb base: the homotopy classes go around each person where the robot,
+  // following the global plan at max_vel_x, would come closest to the
+  // person's mean prediction within this many seconds (FindMeetingPoint),
+  // instead of around where the person is now; 0: where they are now (the
+  // eighth session's MP-TEB and hteb's way).  Beyond the paper (ninth
+  // session): the side to pass someone on is decided where the two meet.
+  // Measured on development seeds 101-106 (not Table 1's 1-10), Table 1's
+  // setting, 6 -> 0 s: minimum centre distance reverse_direction 0.92 vs
+  // 0.81 m, multi_persons 0.95 vs 0.88, overtaking 1.53 vs 1.27,
+  // crossing_90 1.51 vs 1.42, turn_right 0.99 vs 1.00, corridor unchanged
+  // (paper/README.md has the ablation on the table's seeds).
+  double class_meeting_horizon = 6.0;  // s
 
   // Overrides the fields named in `map` (the `mpteb:` section); InputError
   // for an unknown key (with the nearest known one) or a value out of range.

@@ -262,6 +262,7 @@ MptebPlanner::MptebPlanner(const TebConfig& teb, const MptebConfig& mpteb,
     auto homotopy = std::make_unique<HomotopyTebPlanner>(teb_, edges_);
     homotopy->SetEdgeHook(hook);
     homotopy->SetPeopleInBands(!PredictedHumanEnabled());
+    homotopy->SetPeopleAtMeetingPoints(mpteb_.class_meeting_horizon);
     base_ = std::move(homotopy);
   } else {
     auto single = std::make_unique<TebPlanner>(teb_, edges_);

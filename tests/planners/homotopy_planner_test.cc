@@ -205,6 +205,57 @@ TEST(MarkDuplicateClasses, KeepsTheBestOfEachClass) {
   EXPECT_FALSE(c[3].duplicate);
 }
 
+// |y| of a polyline where it crosses x (linear between its points); -1 when
+// it does not reach x.
+double LateralAt(const std::vector<Eigen::Vector2d>& path, double x) {
+  for (size_t i = 0; i + 1 < path.size(); ++i) {
+    const Eigen::Vector2d& a = path[i];
+    const Eigen::Vector2d& b = path[i + 1];
+    if ((a.x() - x) * (b.x() - x) <= 0.0 && a.x() != b.x()) {
+      return std::abs(a.y() + (b.y() - a.y()) * (x - a.x()) / (b.x() - a.x()));
+    }
+  }
+  return -1.0;
+}
+
+// A person 9 m ahead walking at the robot (1 m/s each; the goal 16 m
+// ahead): they meet at x = 4.5.  With the people only shaping the classes
+// (MP-TEB's set-up), the classes go around the person there with meeting points
+// and around x = 9 without.
+TEST(HomotopyTebPlanner, MeetingPointsMoveTheClassesToWhereTheTwoMeet) {
+  PlanRequest request = Request({});
+  request.goal = {16.0, 0.0, 0.0};
+  request.start_v = 1.0;
+  PredictedPerson person;
+  person.id = 1;
+  person.position = {9.0, 0.0};
+  person.velocity = {-1.0, 0.0};
+  request.people = {person};
+  TebConfig config;
+  config.max_vel_x = 1.0;
+  config.footprint = RobotFootprint::Circular(0.2);
+  for (const double horizon : {6.0, 0.0}) {
+    HomotopyTebPlanner planner(config);
+    planner.SetPeopleInBands(false);
+    planner.SetPeopleAtMeetingPoints(horizon);
+    const PlanResult result = planner.Plan(request);
+    ASSERT_NE(result.status, PlanStatus::kFailed) << result.reason;
+    int paths = 0;
+    for (const CandidateBand& c : planner.candidates()) {
+      if (c.initial_path.empty()) continue;
+      ++paths;
+      // Around the person: robot radius + min_obstacle_dist + person
+      // radius = 1.0 m from the person's centre (less a little where the
+      // polygon's edges cut the circle between the path's vertices).
+      const double x_around = horizon > 0.0 ? 4.5 : 9.0;
+      const double x_other = horizon > 0.0 ? 9.0 : 4.5;
+      EXPECT_GT(LateralAt(c.initial_path, x_around), 0.9) << horizon;
+      EXPECT_LT(LateralAt(c.initial_path, x_other), 0.7) << horizon;
+    }
+    EXPECT_EQ(paths, 2) << horizon;
+  }
+}
+
 TEST(HomotopyTebPlanner, NoObstaclesGiveOneClass) {
   TebConfig config;
   HomotopyTebPlanner planner(config);

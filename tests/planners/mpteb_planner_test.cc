@@ -239,6 +239,12 @@ TEST(MptebConfig, ReadsTheMptebSectionAndRejectsBadKeys) {
       YAML::Load("mpteb: {delta_mp: 2.0, traffic_side: left}\n"), "p.yaml");
   EXPECT_DOUBLE_EQ(params.mpteb.delta_mp, 2.0);
   EXPECT_EQ(params.mpteb.Side(), -1);
+  EXPECT_DOUBLE_EQ(params.mpteb.class_meeting_horizon, 6.0);  // default
+  EXPECT_DOUBLE_EQ(
+      ReadPlannerParams(YAML::Load("mpteb: {class_meeting_horizon: 0}\n"),
+                        "p.yaml")
+          .mpteb.class_meeting_horizon,
+      0.0);
   auto message = [](const std::string& yaml) {
     try {
       ReadPlannerParams(YAML::Load(yaml), "p.yaml");
@@ -252,6 +258,9 @@ TEST(MptebConfig, ReadsTheMptebSectionAndRejectsBadKeys) {
   EXPECT_NE(unknown.find("delta_mp"), std::string::npos) << unknown;
   const std::string range = message("mpteb: {delta_mp: -1.0}\n");
   EXPECT_NE(range.find("mpteb.delta_mp"), std::string::npos) << range;
+  const std::string horizon = message("mpteb: {class_meeting_horizon: -1}\n");
+  EXPECT_NE(horizon.find("mpteb.class_meeting_horizon"), std::string::npos)
+      << horizon;
   const std::string side = message("mpteb: {traffic_side: up}\n");
   EXPECT_NE(side.find("right"), std::string::npos) << side;
   const std::string order =
