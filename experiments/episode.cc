@@ -438,6 +438,14 @@ EpisodeResult RunEpisode(const EpisodeOptions& options) {
       GlobalRoute(sim.world(), start, goal, sim.scenario().robot.radius);
   size_t route_next = 0;
 
+  // bands.csv, kept in memory until the output directory is written.
+  std::unique_ptr<std::ostringstream> bands;
+  if (options.write_bands && !options.out_dir.empty()) {
+    bands = std::make_unique<std::ostringstream>();
+    bands->precision(6);
+    *bands << "cycle_t,kind,id,sample,t,x,y,theta,v,omega\n";
+  }
+
   int cycle = 0;
   while (!sim.done()) {
     const double now = sim.time();
@@ -522,6 +530,21 @@ EpisodeResult RunEpisode(const EpisodeOptions& options) {
     record.num_people = static_cast<int>(tracks.size());
     record.reason = plan.reason;
     result.cycles.push_back(record);
+    if (bands != nullptr) {
+      for (const TrajectoryPoint& q : plan.trajectory) {
+        *bands << now << ",band,,," << q.t << "," << q.x << "," << q.y << ","
+               << q.theta << "," << q.v << "," << q.omega << "\n";
+      }
+      for (const PredictedPerson& p : request.people) {
+        for (int k = 0; k < p.NumSamples(); ++k) {
+          for (size_t j = 0; j < p.times.size(); ++j) {
+            *bands << now << ",person," << p.id << "," << k << "," << p.times[j]
+                   << "," << p.samples[k][j].x() << "," << p.samples[k][j].y()
+                   << ",,,\n";
+          }
+        }
+      }
+    }
 
     if (options.render && !options.out_dir.empty()) {
       double nearest = std::numeric_limits<double>::infinity();
@@ -624,6 +647,12 @@ EpisodeResult RunEpisode(const EpisodeOptions& options) {
     WriteMetricsJson(result, options.out_dir + "/metrics.json");
     WriteTrajectoryCsv(log, options.out_dir + "/trajectory.csv");
     WriteCyclesCsv(result.cycles, options.out_dir + "/cycles.csv");
+    if (bands != nullptr) {
+      const std::string path = options.out_dir + "/bands.csv";
+      std::ofstream out(path);
+      if (!out) throw InputError(path + ": cannot write file");
+      out << bands->str();
+    }
     if (options.render) {
       sim::WritePng(options.out_dir + "/episode.png",
                     sim::RenderEpisode(sim.world(), log, shown));

@@ -32,6 +32,10 @@ struct EpisodeOptions {
   YAML::Node scenario_overrides;
   std::string params_source = "params";  // file name for messages
   bool render = false;                   // write out_dir/episode.png
+  // Write out_dir/bands.csv: every cycle's planned trajectory and the
+  // people's predictions it was planned against (large: one row per band
+  // pose and predicted position of every cycle).
+  bool write_bands = false;
   std::string out_dir;                   // empty: write nothing
 };
 

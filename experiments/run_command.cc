@@ -1,10 +1,10 @@
 // `mpteb run --scenario FILE.yaml --planner NAME --seed N --out DIR
 //            [--perception gt|sim] [--predictor cv|linear|sgan|oracle|FILE]
-//            [--samples K] [--params FILE.yaml] [--render]`: one closed-loop
-// episode (experiments/episode.h).  Prints a summary and every metric;
-// writes DIR/metrics.json, DIR/trajectory.csv and, with --render,
-// DIR/episode.png.  Exit code 0 when the episode ran, whatever its outcome
-// (the outcome is in the metrics).
+//            [--samples K] [--params FILE.yaml] [--render] [--bands]`: one
+// closed-loop episode (experiments/episode.h).  Prints a summary and every
+// metric; writes DIR/metrics.json, DIR/trajectory.csv, DIR/cycles.csv,
+// with --render DIR/episode.png and with --bands DIR/bands.csv.  Exit code 0
+// when the episode ran, whatever its outcome (the outcome is in the metrics).
 
 #include <cmath>
 #include <cstdio>
@@ -52,11 +52,11 @@ int RunRun(RunOptions options) {
     std::printf("  %-28s %.6g\n", name.c_str(), value);
   }
   if (!o.out_dir.empty()) {
-    std::printf(
-        "wrote: %s/metrics.json %s/trajectory.csv %s/cycles.csv%s%s%s\n",
-        o.out_dir.c_str(), o.out_dir.c_str(), o.out_dir.c_str(),
-        o.render ? " " : "", o.render ? o.out_dir.c_str() : "",
-        o.render ? "/episode.png" : "");
+    std::printf("wrote: %s/metrics.json %s/trajectory.csv %s/cycles.csv",
+                o.out_dir.c_str(), o.out_dir.c_str(), o.out_dir.c_str());
+    if (o.render) std::printf(" %s/episode.png", o.out_dir.c_str());
+    if (o.write_bands) std::printf(" %s/bands.csv", o.out_dir.c_str());
+    std::printf("\n");
   }
   return 0;
 }
@@ -89,6 +89,8 @@ void AddRunCommand(CLI::App& app, CommandAction* selected) {
   sub->add_option("--params", options->params_file,
                   "Planner parameters YAML (teb names, dwa: section, ...)");
   sub->add_flag("--render", e.render, "Also write episode.png");
+  sub->add_flag("--bands", e.write_bands,
+                "Also write bands.csv (every cycle's plan and predictions)");
   sub->callback([options, selected] {
     *selected = [options] { return RunRun(*options); };
   });

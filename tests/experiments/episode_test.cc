@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <fstream>
+#include <set>
 #include <sstream>
 #include <string>
 
@@ -158,6 +159,53 @@ TEST(Episode, WritesMetricsTrajectoryAndPicture) {
   char magic[4] = {0};
   png.read(magic, 4);
   EXPECT_EQ(std::string(magic + 1, 3), "PNG");
+}
+
+// cycles.csv has one row per planner call, matching EpisodeResult::cycles;
+// bands.csv (on request) every cycle's band and predictions.
+TEST(Episode, WritesCyclesAndBands) {
+  EpisodeOptions o = Options("oncoming.yaml", "teb");
+  o.out_dir = ::testing::TempDir() + "/episode_test_cycles";
+  o.write_bands = true;
+  const EpisodeResult r = RunEpisode(o);
+  ASSERT_FALSE(r.cycles.empty());
+  std::ifstream cycles(o.out_dir + "/cycles.csv");
+  std::string line;
+  std::getline(cycles, line);
+  EXPECT_EQ(line,
+            "t,x,y,theta,v,omega,status,cmd_v,cmd_omega,planning_ms,"
+            "prediction_ms,num_people,reason");
+  std::vector<std::string> rows;
+  while (std::getline(cycles, line)) rows.push_back(line);
+  ASSERT_EQ(rows.size(), r.cycles.size());
+  for (size_t i = 0; i < rows.size(); ++i) {
+    EXPECT_THAT(rows[i], HasSubstr(std::string(",") +
+                                   ToString(r.cycles[i].status) + ","))
+        << i;
+    EXPECT_THAT(rows[i], HasSubstr("\"" + r.cycles[i].reason + "\"")) << i;
+  }
+
+  std::ifstream bands(o.out_dir + "/bands.csv");
+  std::getline(bands, line);
+  EXPECT_EQ(line, "cycle_t,kind,id,sample,t,x,y,theta,v,omega");
+  int band_rows = 0;
+  int person_rows = 0;
+  std::set<std::string> cycle_times;
+  while (std::getline(bands, line)) {
+    const size_t comma = line.find(',');
+    cycle_times.insert(line.substr(0, comma));
+    if (line.compare(comma + 1, 5, "band,") == 0) ++band_rows;
+    if (line.compare(comma + 1, 7, "person,") == 0) ++person_rows;
+  }
+  EXPECT_GT(band_rows, static_cast<int>(r.cycles.size()));
+  EXPECT_GT(person_rows, 0);  // the oncoming person is seen
+  EXPECT_GT(cycle_times.size(), r.cycles.size() / 2);
+  // Off by default.
+  EpisodeOptions plain = Options("oncoming.yaml", "teb");
+  plain.out_dir = ::testing::TempDir() + "/episode_test_no_bands";
+  RunEpisode(plain);
+  EXPECT_FALSE(std::ifstream(plain.out_dir + "/bands.csv").good());
+  EXPECT_TRUE(std::ifstream(plain.out_dir + "/cycles.csv").good());
 }
 
 TEST(Episode, BadInputIsAnInputError) {
