@@ -42,6 +42,11 @@ struct MptebConfig {
   double human_inflation_dist = 1.0;  // m
 
   // Eq. 7, EdgePrioritySide: keep oncoming people on the non-priority side.
+  // The paper gives no weight or range; these are our first choices.
+  // Weight 10 and range 6 m did better in the corridor on development seeds
+  // with Social GAN (paper/README.md, "How strongly to keep right") but not
+  // with constant-velocity predictions, and kept less distance in the
+  // planner test KeepsMoreDistanceThanTebWithoutSocialEdges: not adopted.
   double weight_priority_side = 2.0;
   std::string traffic_side = "right";  // right: the robot keeps right
   double priority_margin = 0.8;        // m
@@ -63,18 +68,19 @@ struct MptebConfig {
   double social_horizon = 6.0;  // s
   // At most this many of each person's predicted samples (the first ones).
   int max_samples = 3;
-  // hteb base: the homotopy classes go around each person where the robot,
-  // following the global plan at max_vel_x, would come closest to the
-  // person's mean prediction within this many seconds (FindMeetingPoint),
-  // instead of around where the person is now; 0: where they are now (the
-  // eighth session's MP-TEB and hteb's way).  Beyond the paper (ninth
-  // session): the side to pass someone on is decided where the two meet.
-  // Measured on development seeds 101-106 (not Table 1's 1-10), Table 1's
-  // setting, 6 -> 0 s: minimum centre distance reverse_direction 0.92 vs
-  // 0.81 m, multi_persons 0.95 vs 0.88, overtaking 1.53 vs 1.27,
-  // crossing_90 1.51 vs 1.42, turn_right 0.99 vs 1.00, corridor unchanged
-  // (paper/README.md has the ablation on the table's seeds).
-  double class_meeting_horizon = 6.0;  // s
+  // hteb base, > 0: the homotopy classes go around each person where the
+  // robot, following the global plan at max_vel_x, would come closest to
+  // the person's mean prediction within this many seconds
+  // (FindMeetingPoint), instead of around where the person is now (0, the
+  // default).  Beyond the paper (ninth session), and off: on development
+  // seeds 101-106 it gave more distance in Table 1's setting, on the table's
+  // seeds a few centimetres (paper/README.md), and with constant-velocity
+  // predictions of people who do not react it made head-on encounters
+  // worse (reverse_direction, seeds 101-110: 0.16 -> 0.04 m): the detour
+  // around the full inflation at the meeting point is so sharp that the
+  // band slows down, the meeting point comes nearer and the detour gets
+  // sharper still, until the robot stands in the person's way.
+  double class_meeting_horizon = 0.0;  // s
 
   // Overrides the fields named in `map` (the `mpteb:` section); InputError
   // for an unknown key (with the nearest known one) or a value out of range.

@@ -239,12 +239,12 @@ TEST(MptebConfig, ReadsTheMptebSectionAndRejectsBadKeys) {
       YAML::Load("mpteb: {delta_mp: 2.0, traffic_side: left}\n"), "p.yaml");
   EXPECT_DOUBLE_EQ(params.mpteb.delta_mp, 2.0);
   EXPECT_EQ(params.mpteb.Side(), -1);
-  EXPECT_DOUBLE_EQ(params.mpteb.class_meeting_horizon, 6.0);  // default
+  EXPECT_DOUBLE_EQ(params.mpteb.class_meeting_horizon, 0.0);  // default
   EXPECT_DOUBLE_EQ(
-      ReadPlannerParams(YAML::Load("mpteb: {class_meeting_horizon: 0}\n"),
+      ReadPlannerParams(YAML::Load("mpteb: {class_meeting_horizon: 6}\n"),
                         "p.yaml")
           .mpteb.class_meeting_horizon,
-      0.0);
+      6.0);
   auto message = [](const std::string& yaml) {
     try {
       ReadPlannerParams(YAML::Load(yaml), "p.yaml");
