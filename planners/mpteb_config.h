@@ -42,15 +42,21 @@ struct MptebConfig {
   double human_inflation_dist = 1.0;  // m
 
   // Eq. 7, EdgePrioritySide: keep oncoming people on the non-priority side.
-  // The paper gives no weight or range; these are our first choices.
-  // Weight 10 and range 6 m did better in the corridor on development seeds
-  // with Social GAN (paper/README.md, "How strongly to keep right") but not
-  // with constant-velocity predictions, and kept less distance in the
-  // planner test KeepsMoreDistanceThanTebWithoutSocialEdges: not adopted.
-  double weight_priority_side = 2.0;
+  // The paper gives no weight or range.  Until the eighth session 2 and
+  // 4 m (first guesses); since the ninth 10 and 6 m, the best of a grid
+  // (weights 2, 5, 10 x ranges 4, 6 m) on development seeds 101-110 in
+  // Table 1's setting (Social GAN, simulated perception): corridor 1 -> 7
+  // successes of 10, the other five scenarios within their intervals.  On
+  // the table's seeds (experiments/ablations/priority_side.yaml): corridor
+  // 0 -> 6 of 10, reverse_direction 0.78 -> 0.86 m and multi_persons 0.82 ->
+  // 0.85 m, both faster; turn_right 1.4 s slower.  Its cost: with
+  // constant-velocity predictions of scripted people multi_persons falls
+  // from 6 to 2 successes of 10 (priority_side_cv.yaml).  paper/README.md,
+  // "How strongly to keep right".
+  double weight_priority_side = 10.0;
   std::string traffic_side = "right";  // right: the robot keeps right
   double priority_margin = 0.8;        // m
-  double priority_range = 4.0;         // m
+  double priority_range = 6.0;         // m
   double priority_oncoming_angle_deg = 60.0;
 
   // EdgePersonalSpace (beyond the paper): asymmetric Gaussian proxemics.

@@ -5,6 +5,7 @@
 #include <set>
 #include <sstream>
 #include <string>
+#include <vector>
 
 #include "framework/input_error.h"
 #include "gmock/gmock.h"
@@ -159,6 +160,51 @@ TEST(Episode, WritesMetricsTrajectoryAndPicture) {
   char magic[4] = {0};
   png.read(magic, 4);
   EXPECT_EQ(std::string(magic + 1, 3), "PNG");
+}
+
+// The head-on check in the closed loop: MP-TEB passes the oncoming
+// person on the priority side (the person on the robot's left, right-hand
+// traffic) and keeps more distance than TEB without the social edges, on
+// the same seed, with people who do not yield (so that the robot has to).
+TEST(Episode, ClosedLoopHeadOnKeepsMoreDistance) {
+  auto run = [](const std::string& planner) {
+    EpisodeOptions o = Options("oncoming.yaml", planner);
+    o.scenario_overrides =
+        YAML::Load("{social_force: {react_to_robot: false}}");
+    o.out_dir = ::testing::TempDir() + "/episode_test_head_on_" + planner;
+    return RunEpisode(o);
+  };
+  const EpisodeResult teb = run("teb");
+  const EpisodeResult mpteb = run("mpteb");
+  // Measured 0.62 m (teb) and 0.80 m (mpteb); both time out at the
+  // fixture's 16 s, neither collides.
+  EXPECT_GT(mpteb.Metric("min_hr_center_m"),
+            teb.Metric("min_hr_center_m") + 0.1);
+  EXPECT_EQ(mpteb.Metric("collisions"), 0.0);
+
+  // The person's lateral offset in the robot's frame at the closest
+  // approach, from trajectory.csv (t,x,y,theta,v,omega,p1_x,p1_y).
+  std::ifstream csv(::testing::TempDir() +
+                    "/episode_test_head_on_mpteb/trajectory.csv");
+  std::string line;
+  std::getline(csv, line);
+  double closest = 1e9;
+  double lateral = 0.0;
+  while (std::getline(csv, line)) {
+    std::vector<double> v;
+    std::stringstream fields(line);
+    for (std::string f; std::getline(fields, f, ',');)
+      v.push_back(std::stod(f));
+    ASSERT_EQ(v.size(), 8u) << line;
+    const double dx = v[6] - v[1];
+    const double dy = v[7] - v[2];
+    if (std::hypot(dx, dy) < closest) {
+      closest = std::hypot(dx, dy);
+      lateral = std::cos(v[3]) * dy - std::sin(v[3]) * dx;
+    }
+  }
+  EXPECT_NEAR(closest, mpteb.Metric("min_hr_center_m"), 1e-6);
+  EXPECT_GT(lateral, 0.0) << "the person passed on the robot's right";
 }
 
 // cycles.csv has one row per planner call, matching EpisodeResult::cycles;
