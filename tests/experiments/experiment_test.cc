@@ -78,19 +78,21 @@ TEST(Experiment, VariantsOverrideScenarioKeys) {
             std::string::npos);
 }
 
-// The committed ablation files stay loadable.
+// The committed ablation and development files stay loadable.
 TEST(Experiment, EveryAblationFileLoads) {
-  const fs::path dir =
-      fs::path(DefaultScenarioDirectory()).parent_path() / "ablations";
+  const fs::path experiments =
+      fs::path(DefaultScenarioDirectory()).parent_path();
   int files = 0;
-  for (const auto& entry : fs::directory_iterator(dir)) {
-    if (entry.path().extension() != ".yaml") continue;
-    SCOPED_TRACE(entry.path().string());
-    const ExperimentSpec spec = LoadExperiment(entry.path().string());
-    EXPECT_GE(ExpandGrid(spec).size(), 20u);
-    ++files;
+  for (const char* sub : {"ablations", "development"}) {
+    for (const auto& entry : fs::directory_iterator(experiments / sub)) {
+      if (entry.path().extension() != ".yaml") continue;
+      SCOPED_TRACE(entry.path().string());
+      const ExperimentSpec spec = LoadExperiment(entry.path().string());
+      EXPECT_GE(ExpandGrid(spec).size(), 20u);
+      ++files;
+    }
   }
-  EXPECT_GE(files, 5);
+  EXPECT_GE(files, 11);
 }
 
 TEST(Experiment, ShardsPartitionTheGrid) {

@@ -1,0 +1,18 @@
+# Where MP-TEB's homotopy classes go around a person: where the robot would
+# meet them (mpteb.class_meeting_horizon 6 s, an option since the ninth
+# session) or where they are now (0, the default), in Table 1's setting
+# (simulated perception, Social GAN 20VP-20 zara1, 3 samples) on the
+# paper's four scenarios and four of ours.  The option looked good on
+# development seeds 101-106; this file runs the table's seeds 1-10
+# (meeting_points_cv.yaml: the other ablations' setting).
+# Run: mpteb experiment experiments/ablations/meeting_points.yaml --out out/ablation_meeting
+name: meeting_points
+scenarios: [reverse_direction, multi_persons, corridor, turn_right, crossing_90, overtaking, group_of_three, crowd_10]
+planners: [mpteb]
+seeds: {first: 1, count: 10}
+predictors: [sgan]
+perceptions: [sim]
+params: ../table1_params.yaml
+variants:
+  - {name: meeting, params: {mpteb: {class_meeting_horizon: 6.0}}}
+  - {name: now, params: {mpteb: {class_meeting_horizon: 0.0}}}
