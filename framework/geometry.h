@@ -36,9 +36,7 @@ template <typename T, int N>
 double Value(const ceres::Jet<T, N>& x) {
   return Value(x.a);
 }
-}  // namespace geometry_internal
 
-namespace geometry_internal {
 // Per-thread memo of sin and cos, direct-mapped on the angle's bits.  Every
 // slot starts as angle +0.0 (bits 0, which hash to slot 0): sin 0, cos 1,
 // exact, so a look-up never sees a wrong pair.  Constant-initialised, so

@@ -221,12 +221,11 @@ TebBandOptimizer* HomotopyTebPlanner::Optimizer(int i) {
 }
 
 void HomotopyTebPlanner::AppendPeopleAtMeetingPoints(
-    const PlanRequest& request, Obstacles* obstacles) const {
-  // The nominal robot follows the global plan from where it is now (or the
-  // straight line to the goal) at teb's acceleration and speed limits.
-  std::vector<Eigen::Vector2d> route = {request.start.position()};
-  for (const Pose2d& p : request.global_plan) route.push_back(p.position());
-  if (request.global_plan.empty()) route.push_back(request.goal.position());
+    const PlanRequest& request, const std::vector<Eigen::Vector2d>& route,
+    Obstacles* obstacles) const {
+  // The nominal robot follows `route` (InitialPlan: the global plan from
+  // where the robot is now, or the straight line to the goal) at teb's
+  // acceleration and speed limits.
   for (const PredictedPerson& p : request.people) {
     const MeetingPoint meeting =
         FindMeetingPoint(p, route, request.start_v, config_.max_vel_x,
@@ -262,10 +261,11 @@ PlanResult HomotopyTebPlanner::Plan(const PlanRequest& request) {
   // What the classes go around: also the people when they have no terms of
   // their own in the bands, at their current positions or (with
   // SetPeopleAtMeetingPoints) where the robot would meet them.
+  const std::vector<Eigen::Vector2d> initial_plan = InitialPlan(request);
   Obstacles class_obstacles = obstacles;
   if (config_.include_dynamic_obstacles && !people_in_bands_) {
     if (meeting_horizon_ > 0.0) {
-      AppendPeopleAtMeetingPoints(request, &class_obstacles);
+      AppendPeopleAtMeetingPoints(request, initial_plan, &class_obstacles);
     } else {
       AppendPeopleAsObstacles(request.people, &class_obstacles);
     }
@@ -285,8 +285,7 @@ PlanResult HomotopyTebPlanner::Plan(const PlanRequest& request) {
           : 1;
   const std::vector<ClassPath> paths = FindClassPaths(graph, max_classes);
   classes_found_ = static_cast<int>(paths.size());
-  const HSignature initial_signature =
-      ComputeHSignature(InitialPlan(request), charges);
+  const HSignature initial_signature = ComputeHSignature(initial_plan, charges);
 
   // Jobs: the band chosen last cycle (warm start; slot 0), then new classes
   // until max_classes bands.

@@ -161,6 +161,7 @@ class HomotopyTebPlanner : public LocalPlanner {
  private:
   TebBandOptimizer* Optimizer(int i);
   void AppendPeopleAtMeetingPoints(const PlanRequest& request,
+                                   const std::vector<Eigen::Vector2d>& route,
                                    Obstacles* obstacles) const;
 
   TebConfig config_;

@@ -9,26 +9,6 @@
 
 namespace mpteb {
 
-Eigen::Vector2d MeanPredictedPosition(const PredictedPerson& person, double t) {
-  const int samples = person.NumSamples();
-  if (samples == 0) return person.PositionAt(t);
-  const bool weighted = static_cast<int>(person.weights.size()) == samples;
-  Eigen::Vector2d sum = Eigen::Vector2d::Zero();
-  double total = 0.0;
-  for (int k = 0; k < samples; ++k) {
-    const double w = weighted ? person.weights[k] : 1.0;
-    sum += w * person.PositionAt(t, k);
-    total += w;
-  }
-  // Weights that sum to nothing (all zero): the plain mean.
-  if (!(total > 0.0)) {
-    sum.setZero();
-    for (int k = 0; k < samples; ++k) sum += person.PositionAt(t, k);
-    total = samples;
-  }
-  return sum / total;
-}
-
 MeetingPoint FindMeetingPoint(const PredictedPerson& person,
                               const std::vector<Eigen::Vector2d>& route,
                               double v0, double v_max, double acc,
@@ -68,7 +48,7 @@ MeetingPoint FindMeetingPoint(const PredictedPerson& person,
       robot = route[segment] + (route[segment + 1] - route[segment]) *
                                    ((s - cumulative[segment]) / length);
     }
-    const Eigen::Vector2d p = MeanPredictedPosition(person, t);
+    const Eigen::Vector2d p = person.MeanPositionAt(t, person.NumSamples());
     const double distance = (p - robot).norm();
     if (distance < best.distance) {
       best.t = t;

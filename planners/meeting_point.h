@@ -20,18 +20,14 @@ struct MeetingPoint {
 // A nominal robot that starts at route[0] with speed v0 (clamped to
 // [0, v_max]), accelerates at `acc` up to v_max and follows the polyline
 // `route` (it stops at its end), against the person's mean predicted
-// position over all samples (PredictedPerson::PositionAt; the weights when
-// there are as many as samples).  The first closest time on the grid
-// 0, dt, 2 dt, ... <= horizon.  A route of one point is a robot standing
-// there.  CHECKs: route not empty, horizon >= 0, dt > 0, v_max >= 0,
-// acc >= 0.
+// position over all samples (PredictedPerson::MeanPositionAt).  The first
+// closest time on the grid 0, dt, 2 dt, ... <= horizon.  A route of one point
+// is a robot standing there.  CHECKs: route not empty, horizon >= 0, dt > 0,
+// v_max >= 0, acc >= 0.
 MeetingPoint FindMeetingPoint(const PredictedPerson& person,
                               const std::vector<Eigen::Vector2d>& route,
                               double v0, double v_max, double acc,
                               double horizon, double dt = 0.1);
-
-// The person's mean predicted position at time t (as FindMeetingPoint uses).
-Eigen::Vector2d MeanPredictedPosition(const PredictedPerson& person, double t);
 
 }  // namespace mpteb
 

@@ -49,28 +49,11 @@ class HumanPool {
   size_t next_ = 0;
 };
 
-// Weighted mean over the first `count` samples (constant velocity without
-// samples).
-Eigen::Vector2d MeanPosition(const PredictedPerson& p, double t, int count) {
-  if (p.NumSamples() == 0) return p.PositionAt(t);
-  Eigen::Vector2d sum = Eigen::Vector2d::Zero();
-  double weight = 0.0;
-  for (int k = 0; k < count; ++k) {
-    sum += p.weights[k] * p.PositionAt(t, k);
-    weight += p.weights[k];
-  }
-  if (weight <= 0.0) {
-    sum.setZero();
-    for (int k = 0; k < count; ++k) sum += p.PositionAt(t, k);
-    return sum / count;
-  }
-  return sum / weight;
-}
-
 Eigen::Vector2d MeanVelocity(const PredictedPerson& p, double t, int count) {
   constexpr double kDt = 0.05;
   const double t0 = std::max(t - kDt, 0.0);
-  return (MeanPosition(p, t0 + 2.0 * kDt, count) - MeanPosition(p, t0, count)) /
+  return (p.MeanPositionAt(t0 + 2.0 * kDt, count) -
+          p.MeanPositionAt(t0, count)) /
          (2.0 * kDt);
 }
 
@@ -83,7 +66,7 @@ int SamplesUsed(const PredictedPerson& p, const MptebConfig& c) {
 std::vector<Eigen::Vector2d> PredictedPath(const PredictedPerson& r,
                                            int samples) {
   std::vector<Eigen::Vector2d> path = {r.position};
-  for (double t : r.times) path.push_back(MeanPosition(r, t, samples));
+  for (double t : r.times) path.push_back(r.MeanPositionAt(t, samples));
   if (r.times.empty()) path.push_back(r.position + r.velocity * 5.0);
   return path;
 }
@@ -209,7 +192,7 @@ SocialEdgeCounts AddSocialEdges(const SocialContext& context,
         }
       }
       if (!priority && !personal) continue;
-      const Eigen::Vector2d mean = MeanPosition(person, time, samples);
+      const Eigen::Vector2d mean = person.MeanPositionAt(time, samples);
       const Eigen::Vector2d velocity = MeanVelocity(person, time, samples);
       if (priority &&
           PriorityApplies(Eigen::Vector3d(p.x(), p.y(), pose->theta()),

@@ -32,6 +32,25 @@ Eigen::Vector2d PredictedPerson::PositionAt(double t, int k) const {
   return s[n - 1] + v * (t - times[n - 1]);
 }
 
+Eigen::Vector2d PredictedPerson::MeanPositionAt(double t, int count) const {
+  if (NumSamples() == 0) return PositionAt(t);
+  CHECK_GE(count, 1);
+  CHECK_LE(count, NumSamples());
+  CHECK_EQ(weights.size(), samples.size());
+  Eigen::Vector2d sum = Eigen::Vector2d::Zero();
+  double weight = 0.0;
+  for (int k = 0; k < count; ++k) {
+    sum += weights[k] * PositionAt(t, k);
+    weight += weights[k];
+  }
+  if (weight <= 0.0) {
+    sum.setZero();
+    for (int k = 0; k < count; ++k) sum += PositionAt(t, k);
+    return sum / count;
+  }
+  return sum / weight;
+}
+
 Eigen::Vector2d PredictedPerson::VelocityAt(double t, int k) const {
   constexpr double kDt = 0.05;
   const double t0 = std::max(t - kDt, 0.0);

@@ -42,6 +42,10 @@ struct PredictedPerson {
   // last step's velocity; constant velocity when there are no samples (k is
   // then ignored).
   Eigen::Vector2d PositionAt(double t, int k = 0) const;
+  // Weighted mean of PositionAt(t, k) over the first `count` samples (the
+  // plain mean when their weights sum to 0; constant velocity without
+  // samples).  CHECKs 1 <= count <= NumSamples() when there are samples.
+  Eigen::Vector2d MeanPositionAt(double t, int count) const;
   // Velocity of sample k at time t (finite differences of PositionAt).
   Eigen::Vector2d VelocityAt(double t, int k = 0) const;
 };

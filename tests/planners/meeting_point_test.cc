@@ -78,14 +78,15 @@ TEST(MeetingPoint, UsesTheWeightedMeanOfTheSamples) {
   p.times = {1.0, 2.0};
   p.samples = {{{4.0, 1.0}, {4.0, 1.0}}, {{4.0, -1.0}, {4.0, -1.0}}};
   p.weights = {0.75, 0.25};
-  EXPECT_NEAR(MeanPredictedPosition(p, 2.0).y(), 0.5, 1e-12);
+  EXPECT_NEAR(p.MeanPositionAt(2.0, 2).y(), 0.5, 1e-12);
+  EXPECT_NEAR(p.MeanPositionAt(2.0, 1).y(), 1.0, 1e-12);  // the first only
   const MeetingPoint m =
       FindMeetingPoint(p, {{0.0, 0.0}, {10.0, 0.0}}, 1.0, 1.0, 0.5, 8.0);
   EXPECT_NEAR(m.t, 4.0, 1e-9);
   EXPECT_NEAR(m.person.y(), 0.5, 1e-9);
-  // Weights that do not match the samples: the plain mean.
-  p.weights.clear();
-  EXPECT_NEAR(MeanPredictedPosition(p, 2.0).y(), 0.0, 1e-12);
+  // Weights that sum to 0: the plain mean.
+  p.weights = {0.0, 0.0};
+  EXPECT_NEAR(p.MeanPositionAt(2.0, 2).y(), 0.0, 1e-12);
 }
 
 TEST(MeetingPoint, FiniteAtDegenerateRoutes) {
