@@ -66,6 +66,95 @@ T BandAngularVelocity(const T* pose1, const T* pose2, const T& dt) {
   return NormalizeAngle(pose2[2] - pose1[2]) / dt;
 }
 
+// BandLinearVelocity and BandAngularVelocity (chord length, not
+// exact_arc_length) of ceres::Jets seeded on (x1, y1, th1, x2, y2, th2, dt)
+// with their 7 derivatives, for the hand-written Jacobians of the velocity
+// and acceleration edges (kAnalyticJacobian in framework/edge.h).  Every
+// value and derivative is formed with the operations ceres::Jet performs,
+// in its order (a quotient f / g is f * (1 / g), a derivative of f * g is
+// f * g' + f' * g), skipping only the derivative entries that are
+// structurally zero: so they equal the Jet evaluation bit for bit (up to the
+// sign of zeros) and the solver's results do not change, at a fraction of
+// the cost of 7- or 11-wide Jet arithmetic.  The edges' tests compare them
+// with autodiff for exact equality.
+struct BandVelocityDerivatives {
+  // Indices into the 7 derivatives.
+  enum { kX1, kY1, kTheta1, kX2, kY2, kTheta2, kDt, kCount };
+  double v = 0.0;
+  double dv[kCount] = {};
+  double omega = 0.0;
+  double domega[kCount] = {};
+};
+
+inline void BandVelocitiesWithDerivatives(const double* pose1,
+                                          const double* pose2, double dt,
+                                          BandVelocityDerivatives* out) {
+  using D = BandVelocityDerivatives;
+  const double dx = pose2[0] - pose1[0];
+  const double dy = pose2[1] - pose1[1];
+  // SafeNorm: squared = dx * dx + dy * dy, whose derivative in x2 is
+  // dx * 1 + 1 * dx, in x1 (-dx) + (-dx).
+  const double squared = dx * dx + dy * dy;
+  const double sq_x2 = dx + dx;
+  const double sq_y2 = dy + dy;
+  const double sq_x1 = -dx + -dx;
+  const double sq_y1 = -dy + -dy;
+  double dist;
+  double dist_x1, dist_y1, dist_x2, dist_y2;
+  if (squared > kSafeNormEpsilon * kSafeNormEpsilon) {
+    dist = std::sqrt(squared);
+    const double two_a_inverse = 1.0 / (2.0 * dist);
+    dist_x1 = sq_x1 * two_a_inverse;
+    dist_y1 = sq_y1 * two_a_inverse;
+    dist_x2 = sq_x2 * two_a_inverse;
+    dist_y2 = sq_y2 * two_a_inverse;
+  } else {
+    const double inverse = 1.0 / kSafeNormEpsilon;
+    dist = 0.5 * (squared * inverse + kSafeNormEpsilon);
+    dist_x1 = 0.5 * (sq_x1 * inverse);
+    dist_y1 = 0.5 * (sq_y1 * inverse);
+    dist_x2 = 0.5 * (sq_x2 * inverse);
+    dist_y2 = 0.5 * (sq_y2 * inverse);
+  }
+  double s;
+  double c;
+  SinCos(pose1[2], &s, &c);
+  // forward = dx * c + dy * s; its theta1 derivative dx * (-s) + dy * c.
+  const double forward = dx * c + dy * s;
+  const double forward_theta1 = dx * -s + dy * c;
+  // sigmoid = u / (1 + |u|), u = 100 * forward.
+  const double u = 100.0 * forward;
+  const double sign = std::copysign(1.0, u);
+  const double den_inverse = 1.0 / (1.0 + std::abs(u));
+  const double sigmoid = u * den_inverse;
+  auto sigmoid_of = [&](double forward_derivative) {
+    const double u_d = 100.0 * forward_derivative;
+    return (u_d - sigmoid * (sign * u_d)) * den_inverse;
+  };
+  const double sig_x1 = sigmoid_of(-c);
+  const double sig_y1 = sigmoid_of(-s);
+  const double sig_x2 = sigmoid_of(c);
+  const double sig_y2 = sigmoid_of(s);
+  const double sig_theta1 = sigmoid_of(forward_theta1);
+  // q = dist / dt, v = q * sigmoid.
+  const double dt_inverse = 1.0 / dt;
+  const double q = dist * dt_inverse;
+  out->v = q * sigmoid;
+  out->dv[D::kX1] = q * sig_x1 + dist_x1 * dt_inverse * sigmoid;
+  out->dv[D::kY1] = q * sig_y1 + dist_y1 * dt_inverse * sigmoid;
+  out->dv[D::kTheta1] = q * sig_theta1;
+  out->dv[D::kX2] = q * sig_x2 + dist_x2 * dt_inverse * sigmoid;
+  out->dv[D::kY2] = q * sig_y2 + dist_y2 * dt_inverse * sigmoid;
+  out->dv[D::kTheta2] = 0.0;
+  out->dv[D::kDt] = -q * dt_inverse * sigmoid;
+  // omega = NormalizeAngle(th2 - th1) / dt.
+  out->omega = NormalizeAngle(pose2[2] - pose1[2]) * dt_inverse;
+  for (double& d : out->domega) d = 0.0;
+  out->domega[D::kTheta1] = -1.0 * dt_inverse;
+  out->domega[D::kTheta2] = dt_inverse;
+  out->domega[D::kDt] = -out->omega * dt_inverse;
+}
+
 }  // namespace mpteb
 
 #endif  // MPTEB_EDGES_BAND_KINEMATICS_H_

@@ -36,6 +36,38 @@ inline void CheckAccelerationLimits(const AccelerationLimits& limits) {
   CHECK_GE(limits.penalty_epsilon, 0.0);
 }
 
+// f / g of two ceres::Jets with N derivatives df, dg, as ceres::Jet forms
+// it: the value f * (1 / g) and the derivatives (df - value * dg) * (1 / g),
+// into out.  For the acceleration edges' hand-written Jacobians.
+template <int N>
+double JetQuotient(double f, const double* df, double g, const double* dg,
+                   double* out) {
+  const double g_inverse = 1.0 / g;
+  const double value = f * g_inverse;
+  for (int i = 0; i < N; ++i) out[i] = (df[i] - value * dg[i]) * g_inverse;
+  return value;
+}
+
+// The Jacobians of two penalties e_0 = P_0(a), e_1 = P_1(alpha) of
+// quantities with derivatives da, dalpha over the edge's parameters (block
+// sizes kSizes, concatenated): row 0 slope_0 * da, row 1 slope_1 * dalpha.
+template <int... kSizes>
+void WritePenaltyJacobians(double slope_0, const double* da, double slope_1,
+                           const double* dalpha, double** jacobians) {
+  constexpr int kBlockSizes[] = {kSizes...};
+  int offset = 0;
+  for (int k = 0; k < static_cast<int>(sizeof...(kSizes)); ++k) {
+    const int size = kBlockSizes[k];
+    if (double* j = jacobians[k]; j != nullptr) {
+      for (int c = 0; c < size; ++c) {
+        j[c] = slope_0 * da[offset + c];
+        j[size + c] = slope_1 * dalpha[offset + c];
+      }
+    }
+    offset += size;
+  }
+}
+
 }  // namespace internal
 
 // Acceleration limits over three consecutive band poses (teb's
@@ -78,6 +110,67 @@ struct AccelerationCost {
     residual[1] =
         PenaltyBoundToInterval((omega2 - omega1) / half_span,
                                limits.acc_lim_theta, limits.penalty_epsilon);
+    return true;
+  }
+
+  // The same with its Jacobians by hand, equal to autodiff's bit for bit
+  // (BandVelocitiesWithDerivatives, internal::JetQuotient: the Jet's
+  // operations on its 11 derivatives); autodiff itself with
+  // exact_arc_length.
+  static constexpr bool kAnalyticJacobian = true;
+  bool Evaluate(double const* const* parameters, double* residual,
+                double** jacobians) const {
+    if (limits.exact_arc_length) {
+      return ceres::internal::AutoDifferentiate<
+          2, ceres::internal::StaticParameterDims<3, 3, 3, 1, 1>>(
+          *this, parameters, 2, residual, jacobians);
+    }
+    using D = BandVelocityDerivatives;
+    D d1;
+    D d2;
+    BandVelocitiesWithDerivatives(parameters[0], parameters[1],
+                                  parameters[3][0], &d1);
+    BandVelocitiesWithDerivatives(parameters[1], parameters[2],
+                                  parameters[4][0], &d2);
+    // Derivatives over (s_1, s_2, s_3, dT_1, dT_2): 11 of them.
+    constexpr int kN = 11;
+    double v1[kN] = {}, v2[kN] = {}, w1[kN] = {}, w2[kN] = {};
+    for (int c = 0; c < 3; ++c) {
+      v1[c] = d1.dv[c];
+      v1[3 + c] = d1.dv[3 + c];
+      w1[c] = d1.domega[c];
+      w1[3 + c] = d1.domega[3 + c];
+      v2[3 + c] = d2.dv[c];
+      v2[6 + c] = d2.dv[3 + c];
+      w2[3 + c] = d2.domega[c];
+      w2[6 + c] = d2.domega[3 + c];
+    }
+    v1[9] = d1.dv[D::kDt];
+    w1[9] = d1.domega[D::kDt];
+    v2[10] = d2.dv[D::kDt];
+    w2[10] = d2.domega[D::kDt];
+    double dv[kN], dw[kN];
+    for (int i = 0; i < kN; ++i) {
+      dv[i] = v2[i] - v1[i];
+      dw[i] = w2[i] - w1[i];
+    }
+    // half_span = (dT_1 + dT_2) / 2, derivatives 0.5 in both dT.
+    const double half_span = (parameters[3][0] + parameters[4][0]) * 0.5;
+    double half_d[kN] = {};
+    half_d[9] = 0.5;
+    half_d[10] = 0.5;
+    double a_d[kN], alpha_d[kN];
+    const double a =
+        internal::JetQuotient<kN>(d2.v - d1.v, dv, half_span, half_d, a_d);
+    const double alpha = internal::JetQuotient<kN>(d2.omega - d1.omega, dw,
+                                                   half_span, half_d, alpha_d);
+    const double eps = limits.penalty_epsilon;
+    residual[0] = PenaltyBoundToInterval(a, limits.acc_lim_x, eps);
+    residual[1] = PenaltyBoundToInterval(alpha, limits.acc_lim_theta, eps);
+    internal::WritePenaltyJacobians<3, 3, 3, 1, 1>(
+        PenaltyBoundToIntervalSlope(a, limits.acc_lim_x, eps), a_d,
+        PenaltyBoundToIntervalSlope(alpha, limits.acc_lim_theta, eps), alpha_d,
+        jacobians);
     return true;
   }
 };
@@ -134,6 +227,35 @@ struct AccelerationStartCost {
     residual[1] =
         PenaltyBoundToInterval((omega - T(start_omega)) / dt[0],
                                limits.acc_lim_theta, limits.penalty_epsilon);
+    return true;
+  }
+
+  // As AccelerationCost::Evaluate.
+  static constexpr bool kAnalyticJacobian = true;
+  bool Evaluate(double const* const* parameters, double* residual,
+                double** jacobians) const {
+    if (limits.exact_arc_length) {
+      return ceres::internal::AutoDifferentiate<
+          2, ceres::internal::StaticParameterDims<3, 3, 1>>(
+          *this, parameters, 2, residual, jacobians);
+    }
+    using D = BandVelocityDerivatives;
+    D d;
+    const double dt = parameters[2][0];
+    BandVelocitiesWithDerivatives(parameters[0], parameters[1], dt, &d);
+    const double dt_d[D::kCount] = {0, 0, 0, 0, 0, 0, 1};
+    double a_d[D::kCount], alpha_d[D::kCount];
+    const double a =
+        internal::JetQuotient<D::kCount>(d.v - start_v, d.dv, dt, dt_d, a_d);
+    const double alpha = internal::JetQuotient<D::kCount>(
+        d.omega - start_omega, d.domega, dt, dt_d, alpha_d);
+    const double eps = limits.penalty_epsilon;
+    residual[0] = PenaltyBoundToInterval(a, limits.acc_lim_x, eps);
+    residual[1] = PenaltyBoundToInterval(alpha, limits.acc_lim_theta, eps);
+    internal::WritePenaltyJacobians<3, 3, 1>(
+        PenaltyBoundToIntervalSlope(a, limits.acc_lim_x, eps), a_d,
+        PenaltyBoundToIntervalSlope(alpha, limits.acc_lim_theta, eps), alpha_d,
+        jacobians);
     return true;
   }
 };
@@ -198,6 +320,41 @@ struct AccelerationGoalCost {
     residual[1] =
         PenaltyBoundToInterval((T(goal_omega) - omega) / dt[0],
                                limits.acc_lim_theta, limits.penalty_epsilon);
+    return true;
+  }
+
+  // As AccelerationCost::Evaluate.
+  static constexpr bool kAnalyticJacobian = true;
+  bool Evaluate(double const* const* parameters, double* residual,
+                double** jacobians) const {
+    if (limits.exact_arc_length) {
+      return ceres::internal::AutoDifferentiate<
+          2, ceres::internal::StaticParameterDims<3, 3, 1>>(
+          *this, parameters, 2, residual, jacobians);
+    }
+    using D = BandVelocityDerivatives;
+    D d;
+    const double dt = parameters[2][0];
+    BandVelocitiesWithDerivatives(parameters[0], parameters[1], dt, &d);
+    const double dt_d[D::kCount] = {0, 0, 0, 0, 0, 0, 1};
+    // goal - v: derivatives 0 - dv, as the Jet subtracts.
+    double minus_v_d[D::kCount], minus_omega_d[D::kCount];
+    for (int i = 0; i < D::kCount; ++i) {
+      minus_v_d[i] = 0.0 - d.dv[i];
+      minus_omega_d[i] = 0.0 - d.domega[i];
+    }
+    double a_d[D::kCount], alpha_d[D::kCount];
+    const double a = internal::JetQuotient<D::kCount>(goal_v - d.v, minus_v_d,
+                                                      dt, dt_d, a_d);
+    const double alpha = internal::JetQuotient<D::kCount>(
+        goal_omega - d.omega, minus_omega_d, dt, dt_d, alpha_d);
+    const double eps = limits.penalty_epsilon;
+    residual[0] = PenaltyBoundToInterval(a, limits.acc_lim_x, eps);
+    residual[1] = PenaltyBoundToInterval(alpha, limits.acc_lim_theta, eps);
+    internal::WritePenaltyJacobians<3, 3, 1>(
+        PenaltyBoundToIntervalSlope(a, limits.acc_lim_x, eps), a_d,
+        PenaltyBoundToIntervalSlope(alpha, limits.acc_lim_theta, eps), alpha_d,
+        jacobians);
     return true;
   }
 };

@@ -39,6 +39,48 @@ struct KinematicsDiffDriveCost {
     residual[1] = PenaltyBoundFromBelow(dx * c1 + dy * s1, 0.0, 0.0);
     return true;
   }
+
+  // The same with its Jacobians by hand: every entry formed as ceres::Jet
+  // forms it (a derivative of f * g is f * g' + f' * g, structurally zero
+  // terms left out), so equal to autodiff's bit for bit.
+  static constexpr bool kAnalyticJacobian = true;
+  bool Evaluate(double const* const* parameters, double* residual,
+                double** jacobians) const {
+    const double* pose1 = parameters[0];
+    const double* pose2 = parameters[1];
+    const double dx = pose2[0] - pose1[0];
+    const double dy = pose2[1] - pose1[1];
+    double s1, c1, s2, c2;
+    SinCos(pose1[2], &s1, &c1);
+    SinCos(pose2[2], &s2, &c2);
+    const double cos_sum = c1 + c2;
+    const double sin_sum = s1 + s2;
+    residual[0] = cos_sum * dy - sin_sum * dx;
+    const double forward = dx * c1 + dy * s1;
+    residual[1] = PenaltyBoundFromBelow(forward, 0.0, 0.0);
+    const double slope = PenaltyBoundFromBelowSlope(forward, 0.0, 0.0);
+    // d e_0 / d theta_k = (-s_k) dy - c_k dx; d forward / d theta_1 =
+    // dx (-s_1) + dy c_1.
+    if (jacobians[0] != nullptr) {
+      double* j = jacobians[0];
+      j[0] = sin_sum;
+      j[1] = -cos_sum;
+      j[2] = -s1 * dy - c1 * dx;
+      j[3] = slope * -c1;
+      j[4] = slope * -s1;
+      j[5] = slope * (dx * -s1 + dy * c1);
+    }
+    if (jacobians[1] != nullptr) {
+      double* j = jacobians[1];
+      j[0] = -sin_sum;
+      j[1] = cos_sum;
+      j[2] = -s2 * dy - c2 * dx;
+      j[3] = slope * c1;
+      j[4] = slope * s1;
+      j[5] = 0.0;
+    }
+    return true;
+  }
 };
 
 class EdgeKinematicsDiffDrive final

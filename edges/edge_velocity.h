@@ -62,6 +62,44 @@ struct VelocityCost {
                                          limits.penalty_epsilon);
     return true;
   }
+
+  // The same with its Jacobians by hand, equal to autodiff's bit for bit
+  // (BandVelocitiesWithDerivatives); autodiff itself with exact_arc_length.
+  static constexpr bool kAnalyticJacobian = true;
+  bool Evaluate(double const* const* parameters, double* residual,
+                double** jacobians) const {
+    if (limits.exact_arc_length) {
+      return ceres::internal::AutoDifferentiate<
+          2, ceres::internal::StaticParameterDims<3, 3, 1>>(
+          *this, parameters, 2, residual, jacobians);
+    }
+    using D = BandVelocityDerivatives;
+    D d;
+    BandVelocitiesWithDerivatives(parameters[0], parameters[1],
+                                  parameters[2][0], &d);
+    const double low = -limits.max_vel_x_backwards;
+    residual[0] = PenaltyBoundToInterval(d.v, low, limits.max_vel_x,
+                                         limits.penalty_epsilon);
+    residual[1] = PenaltyBoundToInterval(d.omega, limits.max_vel_theta,
+                                         limits.penalty_epsilon);
+    const double slope_v = PenaltyBoundToIntervalSlope(
+        d.v, low, limits.max_vel_x, limits.penalty_epsilon);
+    const double slope_omega = PenaltyBoundToIntervalSlope(
+        d.omega, limits.max_vel_theta, limits.penalty_epsilon);
+    for (int k = 0; k < 2; ++k) {
+      double* j = jacobians[k];
+      if (j == nullptr) continue;
+      for (int c = 0; c < 3; ++c) {
+        j[c] = slope_v * d.dv[3 * k + c];
+        j[3 + c] = slope_omega * d.domega[3 * k + c];
+      }
+    }
+    if (jacobians[2] != nullptr) {
+      jacobians[2][0] = slope_v * d.dv[D::kDt];
+      jacobians[2][1] = slope_omega * d.domega[D::kDt];
+    }
+    return true;
+  }
 };
 
 class EdgeVelocity final

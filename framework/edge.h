@@ -136,6 +136,11 @@ class EdgeBase {
                                   double const* const* parameters,
                                   double* residuals, double** jacobians) const;
 
+  // True when EvaluateWeighted takes its Jacobians from the functor's
+  // hand-written derivatives instead of autodiff (see Edge<>); the tests
+  // compare the two.
+  virtual bool HasAnalyticJacobian() const { return false; }
+
   // e at the vertices' current values.
   virtual void ComputeError(double* error) const = 0;
   std::vector<double> ComputeError() const;
@@ -198,6 +203,14 @@ template <typename Functor>
 struct IsHinge<Functor, std::void_t<decltype(Functor::kHinge)>>
     : std::bool_constant<Functor::kHinge> {};
 
+// Functor::kAnalyticJacobian, false when the functor does not declare it.
+template <typename Functor, typename = void>
+struct HasAnalyticJacobian : std::false_type {};
+template <typename Functor>
+struct HasAnalyticJacobian<Functor,
+                           std::void_t<decltype(Functor::kAnalyticJacobian)>>
+    : std::bool_constant<Functor::kAnalyticJacobian> {};
+
 // The same owning its functor and weights, for a ceres::CostFunction that
 // may outlive the edge.
 template <typename Functor, int kNumResiduals>
@@ -247,6 +260,20 @@ struct EdgeStorage {
 // silently: each declaring edge's test checks it (HingeSkipIsExact in
 // tests/edge_test_kit.h), and the planners' tests compare bands
 // solved with and without the skip (OptimizerOptions::skip_zero_hinges).
+//
+// A functor on the solver's hot path may also give its derivatives by hand:
+//   static constexpr bool kAnalyticJacobian = true;
+//   bool Evaluate(double const* const* parameters, double* residuals,
+//                 double** jacobians) const;
+// with the residuals of operator()<double>, bit for bit, and the Jacobians
+// of the error (row-major, one per vertex; a null entry is skipped).  Then
+// EvaluateWeighted with Jacobians calls it instead of autodiff (a band's
+// velocity, acceleration and kinematics terms: a Jet pass over 7 or 11
+// parameters costs several times the hand-written chain rule).  operator()
+// stays the definition: the Ceres cost functions (MakeCostFunction,
+// MakeErrorFunction) still differentiate it, and each such edge's test
+// compares the two Jacobians (AnalyticJacobianMatchesAutodiff in
+// tests/edge_test_kit.h).
 template <typename Functor, int kNumResiduals, typename... VertexTypes>
 class Edge
     : private internal::EdgeStorage<sizeof...(VertexTypes), kNumResiduals>,
@@ -299,15 +326,39 @@ class Edge
       return ceres::internal::VariadicEvaluate<Dims>(weighted, parameters,
                                                      residuals);
     }
-    return ceres::internal::AutoDifferentiate<kNumResiduals, Dims>(
-        weighted, parameters, kNumResiduals, residuals, jacobians);
+    if constexpr (internal::HasAnalyticJacobian<Functor>::value) {
+      if (!functor_.Evaluate(parameters, residuals, jacobians)) return false;
+      // As BorrowedWeightedFunctor: row i times sqrt(w_i).
+      constexpr int kDimensions[] = {VertexTypes::kDimension...};
+      for (int i = 0; i < kNumResiduals; ++i) residuals[i] *= sqrt_weights[i];
+      for (int k = 0; k < static_cast<int>(sizeof...(VertexTypes)); ++k) {
+        double* jacobian = jacobians[k];
+        if (jacobian == nullptr) continue;
+        for (int i = 0; i < kNumResiduals; ++i) {
+          for (int c = 0; c < kDimensions[k]; ++c) {
+            jacobian[i * kDimensions[k] + c] *= sqrt_weights[i];
+          }
+        }
+      }
+      return true;
+    } else {
+      return ceres::internal::AutoDifferentiate<kNumResiduals, Dims>(
+          weighted, parameters, kNumResiduals, residuals, jacobians);
+    }
+  }
+
+  bool HasAnalyticJacobian() const override {
+    return internal::HasAnalyticJacobian<Functor>::value;
   }
 
   Linearization Linearize(const double* sqrt_weights,
                           double const* const* parameters, double* residuals,
                           double** jacobians) const override {
     if constexpr (internal::IsHinge<Functor>::value) {
-      // Residuals alone first (EvaluateWeighted without Jacobians).
+      // Residuals alone first (EvaluateWeighted without Jacobians; also
+      // with hand-written Jacobians, whose residuals are the Jet's, which
+      // may differ from these in the last bit: the skip decides on these,
+      // as it always has).
       if (!Edge::EvaluateWeighted(sqrt_weights, parameters, residuals,
                                   nullptr)) {
         return Linearization::kFailed;

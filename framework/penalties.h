@@ -38,6 +38,27 @@ T PenaltyBoundFromAbove(const T& var, double a, double epsilon) {
   return var - T(a - epsilon);
 }
 
+// The slope (-1, 0 or 1) of each penalty above at var, branch for branch,
+// for hand-written Jacobians (kAnalyticJacobian in framework/edge.h).
+inline double PenaltyBoundToIntervalSlope(double var, double a,
+                                          double epsilon) {
+  if (var < -a + epsilon) return -1.0;
+  if (var <= a - epsilon) return 0.0;
+  return 1.0;
+}
+
+inline double PenaltyBoundToIntervalSlope(double var, double a, double b,
+                                          double epsilon) {
+  if (var < a + epsilon) return -1.0;
+  if (var <= b - epsilon) return 0.0;
+  return 1.0;
+}
+
+inline double PenaltyBoundFromBelowSlope(double var, double a, double epsilon) {
+  if (var >= a + epsilon) return 0.0;
+  return -1.0;
+}
+
 }  // namespace mpteb
 
 #endif  // MPTEB_FRAMEWORK_PENALTIES_H_

@@ -148,6 +148,80 @@ std::string DescribeValues(const EdgeBase& edge) {
   return ::testing::AssertionSuccess();
 }
 
+::testing::AssertionResult AnalyticJacobianEqualsAutodiff(
+    const EdgeBase& edge) {
+  if (!edge.HasAnalyticJacobian()) {
+    return ::testing::AssertionFailure()
+           << edge.Name() << " has no hand-written Jacobian";
+  }
+  const int m = edge.NumResiduals();
+  std::vector<double> sqrt_weights;
+  for (double w : edge.weights()) sqrt_weights.push_back(std::sqrt(w));
+  const std::vector<int> sizes = edge.ParameterBlockSizes();
+  std::vector<const double*> parameters;
+  for (const VertexBase* v : edge.vertices()) parameters.push_back(v->data());
+  std::vector<std::vector<double>> analytic(sizes.size()),
+      autodiff(sizes.size());
+  std::vector<double*> analytic_ptrs, autodiff_ptrs;
+  for (size_t k = 0; k < sizes.size(); ++k) {
+    analytic[k].assign(m * sizes[k], std::nan(""));
+    autodiff[k].assign(m * sizes[k], std::nan(""));
+    analytic_ptrs.push_back(analytic[k].data());
+    autodiff_ptrs.push_back(autodiff[k].data());
+  }
+  std::vector<double> analytic_r(m, std::nan("")), autodiff_r(m, std::nan(""));
+  const bool analytic_ok =
+      edge.EvaluateWeighted(sqrt_weights.data(), parameters.data(),
+                            analytic_r.data(), analytic_ptrs.data());
+  const std::unique_ptr<ceres::CostFunction> cost = edge.MakeCostFunction();
+  const bool autodiff_ok = cost->Evaluate(parameters.data(), autodiff_r.data(),
+                                          autodiff_ptrs.data());
+  if (analytic_ok != autodiff_ok) {
+    return ::testing::AssertionFailure()
+           << DescribeValues(edge) << ": hand-written evaluation "
+           << (analytic_ok ? "succeeded" : "failed") << ", autodiff "
+           << (autodiff_ok ? "succeeded" : "failed");
+  }
+  auto differ = [&](const char* what, double a, double b) {
+    std::ostringstream out;
+    out.precision(17);
+    out << DescribeValues(edge) << ": " << what << " hand-written " << a
+        << " != autodiff " << b;
+    return ::testing::AssertionFailure() << out.str();
+  };
+  for (int i = 0; i < m; ++i) {
+    if (!(analytic_r[i] == autodiff_r[i])) {
+      return differ(("residual " + std::to_string(i)).c_str(), analytic_r[i],
+                    autodiff_r[i]);
+    }
+  }
+  for (size_t k = 0; k < sizes.size(); ++k) {
+    for (size_t c = 0; c < analytic[k].size(); ++c) {
+      if (!(analytic[k][c] == autodiff[k][c])) {
+        return differ(("Jacobian block " + std::to_string(k) + " entry " +
+                       std::to_string(c))
+                          .c_str(),
+                      analytic[k][c], autodiff[k][c]);
+      }
+    }
+  }
+  return ::testing::AssertionSuccess();
+}
+
+::testing::AssertionResult AnalyticJacobianEqualsAutodiffAtRandomPoints(
+    const EdgeBase& edge, const VertexSampler& sampler, int num_points,
+    unsigned seed) {
+  std::mt19937 rng(seed);
+  for (int p = 0; p < num_points; ++p) {
+    sampler(edge.vertices().ToVector(), &rng);
+    ::testing::AssertionResult result = AnalyticJacobianEqualsAutodiff(edge);
+    if (!result) {
+      return result << " (random point " << p << ", seed " << seed << ")";
+    }
+  }
+  return ::testing::AssertionSuccess() << num_points << " points checked";
+}
+
 ::testing::AssertionResult HingeSkipIsExact(const EdgeBase& edge,
                                             const VertexSampler& sampler,
                                             int num_points, unsigned seed) {

@@ -76,6 +76,18 @@ using SmoothnessPredicate = std::function<bool(const EdgeBase& edge)>;
                                             const VertexSampler& sampler,
                                             int num_points, unsigned seed);
 
+// For an edge whose functor gives its Jacobians by hand (kAnalyticJacobian
+// in framework/edge.h): at the vertices' current values, EvaluateWeighted's
+// residuals and Jacobians equal those of the autodiff cost function
+// (MakeCostFunction) exactly (== on every entry, so only the sign of a zero
+// may differ): the hand-written derivatives change no result of the solver.
+// Fails for an edge without them.
+::testing::AssertionResult AnalyticJacobianEqualsAutodiff(const EdgeBase& edge);
+// The same at `num_points` random points.
+::testing::AssertionResult AnalyticJacobianEqualsAutodiffAtRandomPoints(
+    const EdgeBase& edge, const VertexSampler& sampler, int num_points,
+    unsigned seed);
+
 // Samplers for the common vertex types: uniform boxes.
 void SamplePose(VertexBase* pose, std::mt19937* rng, double half_width = 3.0);
 void SampleTimeDiff(VertexBase* dt, std::mt19937* rng, double min = 0.05,

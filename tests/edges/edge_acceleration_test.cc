@@ -339,5 +339,26 @@ TEST(EdgeAcceleration, LinearizeSkipsOnlyAtRest) {
       testing::HingeSkipIsExact(goal, testing::SampleSlowBand, 200, 64));
 }
 
+TEST(EdgeAcceleration, HandWrittenJacobiansEqualAutodiff) {
+  for (bool exact : {false, true}) {
+    AccelerationLimits limits;
+    limits.exact_arc_length = exact;
+    ThreePoses band;
+    EdgeAcceleration edge(band.p[0], band.p[1], band.p[2], band.dt[0],
+                          band.dt[1], limits);
+    edge.SetWeights({2.0, 3.0});
+    EXPECT_TRUE(edge.HasAnalyticJacobian());
+    EXPECT_TRUE(testing::BandEdgeJacobianEqualsAutodiff(edge, 91))
+        << "exact_arc_length " << exact;
+    TwoPoses two;
+    EdgeAccelerationStart start(two.p1, two.p2, two.dt, limits, 0.2, -0.1);
+    EXPECT_TRUE(testing::BandEdgeJacobianEqualsAutodiff(start, 93))
+        << "exact_arc_length " << exact;
+    EdgeAccelerationGoal goal(two.p1, two.p2, two.dt, limits, 0.1, 0.05);
+    EXPECT_TRUE(testing::BandEdgeJacobianEqualsAutodiff(goal, 95))
+        << "exact_arc_length " << exact;
+  }
+}
+
 }  // namespace
 }  // namespace mpteb

@@ -93,5 +93,13 @@ TEST(EdgeKinematicsDiffDrive, FiniteForCoincidentPoses) {
   EXPECT_TRUE(testing::ErrorAndJacobiansFinite(edge));
 }
 
+TEST(EdgeKinematicsDiffDrive, HandWrittenJacobianEqualsAutodiff) {
+  TwoPoses band;
+  EdgeKinematicsDiffDrive edge(band.p1, band.p2);
+  edge.SetWeights({1000.0, 2.0});
+  EXPECT_TRUE(edge.HasAnalyticJacobian());
+  EXPECT_TRUE(testing::BandEdgeJacobianEqualsAutodiff(edge, 81));
+}
+
 }  // namespace
 }  // namespace mpteb

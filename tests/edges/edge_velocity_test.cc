@@ -207,5 +207,17 @@ TEST(EdgeVelocity, LinearizeSkipsOnlyAtRest) {
       testing::HingeSkipIsExact(edge, testing::SampleSlowBand, 200, 61));
 }
 
+TEST(EdgeVelocity, HandWrittenJacobianEqualsAutodiff) {
+  for (bool exact : {false, true}) {
+    Band band(0.0, 0.0, 0.0, 0.1, 0.0, 0.0, 0.5);
+    VelocityLimits limits;
+    limits.exact_arc_length = exact;
+    EdgeVelocity edge(band.p1, band.p2, band.dt, limits);
+    edge.SetWeights({2.0, 3.0});
+    EXPECT_TRUE(testing::BandEdgeJacobianEqualsAutodiff(edge, 71))
+        << "exact_arc_length " << exact;
+  }
+}
+
 }  // namespace
 }  // namespace mpteb

@@ -18,6 +18,9 @@
 #include "framework/edge.h"
 #include "framework/obstacles.h"
 #include "framework/vertex.h"
+#include "gtest/gtest.h"
+#include "tests/edge_test_kit.h"
+#include "vertices/vertex_time_diff.h"
 
 namespace mpteb {
 namespace testing {
@@ -251,6 +254,48 @@ inline std::vector<int> FootprintFeatureRegions(const RobotFootprint& footprint,
     }
   }
   return codes;
+}
+
+// For the band edges with hand-written Jacobians (velocity, acceleration,
+// kinematics): AnalyticJacobianEqualsAutodiff at random points anywhere
+// (SampleAll), along slow bands whose penalties are at rest at some points
+// and active at others (SampleSlowBand), and at degenerate ones: every pose
+// at one spot, poses 1e-12 m apart (SafeNorm's quadratic branch), moves
+// exactly sideways, headings at +-pi (the angle wrap), the smallest dT.
+inline ::testing::AssertionResult BandEdgeJacobianEqualsAutodiff(
+    const EdgeBase& edge, unsigned seed) {
+  ::testing::AssertionResult result =
+      AnalyticJacobianEqualsAutodiffAtRandomPoints(edge, SampleAll, 500, seed);
+  if (!result) return result;
+  result = AnalyticJacobianEqualsAutodiffAtRandomPoints(edge, SampleSlowBand,
+                                                        500, seed + 1);
+  if (!result) return result;
+  const std::vector<std::vector<double>> poses = {
+      {1.0, 2.0, 0.5},
+      {1.0, 2.0, 0.5},
+      {1.0 + 1e-12, 2.0, 0.5},
+      {1.0, 2.0 - 1e-12, -2.0},
+      {1.0 - 0.3 * std::sin(0.5), 2.0 + 0.3 * std::cos(0.5), 0.5},
+      {1.3, 2.0, M_PI},
+      {1.6, 2.0, -M_PI + 1e-9},
+      {1.6, 2.0, M_PI},
+      {1.0, 2.0, -M_PI}};
+  for (size_t first = 0; first < poses.size(); ++first) {
+    for (double dt : {VertexTimeDiff::kDefaultMinDt, 0.3}) {
+      size_t i = first;
+      for (VertexBase* v : edge.vertices()) {
+        if (v->Dimension() == 1) {
+          v->data()[0] = dt;
+          continue;
+        }
+        for (int k = 0; k < 3; ++k) v->data()[k] = poses[i % poses.size()][k];
+        ++i;
+      }
+      result = AnalyticJacobianEqualsAutodiff(edge);
+      if (!result) return result << " (degenerate point " << first << ")";
+    }
+  }
+  return ::testing::AssertionSuccess();
 }
 
 }  // namespace testing

@@ -46,6 +46,49 @@ class OnePoseEdge final : public Edge<Cost, 1, VertexPose> {
   const char* Group() const override { return "test"; }
 };
 
+// x / 3 with its derivative by hand.  Jets form the quotient as
+// x * (1 / 3); kRounded writes x / 3 instead, which differs from it in the
+// last bit for many x: the exact comparison must see that.
+template <bool kRounded>
+struct ThirdCost {
+  static constexpr bool kAnalyticJacobian = true;
+  template <typename T>
+  bool operator()(const T* const pose, T* residual) const {
+    residual[0] = pose[0] / T(3.0);
+    return true;
+  }
+  bool Evaluate(double const* const* parameters, double* residual,
+                double** jacobians) const {
+    const double x = parameters[0][0];
+    residual[0] = kRounded ? x / 3.0 : x * (1.0 / 3.0);
+    if (jacobians[0] != nullptr) {
+      jacobians[0][0] = 1.0 / 3.0;
+      jacobians[0][1] = 0.0;
+      jacobians[0][2] = 0.0;
+    }
+    return true;
+  }
+};
+
+TEST(EdgeTestKit, HandWrittenJacobianMustEqualAutodiffExactly) {
+  Graph graph;
+  VertexPose* pose = graph.AddVertex<VertexPose>(1.5, 0.0, 0.0);
+  auto sampler = [](const std::vector<VertexBase*>& v, std::mt19937* rng) {
+    testing::SamplePose(v[0], rng);
+  };
+  OnePoseEdge<ThirdCost<false>> exact(pose);
+  EXPECT_TRUE(exact.HasAnalyticJacobian());
+  EXPECT_TRUE(testing::AnalyticJacobianEqualsAutodiffAtRandomPoints(
+      exact, sampler, 200, 3));
+  OnePoseEdge<ThirdCost<true>> rounded(pose);
+  EXPECT_FALSE(testing::AnalyticJacobianEqualsAutodiffAtRandomPoints(
+      rounded, sampler, 200, 3));
+  // An edge without hand-written Jacobians is refused, not passed.
+  OnePoseEdge<GoodCost> autodiff_only(pose);
+  EXPECT_FALSE(autodiff_only.HasAnalyticJacobian());
+  EXPECT_FALSE(testing::AnalyticJacobianEqualsAutodiff(autodiff_only));
+}
+
 TEST(EdgeTestKit, CatchesAWrongJacobian) {
   Graph graph;
   VertexPose* pose = graph.AddVertex<VertexPose>(1.5, 0.0, 0.0);
