@@ -46,6 +46,8 @@ struct Block {
   // (row-major, at the current point); unused when plus_identity.
   int plus_offset = 0;
   bool plus_identity = true;
+  // No manifold, or an IdentityPlusJacobianManifold: plus_identity always.
+  bool identity_manifold = true;
 };
 
 // One J_a^T J_b block of the upper triangle: row block a <= column block b.
@@ -381,6 +383,10 @@ void SparseLmSolver::BuildTerms() {
                                                  : v->manifold()->TangentSize();
         CHECK_LE(block.ambient, kMaxAmbient) << name << ": vertex too large";
         CHECK(!v->HasBounds()) << "bounded vertices are solved by Ceres";
+        block.identity_manifold =
+            v->manifold() == nullptr ||
+            dynamic_cast<const IdentityPlusJacobianManifold*>(v->manifold()) !=
+                nullptr;
         block.offset = num_parameters_;
         num_parameters_ += block.tangent;
         blocks_.push_back(std::move(block));
@@ -728,8 +734,8 @@ bool SparseLmSolver::Evaluate(bool linearize, double* cost) {
     std::fill(values_, values_ + num_values_, 0.0);
     gradient_.setZero();
     for (Block& block : blocks_) {
+      if (block.identity_manifold) continue;
       const ceres::Manifold* manifold = block.vertex->manifold();
-      if (manifold == nullptr) continue;
       double* plus_jacobian = plus_jacobians_.data() + block.plus_offset;
       if (!manifold->PlusJacobian(block.vertex->data(), plus_jacobian)) {
         return false;

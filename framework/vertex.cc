@@ -4,6 +4,14 @@
 
 namespace mpteb {
 
+bool IdentityPlusJacobianManifold::PlusJacobian(const double* /*x*/,
+                                                double* jacobian) const {
+  const int n = AmbientSize();
+  CHECK_EQ(n, TangentSize());
+  for (int i = 0; i < n * n; ++i) jacobian[i] = i % (n + 1) == 0 ? 1.0 : 0.0;
+  return true;
+}
+
 VertexBase::VertexBase(int dimension) : dimension_(dimension) {
   CHECK_GT(dimension, 0);
 }

@@ -9,6 +9,18 @@
 
 namespace mpteb {
 
+// A manifold whose PlusJacobian is the identity at every point (tangent and
+// ambient sizes equal): a pose whose angle Plus wraps, a time difference
+// kept above a bound.  The sparse_lm solver then uses an edge's ambient
+// Jacobians as they are, without evaluating PlusJacobian per vertex at
+// every linearisation.  Derived classes give AmbientSize() == TangentSize()
+// and Plus / Minus (and MinusJacobian).
+class IdentityPlusJacobianManifold : public ceres::Manifold {
+ public:
+  // The identity, row-major.
+  bool PlusJacobian(const double* x, double* jacobian) const final;
+};
+
 // An optimisation variable: one parameter block of fixed size.  Vertices are
 // heap-allocated by the Graph and never move, so the block's address is
 // stable and Ceres can keep it across solves.  A vertex may carry a manifold

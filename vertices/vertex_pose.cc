@@ -10,12 +10,6 @@ bool PoseManifold::Plus(const double* x, const double* delta,
   return true;
 }
 
-bool PoseManifold::PlusJacobian(const double* /*x*/, double* jacobian) const {
-  // Row-major 3 x 3 identity.
-  for (int i = 0; i < 9; ++i) jacobian[i] = i % 4 == 0 ? 1.0 : 0.0;
-  return true;
-}
-
 bool PoseManifold::Minus(const double* y, const double* x,
                          double* y_minus_x) const {
   y_minus_x[0] = y[0] - x[0];

@@ -14,13 +14,12 @@ namespace mpteb {
 // Jacobians are the identity, written out by hand: Ceres calls PlusJacobian
 // for every pose in every iteration, and autodiff through atan2/sin/cos
 // there cost about a tenth of a TEB solve.
-class PoseManifold final : public ceres::Manifold {
+class PoseManifold final : public IdentityPlusJacobianManifold {
  public:
   int AmbientSize() const override { return 3; }
   int TangentSize() const override { return 3; }
   bool Plus(const double* x, const double* delta,
             double* x_plus_delta) const override;
-  bool PlusJacobian(const double* x, double* jacobian) const override;
   bool Minus(const double* y, const double* x,
              double* y_minus_x) const override;
   bool MinusJacobian(const double* x, double* jacobian) const override;

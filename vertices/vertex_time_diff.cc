@@ -25,12 +25,6 @@ bool LowerBoundManifold::Plus(const double* x, const double* delta,
   return true;
 }
 
-bool LowerBoundManifold::PlusJacobian(const double* /*x*/,
-                                      double* jacobian) const {
-  jacobian[0] = 1.0;
-  return true;
-}
-
 bool LowerBoundManifold::Minus(const double* y, const double* x,
                                double* y_minus_x) const {
   if (y[0] >= x[0]) {

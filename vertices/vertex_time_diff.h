@@ -19,7 +19,7 @@ namespace mpteb {
 // 12-pose chain of experiments/chain_scene.h (every dT ends at its bound):
 // 5 Levenberg-Marquardt iterations to convergence with this manifold, 10
 // with a Ceres lower bound, same final cost.
-class LowerBoundManifold final : public ceres::Manifold {
+class LowerBoundManifold final : public IdentityPlusJacobianManifold {
  public:
   explicit LowerBoundManifold(double lower_bound) : lower_(lower_bound) {}
 
@@ -27,7 +27,6 @@ class LowerBoundManifold final : public ceres::Manifold {
   int TangentSize() const override { return 1; }
   bool Plus(const double* x, const double* delta,
             double* x_plus_delta) const override;
-  bool PlusJacobian(const double* x, double* jacobian) const override;
   bool Minus(const double* y, const double* x,
              double* y_minus_x) const override;
   bool MinusJacobian(const double* x, double* jacobian) const override;
