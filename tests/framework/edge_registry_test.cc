@@ -38,7 +38,8 @@ TEST(EdgeRegistry, CreateChecksVertexTypes) {
 
 // Walks every registered edge type: a registry round trip (name, group,
 // vertices), block sizes that match the vertices, finite values at random
-// points, and weights applied outside the functor.
+// points, weights applied outside the functor, and hand-written Jacobians
+// equal to autodiff's.
 class EveryRegisteredEdge : public ::testing::TestWithParam<std::string> {};
 
 TEST_P(EveryRegisteredEdge, IsConsistentWithItsRegistration) {
@@ -74,6 +75,11 @@ TEST_P(EveryRegisteredEdge, IsConsistentWithItsRegistration) {
     const double unit = edge->Cost();
     edge->SetWeight(3.0);
     EXPECT_NEAR(edge->Cost(), 3.0 * unit, 1e-9 * (1.0 + unit));
+    // Hand-written Jacobians (kAnalyticJacobian) must be autodiff's exactly,
+    // weighted as the solver weights them.
+    if (edge->HasAnalyticJacobian()) {
+      ASSERT_TRUE(testing::AnalyticJacobianEqualsAutodiff(*edge));
+    }
   }
 }
 
