@@ -265,15 +265,17 @@ struct EdgeStorage {
 //   static constexpr bool kAnalyticJacobian = true;
 //   bool Evaluate(double const* const* parameters, double* residuals,
 //                 double** jacobians) const;
-// with the residuals of operator()<double>, bit for bit, and the Jacobians
-// of the error (row-major, one per vertex; a null entry is skipped).  Then
+// giving the error and its Jacobians (row-major, one per vertex; a null
+// entry is skipped) as autodiff of operator() gives them.  Then
 // EvaluateWeighted with Jacobians calls it instead of autodiff (a band's
 // velocity, acceleration and kinematics terms: a Jet pass over 7 or 11
-// parameters costs several times the hand-written chain rule).  operator()
-// stays the definition: the Ceres cost functions (MakeCostFunction,
-// MakeErrorFunction) still differentiate it, and each such edge's test
-// compares the two Jacobians (AnalyticJacobianMatchesAutodiff in
-// tests/edge_test_kit.h).
+// parameters costs several times the hand-written chain rule), and the
+// residual-only pass (and the hinge skip's decision) still runs
+// operator()<double>.  operator() stays the definition: the Ceres cost
+// functions (MakeCostFunction, MakeErrorFunction) still differentiate it,
+// and each such edge's test compares the two
+// (AnalyticJacobianEqualsAutodiffAtRandomPoints in tests/edge_test_kit.h:
+// exactly, for the band terms, so that no result changes).
 template <typename Functor, int kNumResiduals, typename... VertexTypes>
 class Edge
     : private internal::EdgeStorage<sizeof...(VertexTypes), kNumResiduals>,
