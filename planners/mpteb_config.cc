@@ -28,6 +28,8 @@ const std::vector<DoubleField>& DoubleFields() {
        &MptebConfig::weight_predicted_human_inflation, 0.0, 1e6},
       {"min_human_dist", &MptebConfig::min_human_dist, 0.0, 100.0},
       {"human_inflation_dist", &MptebConfig::human_inflation_dist, 0.0, 100.0},
+      {"constant_velocity_sample", &MptebConfig::constant_velocity_sample, 0.0,
+       0.99},
       {"weight_priority_side", &MptebConfig::weight_priority_side, 0.0, 1e6},
       {"priority_margin", &MptebConfig::priority_margin, 1e-3, 100.0},
       {"priority_range", &MptebConfig::priority_range, 1e-3, 1000.0},

@@ -40,6 +40,19 @@ struct MptebConfig {
   double weight_predicted_human_inflation = 0.5;
   double min_human_dist = 0.5;        // m, robot surface to person surface
   double human_inflation_dist = 1.0;  // m
+  // In [0, 1): the share of the predicted-human terms' weight given to one
+  // more sample per person, the constant-velocity future (position +
+  // velocity * t), beside the predictor's samples (whose shares shrink by
+  // the same factor); for people the predictor gave samples.  A hedge
+  // against a biased predictor (paper/README.md, "Why" point 5: Social
+  // GAN's samples put multi_persons' oncoming person 0.10-0.16 m further
+  // from the robot than they walk).  0, the default: the paper's terms.
+  // Tenth session, measured on development seeds 101-110 in Table 1's
+  // setting (experiments/development/cv_sample.yaml): 0.25 and 0.5 moved
+  // multi_persons' distance from 0.88 to 0.89-0.90 m (within the noise;
+  // hteb keeps 0.97 on the table's seeds) and corridor from 7 to 6
+  // successes, so it stays off.
+  double constant_velocity_sample = 0.0;
 
   // Eq. 7, EdgePrioritySide: keep oncoming people on the non-priority side.
   // The paper gives no weight or range.  Until the eighth session 2 and

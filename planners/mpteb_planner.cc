@@ -169,8 +169,16 @@ SocialEdgeCounts AddSocialEdges(const SocialContext& context,
         for (int k = 0; k < samples; ++k) {
           total += person.NumSamples() ? person.weights[k] : 1.0;
         }
-        for (int k = 0; k < samples; ++k) {
-          const Eigen::Vector2d q = person.PositionAt(time, k);
+        // Sample `samples`, when the hedge is on: the constant-velocity
+        // future.
+        const double cv_share =
+            person.NumSamples() > 0 ? c.constant_velocity_sample : 0.0;
+        const int terms = cv_share > 0.0 ? samples + 1 : samples;
+        for (int k = 0; k < terms; ++k) {
+          const bool cv = k == samples;
+          const Eigen::Vector2d q =
+              cv ? Eigen::Vector2d(person.position + person.velocity * time)
+                 : person.PositionAt(time, k);
           if ((q - p).norm() >
               c.human_inflation_dist + person.radius + reach + 1.0) {
             continue;
@@ -180,8 +188,15 @@ SocialEdgeCounts AddSocialEdges(const SocialContext& context,
           params.human_inflation_dist = c.human_inflation_dist;
           params.penalty_epsilon = teb.penalty_epsilon;
           params.person_radius = person.radius;
-          const double w = person.NumSamples() ? person.weights[k] : 1.0;
-          params.sample_weight = total > 0.0 ? w / total : 1.0 / samples;
+          if (cv) {
+            params.sample_weight = cv_share;
+          } else {
+            const double w = person.NumSamples() ? person.weights[k] : 1.0;
+            params.sample_weight = total > 0.0 ? w / total : 1.0 / samples;
+            // Only when the hedge is on, so that the default's arithmetic
+            // stays the paper's, bit for bit.
+            if (cv_share > 0.0) params.sample_weight *= 1.0 - cv_share;
+          }
           VertexHuman* h = pool.Get(q, person.id, time, k);
           graph
               ->AddEdge<EdgePredictedHuman>(pose, h, &teb.footprint, params)

@@ -127,6 +127,36 @@ TEST(MptebPlanner, KeepsMoreDistanceThanTebWithoutSocialEdges) {
   EXPECT_EQ(plain.cost_per_edge_type.count("predicted_human"), 0u);
 }
 
+// The head-on walker with a prediction biased 1 m to the robot's left (as
+// a predictor biased away from the robot): the band keeps its clearance
+// from the prediction and passes the person close; with the
+// constant-velocity sample (constant_velocity_sample) it also keeps
+// clearance from where the person's velocity takes them.  Measured: 0.54 m
+// from the true walker trusting the prediction, 0.67 m hedged at 0.5.
+TEST(MptebPlanner, ConstantVelocitySampleHedgesABiasedPrediction) {
+  PlanRequest request = HeadOn();
+  const PredictedPerson truth = request.people[0];
+  for (Eigen::Vector2d& q : request.people[0].samples[0]) q.y() += 1.0;
+  double lateral = 0.0;
+  double trusting = 0.0;
+  double hedged = 0.0;
+  MptebPlanner plain(Robot(), MptebConfig());
+  const PlanResult a = PlanCycles(&plain, request);
+  ASSERT_EQ(a.status, PlanStatus::kOk) << a.reason;
+  ClosestApproach(a, truth, &lateral, &trusting);
+  const int plain_edges = plain.last_counts().predicted_human;
+  MptebConfig config;
+  config.constant_velocity_sample = 0.5;
+  MptebPlanner hedging(Robot(), config);
+  const PlanResult b = PlanCycles(&hedging, request);
+  ASSERT_EQ(b.status, PlanStatus::kOk) << b.reason;
+  ClosestApproach(b, truth, &lateral, &hedged);
+  EXPECT_GT(hedged, trusting + 0.05)
+      << "closest approach to the true walker: trusting " << trusting
+      << " m, hedged " << hedged << " m";
+  EXPECT_GT(hedging.last_counts().predicted_human, plain_edges);
+}
+
 TEST(MptebPlanner, LeavesOutPeopleBeyondTheRange) {
   MptebConfig config;
   config.people_range = 3.0;
@@ -244,6 +274,12 @@ TEST(MptebConfig, ReadsTheMptebSectionAndRejectsBadKeys) {
   EXPECT_DOUBLE_EQ(params.mpteb.delta_mp, 2.0);
   EXPECT_EQ(params.mpteb.Side(), -1);
   EXPECT_DOUBLE_EQ(params.mpteb.class_meeting_horizon, 0.0);  // default
+  EXPECT_DOUBLE_EQ(params.mpteb.constant_velocity_sample, 0.0);  // default
+  EXPECT_DOUBLE_EQ(
+      ReadPlannerParams(YAML::Load("mpteb: {constant_velocity_sample: 0.3}\n"),
+                        "p.yaml")
+          .mpteb.constant_velocity_sample,
+      0.3);
   EXPECT_DOUBLE_EQ(
       ReadPlannerParams(YAML::Load("mpteb: {class_meeting_horizon: 6}\n"),
                         "p.yaml")
@@ -265,6 +301,9 @@ TEST(MptebConfig, ReadsTheMptebSectionAndRejectsBadKeys) {
   const std::string horizon = message("mpteb: {class_meeting_horizon: -1}\n");
   EXPECT_NE(horizon.find("mpteb.class_meeting_horizon"), std::string::npos)
       << horizon;
+  const std::string share = message("mpteb: {constant_velocity_sample: 1}\n");
+  EXPECT_NE(share.find("mpteb.constant_velocity_sample"), std::string::npos)
+      << share;
   const std::string side = message("mpteb: {traffic_side: up}\n");
   EXPECT_NE(side.find("right"), std::string::npos) << side;
   const std::string order =
