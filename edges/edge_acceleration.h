@@ -68,6 +68,40 @@ void WritePenaltyJacobians(double slope_0, const double* da, double slope_1,
   }
 }
 
+// The hand-written evaluation of the start and goal terms (their functors'
+// Evaluate): a = (v - v_ref) / dT and alpha = (omega - omega_ref) / dT at
+// the start, (v_ref - v) / dT and (omega_ref - omega) / dT at the goal, with
+// the derivatives the Jets form (v - v_ref: dv; v_ref - v: 0 - dv).
+inline void EvaluateBoundaryAcceleration(const AccelerationLimits& limits,
+                                         bool at_goal, double v_ref,
+                                         double omega_ref,
+                                         double const* const* parameters,
+                                         double* residual, double** jacobians) {
+  using D = BandVelocityDerivatives;
+  D d;
+  const double dt = parameters[2][0];
+  BandVelocitiesWithDerivatives(parameters[0], parameters[1], dt, &d);
+  const double dt_d[D::kCount] = {0, 0, 0, 0, 0, 0, 1};
+  double v_d[D::kCount], omega_d[D::kCount];
+  for (int i = 0; i < D::kCount; ++i) {
+    v_d[i] = at_goal ? 0.0 - d.dv[i] : d.dv[i];
+    omega_d[i] = at_goal ? 0.0 - d.domega[i] : d.domega[i];
+  }
+  double a_d[D::kCount], alpha_d[D::kCount];
+  const double a = JetQuotient<D::kCount>(at_goal ? v_ref - d.v : d.v - v_ref,
+                                          v_d, dt, dt_d, a_d);
+  const double alpha = JetQuotient<D::kCount>(
+      at_goal ? omega_ref - d.omega : d.omega - omega_ref, omega_d, dt, dt_d,
+      alpha_d);
+  const double eps = limits.penalty_epsilon;
+  residual[0] = PenaltyBoundToInterval(a, limits.acc_lim_x, eps);
+  residual[1] = PenaltyBoundToInterval(alpha, limits.acc_lim_theta, eps);
+  WritePenaltyJacobians<3, 3, 1>(
+      PenaltyBoundToIntervalSlope(a, limits.acc_lim_x, eps), a_d,
+      PenaltyBoundToIntervalSlope(alpha, limits.acc_lim_theta, eps), alpha_d,
+      jacobians);
+}
+
 }  // namespace internal
 
 // Acceleration limits over three consecutive band poses (teb's
@@ -239,23 +273,9 @@ struct AccelerationStartCost {
           2, ceres::internal::StaticParameterDims<3, 3, 1>>(
           *this, parameters, 2, residual, jacobians);
     }
-    using D = BandVelocityDerivatives;
-    D d;
-    const double dt = parameters[2][0];
-    BandVelocitiesWithDerivatives(parameters[0], parameters[1], dt, &d);
-    const double dt_d[D::kCount] = {0, 0, 0, 0, 0, 0, 1};
-    double a_d[D::kCount], alpha_d[D::kCount];
-    const double a =
-        internal::JetQuotient<D::kCount>(d.v - start_v, d.dv, dt, dt_d, a_d);
-    const double alpha = internal::JetQuotient<D::kCount>(
-        d.omega - start_omega, d.domega, dt, dt_d, alpha_d);
-    const double eps = limits.penalty_epsilon;
-    residual[0] = PenaltyBoundToInterval(a, limits.acc_lim_x, eps);
-    residual[1] = PenaltyBoundToInterval(alpha, limits.acc_lim_theta, eps);
-    internal::WritePenaltyJacobians<3, 3, 1>(
-        PenaltyBoundToIntervalSlope(a, limits.acc_lim_x, eps), a_d,
-        PenaltyBoundToIntervalSlope(alpha, limits.acc_lim_theta, eps), alpha_d,
-        jacobians);
+    internal::EvaluateBoundaryAcceleration(limits, /*at_goal=*/false, start_v,
+                                           start_omega, parameters, residual,
+                                           jacobians);
     return true;
   }
 };
@@ -332,29 +352,9 @@ struct AccelerationGoalCost {
           2, ceres::internal::StaticParameterDims<3, 3, 1>>(
           *this, parameters, 2, residual, jacobians);
     }
-    using D = BandVelocityDerivatives;
-    D d;
-    const double dt = parameters[2][0];
-    BandVelocitiesWithDerivatives(parameters[0], parameters[1], dt, &d);
-    const double dt_d[D::kCount] = {0, 0, 0, 0, 0, 0, 1};
-    // goal - v: derivatives 0 - dv, as the Jet subtracts.
-    double minus_v_d[D::kCount], minus_omega_d[D::kCount];
-    for (int i = 0; i < D::kCount; ++i) {
-      minus_v_d[i] = 0.0 - d.dv[i];
-      minus_omega_d[i] = 0.0 - d.domega[i];
-    }
-    double a_d[D::kCount], alpha_d[D::kCount];
-    const double a = internal::JetQuotient<D::kCount>(goal_v - d.v, minus_v_d,
-                                                      dt, dt_d, a_d);
-    const double alpha = internal::JetQuotient<D::kCount>(
-        goal_omega - d.omega, minus_omega_d, dt, dt_d, alpha_d);
-    const double eps = limits.penalty_epsilon;
-    residual[0] = PenaltyBoundToInterval(a, limits.acc_lim_x, eps);
-    residual[1] = PenaltyBoundToInterval(alpha, limits.acc_lim_theta, eps);
-    internal::WritePenaltyJacobians<3, 3, 1>(
-        PenaltyBoundToIntervalSlope(a, limits.acc_lim_x, eps), a_d,
-        PenaltyBoundToIntervalSlope(alpha, limits.acc_lim_theta, eps), alpha_d,
-        jacobians);
+    internal::EvaluateBoundaryAcceleration(limits, /*at_goal=*/true, goal_v,
+                                           goal_omega, parameters, residual,
+                                           jacobians);
     return true;
   }
 };
