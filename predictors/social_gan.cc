@@ -648,6 +648,11 @@ SocialGanPredictor::SocialGanPredictor(const SganModelFile& model,
                                        const std::string& name,
                                        const Options& options) {
   CheckTensors(model.generator, GeneratorShapes(model.config), name, "tensors");
+  // FastGenerator folds the weights with BLAS products (mm, mv): under the
+  // lock like every other torch computation of the predictor, so that a
+  // predictor built while another one predicts (a new episode beside a
+  // running one) does not run serial OpenBLAS in two threads at once.
+  const std::unique_lock<std::mutex> blas = sgan::LockBlasIfUnsafe();
   SetThreads(options);
   impl_ = std::make_unique<Impl>(model, name);
 }

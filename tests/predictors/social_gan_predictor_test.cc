@@ -267,6 +267,57 @@ TEST(SocialGanPredictorTest, ConcurrentPredictorsGiveTheSameFutures) {
       << "largest difference " << max_difference[1] << " m";
 }
 
+// A predictor built while another predicts: building one folds the weights
+// with BLAS products (FastGenerator), which must not run beside the other's
+// inference (serial OpenBLAS).  Both the running predictor's futures and
+// the new predictors' must be the single-threaded ones.  (Added after one
+// non-finite robot prediction in one `mpteb table --jobs 2` episode, not
+// reproduced since; this test passed 30 times before the constructor took
+// the lock too, so it does not show that event's cause.)
+TEST(SocialGanPredictorTest,
+     BuildingAPredictorBesideAPredictingOneChangesNothing) {
+  const PredictorInput input = WalkingPeople();
+  const SganModelFile model =
+      LoadSganModelFile(ModelPath("sgan-20vp-20_zara1_12_model"));
+  constexpr int kCalls = 400;
+  constexpr int kBuilds = 150;
+  std::vector<PredictorOutput> expected;
+  {
+    const SocialGanPredictor predictor(model, "zara1", {});
+    for (int call = 0; call < kCalls; ++call) {
+      expected.push_back(predictor.Predict(input, 20, call));
+    }
+  }
+  auto differs = [&](const PredictorOutput& out, int call) {
+    for (size_t a = 0; a < out.people.size(); ++a) {
+      for (size_t k = 0; k < out.people[a].samples.size(); ++k) {
+        if (out.people[a].samples[k] != expected[call].people[a].samples[k]) {
+          return true;
+        }
+      }
+    }
+    return false;
+  };
+  int running_mismatches = 0;
+  int built_mismatches = 0;
+  std::thread running([&] {
+    const SocialGanPredictor predictor(model, "zara1", {});
+    for (int call = 0; call < kCalls; ++call) {
+      running_mismatches += differs(predictor.Predict(input, 20, call), call);
+    }
+  });
+  std::thread building([&] {
+    for (int b = 0; b < kBuilds; ++b) {
+      const SocialGanPredictor predictor(model, "zara1", {});
+      built_mismatches += differs(predictor.Predict(input, 20, b), b);
+    }
+  });
+  running.join();
+  building.join();
+  EXPECT_EQ(running_mismatches, 0) << "of " << kCalls << " calls";
+  EXPECT_EQ(built_mismatches, 0) << "of " << kBuilds << " new predictors";
+}
+
 // The five models trained by this project (models/sgan/, issue 6) load as
 // generators, and hotel's gives the test figures of models/sgan/README.md
 // (the smallest of the scenes that are not eth; ~1.5 s).
