@@ -152,13 +152,9 @@ struct AccelerationCost {
   // operations on its 11 derivatives); autodiff itself with
   // exact_arc_length.
   static constexpr bool kAnalyticJacobian = true;
+  bool AnalyticJacobianApplies() const { return !limits.exact_arc_length; }
   bool Evaluate(double const* const* parameters, double* residual,
                 double** jacobians) const {
-    if (limits.exact_arc_length) {
-      return ceres::internal::AutoDifferentiate<
-          2, ceres::internal::StaticParameterDims<3, 3, 3, 1, 1>>(
-          *this, parameters, 2, residual, jacobians);
-    }
     using D = BandVelocityDerivatives;
     D d1;
     D d2;
@@ -266,13 +262,9 @@ struct AccelerationStartCost {
 
   // As AccelerationCost::Evaluate.
   static constexpr bool kAnalyticJacobian = true;
+  bool AnalyticJacobianApplies() const { return !limits.exact_arc_length; }
   bool Evaluate(double const* const* parameters, double* residual,
                 double** jacobians) const {
-    if (limits.exact_arc_length) {
-      return ceres::internal::AutoDifferentiate<
-          2, ceres::internal::StaticParameterDims<3, 3, 1>>(
-          *this, parameters, 2, residual, jacobians);
-    }
     internal::EvaluateBoundaryAcceleration(limits, /*at_goal=*/false, start_v,
                                            start_omega, parameters, residual,
                                            jacobians);
@@ -345,13 +337,9 @@ struct AccelerationGoalCost {
 
   // As AccelerationCost::Evaluate.
   static constexpr bool kAnalyticJacobian = true;
+  bool AnalyticJacobianApplies() const { return !limits.exact_arc_length; }
   bool Evaluate(double const* const* parameters, double* residual,
                 double** jacobians) const {
-    if (limits.exact_arc_length) {
-      return ceres::internal::AutoDifferentiate<
-          2, ceres::internal::StaticParameterDims<3, 3, 1>>(
-          *this, parameters, 2, residual, jacobians);
-    }
     internal::EvaluateBoundaryAcceleration(limits, /*at_goal=*/true, goal_v,
                                            goal_omega, parameters, residual,
                                            jacobians);

@@ -44,6 +44,7 @@ struct KinematicsDiffDriveCost {
   // forms it (a derivative of f * g is f * g' + f' * g, structurally zero
   // terms left out), so equal to autodiff's bit for bit.
   static constexpr bool kAnalyticJacobian = true;
+  bool AnalyticJacobianApplies() const { return true; }
   bool Evaluate(double const* const* parameters, double* residual,
                 double** jacobians) const {
     const double* pose1 = parameters[0];

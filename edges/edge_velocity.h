@@ -66,13 +66,9 @@ struct VelocityCost {
   // The same with its Jacobians by hand, equal to autodiff's bit for bit
   // (BandVelocitiesWithDerivatives); autodiff itself with exact_arc_length.
   static constexpr bool kAnalyticJacobian = true;
+  bool AnalyticJacobianApplies() const { return !limits.exact_arc_length; }
   bool Evaluate(double const* const* parameters, double* residual,
                 double** jacobians) const {
-    if (limits.exact_arc_length) {
-      return ceres::internal::AutoDifferentiate<
-          2, ceres::internal::StaticParameterDims<3, 3, 1>>(
-          *this, parameters, 2, residual, jacobians);
-    }
     using D = BandVelocityDerivatives;
     D d;
     BandVelocitiesWithDerivatives(parameters[0], parameters[1],

@@ -136,9 +136,9 @@ class EdgeBase {
                                   double const* const* parameters,
                                   double* residuals, double** jacobians) const;
 
-  // True when EvaluateWeighted takes its Jacobians from the functor's
-  // hand-written derivatives instead of autodiff (see Edge<>); the tests
-  // compare the two.
+  // True when the functor gives hand-written derivatives that
+  // EvaluateWeighted takes instead of autodiff wherever they apply (see
+  // Edge<>); the tests compare the two.
   virtual bool HasAnalyticJacobian() const { return false; }
 
   // e at the vertices' current values.
@@ -263,6 +263,8 @@ struct EdgeStorage {
 //
 // A functor on the solver's hot path may also give its derivatives by hand:
 //   static constexpr bool kAnalyticJacobian = true;
+//   bool AnalyticJacobianApplies() const;  // else autodiff, e.g. for a mode
+//                                          // the hand-written path lacks
 //   bool Evaluate(double const* const* parameters, double* residuals,
 //                 double** jacobians) const;
 // giving the error and its Jacobians (row-major, one per vertex; a null
@@ -329,24 +331,27 @@ class Edge
                                                      residuals);
     }
     if constexpr (internal::HasAnalyticJacobian<Functor>::value) {
-      if (!functor_.Evaluate(parameters, residuals, jacobians)) return false;
-      // As BorrowedWeightedFunctor: row i times sqrt(w_i).
-      constexpr int kDimensions[] = {VertexTypes::kDimension...};
-      for (int i = 0; i < kNumResiduals; ++i) residuals[i] *= sqrt_weights[i];
-      for (int k = 0; k < static_cast<int>(sizeof...(VertexTypes)); ++k) {
-        double* jacobian = jacobians[k];
-        if (jacobian == nullptr) continue;
+      if (functor_.AnalyticJacobianApplies()) {
+        if (!functor_.Evaluate(parameters, residuals, jacobians)) return false;
+        // As BorrowedWeightedFunctor: row i times sqrt(w_i).
+        constexpr int kDimensions[] = {VertexTypes::kDimension...};
         for (int i = 0; i < kNumResiduals; ++i) {
-          for (int c = 0; c < kDimensions[k]; ++c) {
-            jacobian[i * kDimensions[k] + c] *= sqrt_weights[i];
+          residuals[i] *= sqrt_weights[i];
+        }
+        for (int k = 0; k < static_cast<int>(sizeof...(VertexTypes)); ++k) {
+          double* jacobian = jacobians[k];
+          if (jacobian == nullptr) continue;
+          for (int i = 0; i < kNumResiduals; ++i) {
+            for (int c = 0; c < kDimensions[k]; ++c) {
+              jacobian[i * kDimensions[k] + c] *= sqrt_weights[i];
+            }
           }
         }
+        return true;
       }
-      return true;
-    } else {
-      return ceres::internal::AutoDifferentiate<kNumResiduals, Dims>(
-          weighted, parameters, kNumResiduals, residuals, jacobians);
     }
+    return ceres::internal::AutoDifferentiate<kNumResiduals, Dims>(
+        weighted, parameters, kNumResiduals, residuals, jacobians);
   }
 
   bool HasAnalyticJacobian() const override {

@@ -52,6 +52,7 @@ class OnePoseEdge final : public Edge<Cost, 1, VertexPose> {
 template <bool kRounded>
 struct ThirdCost {
   static constexpr bool kAnalyticJacobian = true;
+  bool AnalyticJacobianApplies() const { return true; }
   template <typename T>
   bool operator()(const T* const pose, T* residual) const {
     residual[0] = pose[0] / T(3.0);
