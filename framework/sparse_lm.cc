@@ -43,7 +43,8 @@ struct Block {
   int tangent = 0;
   int ambient = 0;
   // Offset in plus_jacobians_ of the block's ambient x tangent PlusJacobian
-  // (row-major, at the current point); unused when plus_identity.
+  // (row-major, at the current point); none for an identity_manifold, unused
+  // when plus_identity.
   int plus_offset = 0;
   bool plus_identity = true;
   // No manifold, or an IdentityPlusJacobianManifold: plus_identity always.
@@ -670,7 +671,7 @@ void SparseLmSolver::BuildPattern() {
   int plus_size = 0;
   for (Block& block : blocks_) {
     block.plus_offset = plus_size;
-    if (block.vertex->manifold() != nullptr) {
+    if (!block.identity_manifold) {
       plus_size += block.ambient * block.tangent;
     }
   }
