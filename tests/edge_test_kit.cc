@@ -28,6 +28,43 @@ std::string DescribeValues(const EdgeBase& edge) {
   return out.str();
 }
 
+// sqrt(w_i) of the edge's weights (scale 1), as EvaluateWeighted takes them.
+std::vector<double> SqrtWeights(const EdgeBase& edge) {
+  std::vector<double> sqrt_weights;
+  for (double w : edge.weights()) sqrt_weights.push_back(std::sqrt(w));
+  return sqrt_weights;
+}
+
+std::vector<const double*> ParameterPointers(const EdgeBase& edge) {
+  std::vector<const double*> parameters;
+  for (const VertexBase* v : edge.vertices()) parameters.push_back(v->data());
+  return parameters;
+}
+
+// Storage for one evaluation of the edge: its residuals and one Jacobian
+// block per vertex (row-major), every entry set to `fill`.
+struct Evaluation {
+  Evaluation(const EdgeBase& edge, double fill)
+      : residuals(edge.NumResiduals(), fill) {
+    for (int size : edge.ParameterBlockSizes()) {
+      blocks.emplace_back(edge.NumResiduals() * size, fill);
+      pointers.push_back(blocks.back().data());
+    }
+  }
+  Evaluation(const Evaluation&) = delete;
+  Evaluation& operator=(const Evaluation&) = delete;
+
+  void FillBlocks(double value) {
+    for (std::vector<double>& block : blocks) {
+      std::fill(block.begin(), block.end(), value);
+    }
+  }
+
+  std::vector<double> residuals;
+  std::vector<std::vector<double>> blocks;
+  std::vector<double*> pointers;  // into blocks
+};
+
 }  // namespace
 
 ::testing::AssertionResult JacobiansMatchNumeric(
@@ -114,18 +151,12 @@ std::string DescribeValues(const EdgeBase& edge) {
 ::testing::AssertionResult ErrorAndJacobiansFinite(const EdgeBase& edge) {
   std::unique_ptr<ceres::CostFunction> cost = edge.MakeErrorFunction();
   const int num_residuals = cost->num_residuals();
-  const std::vector<int32_t>& sizes = cost->parameter_block_sizes();
-  std::vector<const double*> parameters;
-  for (const VertexBase* v : edge.vertices()) parameters.push_back(v->data());
-  std::vector<double> residuals(num_residuals);
-  std::vector<std::vector<double>> jacobians(sizes.size());
-  std::vector<double*> jacobian_ptrs;
-  for (size_t i = 0; i < sizes.size(); ++i) {
-    jacobians[i].resize(num_residuals * sizes[i]);
-    jacobian_ptrs.push_back(jacobians[i].data());
-  }
-  if (!cost->Evaluate(parameters.data(), residuals.data(),
-                      jacobian_ptrs.data())) {
+  const std::vector<const double*> parameters = ParameterPointers(edge);
+  Evaluation evaluation(edge, 0.0);
+  const std::vector<double>& residuals = evaluation.residuals;
+  const std::vector<std::vector<double>>& jacobians = evaluation.blocks;
+  if (!cost->Evaluate(parameters.data(), evaluation.residuals.data(),
+                      evaluation.pointers.data())) {
     return ::testing::AssertionFailure()
            << DescribeValues(edge) << ": evaluation failed";
   }
@@ -155,27 +186,16 @@ std::string DescribeValues(const EdgeBase& edge) {
            << edge.Name() << " has no hand-written Jacobian";
   }
   const int m = edge.NumResiduals();
-  std::vector<double> sqrt_weights;
-  for (double w : edge.weights()) sqrt_weights.push_back(std::sqrt(w));
-  const std::vector<int> sizes = edge.ParameterBlockSizes();
-  std::vector<const double*> parameters;
-  for (const VertexBase* v : edge.vertices()) parameters.push_back(v->data());
-  std::vector<std::vector<double>> analytic(sizes.size()),
-      autodiff(sizes.size());
-  std::vector<double*> analytic_ptrs, autodiff_ptrs;
-  for (size_t k = 0; k < sizes.size(); ++k) {
-    analytic[k].assign(m * sizes[k], std::nan(""));
-    autodiff[k].assign(m * sizes[k], std::nan(""));
-    analytic_ptrs.push_back(analytic[k].data());
-    autodiff_ptrs.push_back(autodiff[k].data());
-  }
-  std::vector<double> analytic_r(m, std::nan("")), autodiff_r(m, std::nan(""));
-  const bool analytic_ok =
-      edge.EvaluateWeighted(sqrt_weights.data(), parameters.data(),
-                            analytic_r.data(), analytic_ptrs.data());
+  const std::vector<double> sqrt_weights = SqrtWeights(edge);
+  const std::vector<const double*> parameters = ParameterPointers(edge);
+  Evaluation analytic(edge, std::nan(""));
+  Evaluation autodiff(edge, std::nan(""));
+  const bool analytic_ok = edge.EvaluateWeighted(
+      sqrt_weights.data(), parameters.data(), analytic.residuals.data(),
+      analytic.pointers.data());
   const std::unique_ptr<ceres::CostFunction> cost = edge.MakeCostFunction();
-  const bool autodiff_ok = cost->Evaluate(parameters.data(), autodiff_r.data(),
-                                          autodiff_ptrs.data());
+  const bool autodiff_ok = cost->Evaluate(
+      parameters.data(), autodiff.residuals.data(), autodiff.pointers.data());
   if (analytic_ok != autodiff_ok) {
     return ::testing::AssertionFailure()
            << DescribeValues(edge) << ": hand-written evaluation "
@@ -190,18 +210,18 @@ std::string DescribeValues(const EdgeBase& edge) {
     return ::testing::AssertionFailure() << out.str();
   };
   for (int i = 0; i < m; ++i) {
-    if (!(analytic_r[i] == autodiff_r[i])) {
-      return differ(("residual " + std::to_string(i)).c_str(), analytic_r[i],
-                    autodiff_r[i]);
+    if (!(analytic.residuals[i] == autodiff.residuals[i])) {
+      return differ(("residual " + std::to_string(i)).c_str(),
+                    analytic.residuals[i], autodiff.residuals[i]);
     }
   }
-  for (size_t k = 0; k < sizes.size(); ++k) {
-    for (size_t c = 0; c < analytic[k].size(); ++c) {
-      if (!(analytic[k][c] == autodiff[k][c])) {
+  for (size_t k = 0; k < analytic.blocks.size(); ++k) {
+    for (size_t c = 0; c < analytic.blocks[k].size(); ++c) {
+      if (!(analytic.blocks[k][c] == autodiff.blocks[k][c])) {
         return differ(("Jacobian block " + std::to_string(k) + " entry " +
                        std::to_string(c))
                           .c_str(),
-                      analytic[k][c], autodiff[k][c]);
+                      analytic.blocks[k][c], autodiff.blocks[k][c]);
       }
     }
   }
@@ -226,40 +246,36 @@ std::string DescribeValues(const EdgeBase& edge) {
                                             const VertexSampler& sampler,
                                             int num_points, unsigned seed) {
   const int m = edge.NumResiduals();
-  std::vector<double> sqrt_weights;
-  for (double w : edge.weights()) sqrt_weights.push_back(std::sqrt(w));
-  const std::vector<int> sizes = edge.ParameterBlockSizes();
-  std::vector<const double*> parameters;
-  for (const VertexBase* v : edge.vertices()) parameters.push_back(v->data());
+  const std::vector<double> sqrt_weights = SqrtWeights(edge);
+  const std::vector<const double*> parameters = ParameterPointers(edge);
   // Full evaluation, and Linearize's into storage pre-filled with NaN so
   // that a Jacobian it should have written and did not shows.
-  std::vector<std::vector<double>> full(sizes.size()), lin(sizes.size());
-  std::vector<double*> full_ptrs, lin_ptrs;
-  for (size_t k = 0; k < sizes.size(); ++k) {
-    full[k].resize(m * sizes[k]);
-    lin[k].resize(m * sizes[k]);
-    full_ptrs.push_back(full[k].data());
-    lin_ptrs.push_back(lin[k].data());
-  }
-  std::vector<double> full_r(m), lin_r(m);
+  Evaluation full_evaluation(edge, 0.0);
+  Evaluation lin_evaluation(edge, 0.0);
+  std::vector<std::vector<double>>& full = full_evaluation.blocks;
+  std::vector<std::vector<double>>& lin = lin_evaluation.blocks;
+  std::vector<double>& full_r = full_evaluation.residuals;
+  std::vector<double>& lin_r = lin_evaluation.residuals;
   std::mt19937 rng(seed);
   int zero = 0;
   int active = 0;
   for (int p = 0; p < num_points; ++p) {
     sampler(edge.vertices().ToVector(), &rng);
     if (!edge.EvaluateWeighted(sqrt_weights.data(), parameters.data(),
-                               full_r.data(), full_ptrs.data())) {
+                               full_r.data(),
+                               full_evaluation.pointers.data())) {
       return ::testing::AssertionFailure()
              << DescribeValues(edge) << ": evaluation failed";
     }
-    for (auto& j : lin) std::fill(j.begin(), j.end(), std::nan(""));
-    const EdgeBase::Linearization done = edge.Linearize(
-        sqrt_weights.data(), parameters.data(), lin_r.data(), lin_ptrs.data());
+    lin_evaluation.FillBlocks(std::nan(""));
+    const EdgeBase::Linearization done =
+        edge.Linearize(sqrt_weights.data(), parameters.data(), lin_r.data(),
+                       lin_evaluation.pointers.data());
     bool all_zero = true;
     for (int i = 0; i < m; ++i) all_zero = all_zero && full_r[i] == 0.0;
     if (all_zero) {
       ++zero;
-      for (size_t k = 0; k < sizes.size(); ++k) {
+      for (size_t k = 0; k < full.size(); ++k) {
         for (size_t c = 0; c < full[k].size(); ++c) {
           if (full[k][c] != 0.0) {
             return ::testing::AssertionFailure()
@@ -284,7 +300,7 @@ std::string DescribeValues(const EdgeBase& edge) {
              << DescribeValues(edge)
              << ": Linearize's residuals differ from EvaluateWeighted's";
     }
-    for (size_t k = 0; k < sizes.size(); ++k) {
+    for (size_t k = 0; k < full.size(); ++k) {
       if (std::memcmp(full[k].data(), lin[k].data(),
                       full[k].size() * sizeof(double)) != 0) {
         return ::testing::AssertionFailure()
