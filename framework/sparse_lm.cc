@@ -5,6 +5,7 @@
 #include <limits>
 #include <memory>
 #include <string>
+#include <typeinfo>
 #include <utility>
 #include <vector>
 
@@ -237,9 +238,20 @@ class SparseLmSolver {
  private:
   void Reset();
   void BuildTerms();
+  // True if the terms and blocks BuildTerms() found have the structure of
+  // the previous solve on this thread (StructureKey() unchanged), whose
+  // ordering and pattern are then still valid; stores the new key if not.
+  bool SameStructureAsBefore();
   // Renumbers the blocks in reverse Cuthill-McKee order.
   void OrderBlocks();
+  // Renumbers the blocks in the order OrderBlocks() found last.
+  void ApplyOrder();
   void BuildPattern();
+  // Term::first_pair for terms with the structure BuildPattern() saw last.
+  void AssignTermPairs();
+  // The per-solve arrays sized for the terms and blocks (and the blocks'
+  // PlusJacobian offsets).
+  void SizeScratch();
   // Cost at the vertices' current values (and, with `linearize`, J^T J into
   // values_ and J^T r into gradient_).  False if any edge could not be
   // evaluated or gave a non-finite value.
@@ -330,19 +342,44 @@ class SparseLmSolver {
   std::vector<int> column_begin_;
   std::vector<int> outer_;
   std::vector<int> inner_;
+  // What OrderBlocks() and BuildPattern() depend on: the number of terms,
+  // each term's vertex count and block per vertex (in BuildTerms'
+  // numbering, -1 fixed), each block's ambient and tangent sizes and
+  // identity_manifold.  Their results (order_, pairs_, slots_, term_pairs_,
+  // the bandwidth, the matrix pattern, ldlt_'s analysis) are functions of
+  // it alone, so a solve with the key of the one before reuses them: a TEB
+  // planning call rebuilds the same graph in most outer iterations.
+  std::vector<int> structure_key_;
+  std::vector<int> candidate_key_;
+  bool has_structure_ = false;
 };
 
 void SparseLmSolver::Reset() {
   blocks_.clear();
   terms_.clear();
-  pairs_.clear();
   parameters_.clear();
   vertex_blocks_.clear();
-  term_pairs_.clear();
   sqrt_weights_.clear();
   num_parameters_ = 0;
   max_residuals_ = 0;
-  analyzed_ = false;
+}
+
+bool SparseLmSolver::SameStructureAsBefore() {
+  std::vector<int>& key = candidate_key_;
+  key.clear();
+  key.push_back(static_cast<int>(terms_.size()));
+  for (const Term& term : terms_) key.push_back(term.num_vertices);
+  key.insert(key.end(), vertex_blocks_.begin(), vertex_blocks_.end());
+  key.push_back(static_cast<int>(blocks_.size()));
+  for (const Block& block : blocks_) {
+    key.push_back(block.ambient);
+    key.push_back(block.tangent);
+    key.push_back(block.identity_manifold ? 1 : 0);
+  }
+  if (has_structure_ && key == structure_key_) return true;
+  structure_key_.swap(key);
+  has_structure_ = true;
+  return false;
 }
 
 void SparseLmSolver::BuildTerms() {
@@ -353,6 +390,10 @@ void SparseLmSolver::BuildTerms() {
   block_of.assign(max_id + 1, -1);
   terms_.reserve(graph_->NumEdges());
   sqrt_weights_.reserve(3 * graph_->NumEdges());
+  constexpr int kCastCache = 4;
+  const std::type_info* cast_types[kCastCache];
+  bool cast_identity[kCastCache];
+  int num_cast_types = 0;
   for (const auto& edge : graph_->edges()) {
     const char* name = edge->Name();
     if (config_ != nullptr && !config_->Enabled(name)) continue;
@@ -384,10 +425,31 @@ void SparseLmSolver::BuildTerms() {
                                                  : v->manifold()->TangentSize();
         CHECK_LE(block.ambient, kMaxAmbient) << name << ": vertex too large";
         CHECK(!v->HasBounds()) << "bounded vertices are solved by Ceres";
-        block.identity_manifold =
-            v->manifold() == nullptr ||
-            dynamic_cast<const IdentityPlusJacobianManifold*>(v->manifold()) !=
+        // The cast's answer depends on the manifold's dynamic type alone:
+        // one dynamic_cast per type met (a band alternates two), not per
+        // vertex.
+        const ceres::Manifold* manifold = v->manifold();
+        if (manifold == nullptr) {
+          block.identity_manifold = true;
+        } else {
+          const std::type_info* type = &typeid(*manifold);
+          int cached = 0;
+          while (cached < num_cast_types && cast_types[cached] != type) {
+            ++cached;
+          }
+          if (cached == num_cast_types) {
+            const bool identity =
+                dynamic_cast<const IdentityPlusJacobianManifold*>(manifold) !=
                 nullptr;
+            if (num_cast_types < kCastCache) {
+              cast_types[num_cast_types] = type;
+              cast_identity[num_cast_types++] = identity;
+            }
+            block.identity_manifold = identity;
+          } else {
+            block.identity_manifold = cast_identity[cached];
+          }
+        }
         block.offset = num_parameters_;
         num_parameters_ += block.tangent;
         blocks_.push_back(std::move(block));
@@ -500,7 +562,27 @@ void SparseLmSolver::OrderBlocks() {
     }
   }
   std::reverse(order.begin(), order.end());
+  ApplyOrder();
 
+  // The adjacency in the new numbering, each list sorted.
+  const std::vector<int>& new_index = new_index_;
+  neighbours_first_.assign(num_blocks + 1, 0);
+  neighbours_.clear();
+  neighbours_.reserve(adjacency.size());
+  for (int i = 0; i < num_blocks; ++i) {
+    const int old = order[i];
+    const size_t begin = neighbours_.size();
+    for (int e = adjacency_first[old]; e < adjacency_first[old + 1]; ++e) {
+      neighbours_.push_back(new_index[adjacency[e]]);
+    }
+    std::sort(neighbours_.begin() + begin, neighbours_.end());
+    neighbours_first_[i + 1] = static_cast<int>(neighbours_.size());
+  }
+}
+
+void SparseLmSolver::ApplyOrder() {
+  const int num_blocks = static_cast<int>(blocks_.size());
+  const std::vector<int>& order = order_;
   std::vector<int>& new_index = new_index_;
   new_index.resize(num_blocks);
   std::vector<Block>& reordered = reordered_;
@@ -515,19 +597,6 @@ void SparseLmSolver::OrderBlocks() {
   blocks_.swap(reordered);
   for (int& b : vertex_blocks_) {
     if (b >= 0) b = new_index[b];
-  }
-  // The adjacency in the new numbering, each list sorted.
-  neighbours_first_.assign(num_blocks + 1, 0);
-  neighbours_.clear();
-  neighbours_.reserve(adjacency.size());
-  for (int i = 0; i < num_blocks; ++i) {
-    const int old = order[i];
-    const size_t begin = neighbours_.size();
-    for (int e = adjacency_first[old]; e < adjacency_first[old + 1]; ++e) {
-      neighbours_.push_back(new_index[adjacency[e]]);
-    }
-    std::sort(neighbours_.begin() + begin, neighbours_.end());
-    neighbours_first_[i + 1] = static_cast<int>(neighbours_.size());
   }
 }
 
@@ -634,6 +703,7 @@ void SparseLmSolver::BuildPattern() {
     CHECK(lo < column_begin[col + 1] && pairs_[lo].row_block == row);
     return lo;
   };
+  term_pairs_.clear();
   for (Term& term : terms_) {
     term.first_pair = static_cast<int>(term_pairs_.size());
     const int* blocks = vertex_blocks_.data() + term.first_vertex;
@@ -647,6 +717,24 @@ void SparseLmSolver::BuildPattern() {
       }
     }
   }
+}
+
+void SparseLmSolver::AssignTermPairs() {
+  // BuildPattern's loop over the terms without the lookups: each term's
+  // pairs are those of its free vertices (k, l) with block k <= block l,
+  // stored term after term.
+  int next = 0;
+  for (Term& term : terms_) {
+    term.first_pair = next;
+    const int* blocks = vertex_blocks_.data() + term.first_vertex;
+    int free = 0;
+    for (int k = 0; k < term.num_vertices; ++k) free += blocks[k] >= 0;
+    next += free * (free + 1) / 2;
+  }
+  CHECK_EQ(next, static_cast<int>(term_pairs_.size()));
+}
+
+void SparseLmSolver::SizeScratch() {
   gradient_.resize(num_parameters_);
   lm_diagonal_.resize(num_parameters_);
   scale_.resize(num_parameters_);
@@ -1021,8 +1109,16 @@ OptimizerResult SparseLmSolver::Solve(const OptimizerOptions& options,
     result.message = "no enabled edges: nothing to optimise";
     return result;
   }
-  OrderBlocks();
-  BuildPattern();
+  if (SameStructureAsBefore()) {
+    result.structure_reused = true;
+    ApplyOrder();
+    AssignTermPairs();
+  } else {
+    analyzed_ = false;
+    OrderBlocks();
+    BuildPattern();
+  }
+  SizeScratch();
   int ambient_total = 0;
   for (const Block& block : blocks_) ambient_total += block.ambient;
   backup_.resize(ambient_total);

@@ -390,6 +390,72 @@ TEST(SparseLm, ASolveAfterOthersGivesAFreshSolvesNumbers) {
   }
 }
 
+TEST(SparseLm, ReusesTheStructureOfTheSolveBeforeExactly) {
+  // A solve whose terms and blocks have the structure of the one before on
+  // its thread reuses that one's ordering and J^T J pattern: its numbers
+  // must be a fresh solver's, and a graph of another structure with the
+  // same counts (one edge's vertices swapped, one vertex fixed) must not
+  // reuse it.
+  // BuildKinematicChain shifted sideways, plus one more kinematics edge
+  // (on poses 4 and 5, or 5 and 4), optionally with pose 3 fixed.
+  auto band = [](double shift, bool swapped, bool fixed) {
+    return [=](Graph* g) {
+      BuildKinematicChain(g);
+      std::vector<VertexPose*> poses;
+      for (const auto& v : g->vertices()) {
+        if (auto* pose = dynamic_cast<VertexPose*>(v.get())) {
+          pose->data()[1] += shift;
+          poses.push_back(pose);
+        }
+      }
+      if (fixed) poses[3]->set_fixed(true);
+      g->AddEdge<EdgeKinematicsDiffDrive>(poses[swapped ? 5 : 4],
+                                          poses[swapped ? 4 : 5])
+          ->SetWeights({100.0, 1.0});
+    };
+  };
+  auto star = [](double shift) {
+    return [=](Graph* g) {
+      BuildStar(g, 25);
+      for (const auto& v : g->vertices()) v->data()[0] += shift;
+    };
+  };
+  struct Step {
+    std::function<void(Graph*)> build;
+    bool reused;
+  };
+  const std::vector<Step> steps = {
+      {band(0.0, false, false), false},
+      {band(0.05, false, false), true},
+      {band(0.05, true, false), false},
+      {band(0.1, false, false), false},
+      {band(-0.05, false, false), true},
+      {band(0.0, false, true), false},
+      {star(0.0), false},
+      {star(0.3), true},
+      {band(0.0, false, false), false},
+  };
+  for (size_t i = 0; i < steps.size(); ++i) {
+    Solved fresh;
+    std::thread own([&] {
+      fresh = SolveWith(Backend::kSparseLm, Iterations(6), steps[i].build);
+    });
+    own.join();
+    const Solved solved =
+        SolveWith(Backend::kSparseLm, Iterations(6), steps[i].build);
+    ASSERT_TRUE(solved.result.usable()) << "step " << i;
+    EXPECT_FALSE(fresh.result.structure_reused) << "step " << i;
+    EXPECT_EQ(solved.result.structure_reused, steps[i].reused) << "step " << i;
+    EXPECT_EQ(solved.result.linear_solver, fresh.result.linear_solver);
+    EXPECT_EQ(solved.values, fresh.values) << "step " << i;
+    EXPECT_EQ(solved.result.final_cost, fresh.result.final_cost)
+        << "step " << i;
+    EXPECT_EQ(solved.result.summary.num_successful_steps,
+              fresh.result.summary.num_successful_steps)
+        << "step " << i;
+  }
+}
+
 TEST(SparseLm, GraphsWithoutWorkAreNotErrors) {
   // No edges.
   const Solved empty = SolveWith(Backend::kSparseLm, Iterations(5),
