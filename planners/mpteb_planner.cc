@@ -5,6 +5,7 @@
 #include <chrono>
 #include <cmath>
 #include <limits>
+#include <typeinfo>
 
 #include "edges/edge_human_like.h"
 #include "edges/edge_personal_space.h"
@@ -29,8 +30,13 @@ bool Enabled(const SocialContext& c, const char* name, double weight) {
 class HumanPool {
  public:
   explicit HumanPool(Graph* graph) : graph_(graph) {
+    // By exact type (VertexHuman is final): a typeid
+    // comparison, not a dynamic_cast per vertex of the graph (~1% of an
+    // MP-TEB cycle).
     for (const auto& v : graph->vertices()) {
-      if (auto* h = dynamic_cast<VertexHuman*>(v.get())) free_.push_back(h);
+      if (typeid(*v) == typeid(VertexHuman)) {
+        free_.push_back(static_cast<VertexHuman*>(v.get()));
+      }
     }
   }
   VertexHuman* Get(const Eigen::Vector2d& p, int id, double time,

@@ -9,7 +9,7 @@ namespace mpteb {
 // One predicted position (x, y) in metres of one person at one time: the
 // social edges compare it with the band pose at the same time.  It is data
 // for the planner, not a variable, so it is fixed from construction.
-class VertexHuman : public Vertex<2> {
+class VertexHuman final : public Vertex<2> {
  public:
   static constexpr char kTypeName[] = "human";
 
