@@ -71,8 +71,22 @@ struct Term {
   int first_weight = 0;  // sqrt(w_i * scale) in sqrt_weights_
   int first_vertex = 0;
   int num_vertices = 0;
+  // The blocks of its free vertices, in vertex order, in free_blocks_.
+  int first_free = 0;
+  int num_free = 0;
   int first_pair = 0;
 };
+
+// Sorts a short list of ints in place (adjacency lists of a few entries,
+// where std::sort's set-up costs more than the sort).
+inline void SortShort(int* begin, int* end) {
+  for (int* i = begin + 1; i < end; ++i) {
+    const int moving = *i;
+    int* j = i;
+    for (; j > begin && *(j - 1) > moving; --j) *j = *(j - 1);
+    *j = moving;
+  }
+}
 
 // values[slots[c] + r] += sum_i jk(i, r) jl(i, c) for an off-diagonal block
 // of fixed sizes (row-major m x ta and m x tb Jacobians).
@@ -280,6 +294,7 @@ class SparseLmSolver {
   // Per term vertex (see Term).
   std::vector<double*> parameters_;
   std::vector<int> vertex_blocks_;
+  std::vector<int> free_blocks_;  // per term, see Term
   // Scratch ambient Jacobians (m x ambient, row-major) of one term, one
   // per vertex slot, jacobian_stride_ apart; nullptr for fixed vertices.
   std::vector<double*> jacobian_pointers_;
@@ -359,6 +374,7 @@ void SparseLmSolver::Reset() {
   terms_.clear();
   parameters_.clear();
   vertex_blocks_.clear();
+  free_blocks_.clear();
   sqrt_weights_.clear();
   num_parameters_ = 0;
   max_residuals_ = 0;
@@ -457,9 +473,15 @@ void SparseLmSolver::BuildTerms() {
       vertex_blocks_.push_back(index);
     }
     const int* blocks = vertex_blocks_.data() + term.first_vertex;
+    term.first_free = static_cast<int>(free_blocks_.size());
     for (int k = 0; k < term.num_vertices; ++k) {
-      for (int l = k + 1; l < term.num_vertices; ++l) {
-        CHECK(blocks[k] < 0 || blocks[k] != blocks[l])
+      if (blocks[k] >= 0) free_blocks_.push_back(blocks[k]);
+    }
+    term.num_free = static_cast<int>(free_blocks_.size()) - term.first_free;
+    const int* free = free_blocks_.data() + term.first_free;
+    for (int k = 0; k < term.num_free; ++k) {
+      for (int l = k + 1; l < term.num_free; ++l) {
+        CHECK(free[k] != free[l])
             << name << ": the same vertex twice in one edge";
       }
     }
@@ -477,15 +499,14 @@ void SparseLmSolver::OrderBlocks() {
   // with more fill.
   const int num_blocks = static_cast<int>(blocks_.size());
   // Adjacency of the blocks (CSR, duplicates removed).
+  // Only terms on two or more free vertices join blocks.
   std::vector<int>& first = first_;
   first.assign(num_blocks + 1, 0);
   for (const Term& term : terms_) {
-    const int* blocks = vertex_blocks_.data() + term.first_vertex;
-    int free = 0;
-    for (int k = 0; k < term.num_vertices; ++k) free += blocks[k] >= 0;
-    for (int k = 0; k < term.num_vertices; ++k) {
-      if (blocks[k] >= 0) first[blocks[k] + 1] += free - 1;
-    }
+    const int nf = term.num_free;
+    if (nf < 2) continue;
+    const int* free = free_blocks_.data() + term.first_free;
+    for (int k = 0; k < nf; ++k) first[free[k] + 1] += nf - 1;
   }
   for (int b = 0; b < num_blocks; ++b) first[b + 1] += first[b];
   std::vector<int>& raw = raw_;
@@ -493,12 +514,15 @@ void SparseLmSolver::OrderBlocks() {
   std::vector<int>& fill = fill_;
   fill.assign(first.begin(), first.end() - 1);
   for (const Term& term : terms_) {
-    const int* blocks = vertex_blocks_.data() + term.first_vertex;
-    for (int k = 0; k < term.num_vertices; ++k) {
-      if (blocks[k] < 0) continue;
-      for (int l = 0; l < term.num_vertices; ++l) {
-        if (l != k && blocks[l] >= 0) raw[fill[blocks[k]]++] = blocks[l];
+    const int nf = term.num_free;
+    if (nf < 2) continue;
+    const int* free = free_blocks_.data() + term.first_free;
+    for (int k = 0; k < nf; ++k) {
+      int* out = raw.data() + fill[free[k]];
+      for (int l = 0; l < nf; ++l) {
+        if (l != k) *out++ = free[l];
       }
+      fill[free[k]] += nf - 1;
     }
   }
   // Each list sorted and without duplicates: the distinct neighbours are
@@ -518,7 +542,7 @@ void SparseLmSolver::OrderBlocks() {
         adjacency.push_back(raw[e]);
       }
     }
-    std::sort(adjacency.begin() + begin, adjacency.end());
+    SortShort(adjacency.data() + begin, adjacency.data() + adjacency.size());
     adjacency_first[b + 1] = static_cast<int>(adjacency.size());
   }
   auto degree = [&](int b) {
@@ -575,7 +599,8 @@ void SparseLmSolver::OrderBlocks() {
     for (int e = adjacency_first[old]; e < adjacency_first[old + 1]; ++e) {
       neighbours_.push_back(new_index[adjacency[e]]);
     }
-    std::sort(neighbours_.begin() + begin, neighbours_.end());
+    SortShort(neighbours_.data() + begin,
+              neighbours_.data() + neighbours_.size());
     neighbours_first_[i + 1] = static_cast<int>(neighbours_.size());
   }
 }
@@ -598,6 +623,7 @@ void SparseLmSolver::ApplyOrder() {
   for (int& b : vertex_blocks_) {
     if (b >= 0) b = new_index[b];
   }
+  for (int& b : free_blocks_) b = new_index[b];
 }
 
 void SparseLmSolver::BuildPattern() {
@@ -690,6 +716,13 @@ void SparseLmSolver::BuildPattern() {
   auto find_pair = [&](int row, int col) {
     // The diagonal block is its column's last.
     if (row == col) return column_begin[col + 1] - 1;
+    // A column whose rows are consecutive blocks (every column of a band
+    // numbered along it) is indexed directly.
+    const int top = pairs_[column_begin[col]].row_block;
+    if (column_begin[col + 1] - column_begin[col] == col - top + 1) {
+      CHECK(row >= top);
+      return column_begin[col] + (row - top);
+    }
     int lo = column_begin[col];
     int hi = column_begin[col + 1];
     while (lo < hi) {
@@ -706,13 +739,12 @@ void SparseLmSolver::BuildPattern() {
   term_pairs_.clear();
   for (Term& term : terms_) {
     term.first_pair = static_cast<int>(term_pairs_.size());
-    const int* blocks = vertex_blocks_.data() + term.first_vertex;
-    for (int k = 0; k < term.num_vertices; ++k) {
-      const int a = blocks[k];
-      if (a < 0) continue;
-      for (int l = 0; l < term.num_vertices; ++l) {
-        const int b = blocks[l];
-        if (b < 0 || a > b) continue;
+    const int* free = free_blocks_.data() + term.first_free;
+    for (int k = 0; k < term.num_free; ++k) {
+      const int a = free[k];
+      for (int l = 0; l < term.num_free; ++l) {
+        const int b = free[l];
+        if (a > b) continue;
         term_pairs_.push_back(find_pair(a, b));
       }
     }
@@ -726,10 +758,7 @@ void SparseLmSolver::AssignTermPairs() {
   int next = 0;
   for (Term& term : terms_) {
     term.first_pair = next;
-    const int* blocks = vertex_blocks_.data() + term.first_vertex;
-    int free = 0;
-    for (int k = 0; k < term.num_vertices; ++k) free += blocks[k] >= 0;
-    next += free * (free + 1) / 2;
+    next += term.num_free * (term.num_free + 1) / 2;
   }
   CHECK_EQ(next, static_cast<int>(term_pairs_.size()));
 }
