@@ -6,8 +6,8 @@
 # obstacle per person at the full 50: the hypothesis under test is that
 # this is why MP-TEB passes nearer than hteb in multi_persons
 # (paper/README.md, "Why" point 5).  w150_i1.5 is every sample at the full
-# weight.  Table 1's setting on development seeds 101-110, which no table
-# or ablation uses.
+# weight; 70 and 85 were added after the first run.  Table 1's setting on
+# development seeds 101-110, which no table or ablation uses.
 # Run: mpteb experiment experiments/development/human_weight.yaml --out out/dev_human_weight --jobs 2
 name: human_weight
 scenarios: [reverse_direction, multi_persons, corridor, turn_right]
@@ -18,6 +18,8 @@ perceptions: [sim]
 params: ../table1_params.yaml
 variants:
   - {name: w50_i0.5, params: {mpteb: {weight_predicted_human: 50, weight_predicted_human_inflation: 0.5}}}
+  - {name: w70_i0.5, params: {mpteb: {weight_predicted_human: 70, weight_predicted_human_inflation: 0.5}}}
+  - {name: w85_i0.5, params: {mpteb: {weight_predicted_human: 85, weight_predicted_human_inflation: 0.5}}}
   - {name: w100_i0.5, params: {mpteb: {weight_predicted_human: 100, weight_predicted_human_inflation: 0.5}}}
   - {name: w150_i0.5, params: {mpteb: {weight_predicted_human: 150, weight_predicted_human_inflation: 0.5}}}
   - {name: w150_i1.5, params: {mpteb: {weight_predicted_human: 150, weight_predicted_human_inflation: 1.5}}}
