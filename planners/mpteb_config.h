@@ -39,8 +39,9 @@ struct MptebConfig {
   // person's samples gets its share of the weight (their weights sum to
   // 1).  Eleventh session, development seeds 101-110 in Table 1's setting
   // (experiments/development/human_weight.yaml): 100 gives multi_persons
-  // 0.93 m instead of 0.88 m but corridor 2 successes of 10 instead of 7;
-  // 150 is worse in both.  paper/README.md, "Why" point 5.
+  // 0.93 m instead of 0.88 m but corridor 2 successes of 10 instead of 7
+  // (70 and 85 already 3 and 2); 150 is worse in both.  paper/README.md,
+  // "Why" point 5.
   double weight_predicted_human = 50.0;
   double weight_predicted_human_inflation = 0.5;
   double min_human_dist = 0.5;        // m, robot surface to person surface
