@@ -253,7 +253,7 @@ class SparseLmSolver {
   void Reset();
   void BuildTerms();
   // True if the terms and blocks BuildTerms() found have the structure of
-  // the previous solve on this thread (StructureKey() unchanged), whose
+  // the previous solve on this thread (the same structure_key_), whose
   // ordering and pattern are then still valid; stores the new key if not.
   bool SameStructureAsBefore();
   // Renumbers the blocks in reverse Cuthill-McKee order.
@@ -363,7 +363,8 @@ class SparseLmSolver {
   // identity_manifold.  Their results (order_, pairs_, slots_, term_pairs_,
   // the bandwidth, the matrix pattern, ldlt_'s analysis) are functions of
   // it alone, so a solve with the key of the one before reuses them: a TEB
-  // planning call rebuilds the same graph in most outer iterations.
+  // planning call rebuilds the same graph in its later outer iterations
+  // (the third and fourth of the standard scene's four).
   std::vector<int> structure_key_;
   std::vector<int> candidate_key_;
   bool has_structure_ = false;
@@ -498,8 +499,8 @@ void SparseLmSolver::OrderBlocks() {
   // every dT, then every pose).  Other graphs are still solved exactly,
   // with more fill.
   const int num_blocks = static_cast<int>(blocks_.size());
-  // Adjacency of the blocks (CSR, duplicates removed).
-  // Only terms on two or more free vertices join blocks.
+  // Adjacency of the blocks (CSR, duplicates removed); only terms on two
+  // or more free vertices join blocks.
   std::vector<int>& first = first_;
   first.assign(num_blocks + 1, 0);
   for (const Term& term : terms_) {
