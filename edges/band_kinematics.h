@@ -6,6 +6,7 @@
 // these lines in each edge).  Templated for ceres::Jet.
 
 #include <cmath>
+#include <type_traits>
 
 #include "framework/geometry.h"
 
@@ -154,6 +155,47 @@ inline void BandVelocitiesWithDerivatives(const double* pose1,
   out->domega[D::kTheta2] = dt_inverse;
   out->domega[D::kDt] = -out->omega * dt_inverse;
 }
+
+namespace internal {
+
+// f / g of two ceres::Jets with N derivatives df, dg, as ceres::Jet forms
+// it: the value f * (1 / g) and the derivatives (df - value * dg) * (1 / g),
+// into out.  For the acceleration edges' hand-written Jacobians.
+template <int N>
+double JetQuotient(double f, const double* df, double g, const double* dg,
+                   double* out) {
+  const double g_inverse = 1.0 / g;
+  const double value = f * g_inverse;
+  for (int i = 0; i < N; ++i) out[i] = (df[i] - value * dg[i]) * g_inverse;
+  return value;
+}
+
+// The Jacobians of two penalties e_0 = P_0(a), e_1 = P_1(alpha) of
+// quantities with derivatives da, dalpha over the edge's parameters (block
+// sizes kSizes, concatenated): row 0 slope_0 * da, row 1 slope_1 * dalpha.
+// For the velocity and acceleration edges' hand-written Jacobians.
+template <int... kSizes>
+inline void WritePenaltyJacobians(double slope_0, const double* da, double slope_1,
+                           const double* dalpha, double** jacobians) {
+  int k = 0;
+  int offset = 0;
+  // One block per size, each size a compile-time constant so that its loop
+  // unrolls.
+  auto write_block = [&](auto size_constant) {
+    constexpr int kSize = decltype(size_constant)::value;
+    if (double* j = jacobians[k]; j != nullptr) {
+      for (int c = 0; c < kSize; ++c) {
+        j[c] = slope_0 * da[offset + c];
+        j[kSize + c] = slope_1 * dalpha[offset + c];
+      }
+    }
+    ++k;
+    offset += kSize;
+  };
+  (write_block(std::integral_constant<int, kSizes>()), ...);
+}
+
+}  // namespace internal
 
 }  // namespace mpteb
 

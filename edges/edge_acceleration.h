@@ -36,38 +36,6 @@ inline void CheckAccelerationLimits(const AccelerationLimits& limits) {
   CHECK_GE(limits.penalty_epsilon, 0.0);
 }
 
-// f / g of two ceres::Jets with N derivatives df, dg, as ceres::Jet forms
-// it: the value f * (1 / g) and the derivatives (df - value * dg) * (1 / g),
-// into out.  For the acceleration edges' hand-written Jacobians.
-template <int N>
-double JetQuotient(double f, const double* df, double g, const double* dg,
-                   double* out) {
-  const double g_inverse = 1.0 / g;
-  const double value = f * g_inverse;
-  for (int i = 0; i < N; ++i) out[i] = (df[i] - value * dg[i]) * g_inverse;
-  return value;
-}
-
-// The Jacobians of two penalties e_0 = P_0(a), e_1 = P_1(alpha) of
-// quantities with derivatives da, dalpha over the edge's parameters (block
-// sizes kSizes, concatenated): row 0 slope_0 * da, row 1 slope_1 * dalpha.
-template <int... kSizes>
-void WritePenaltyJacobians(double slope_0, const double* da, double slope_1,
-                           const double* dalpha, double** jacobians) {
-  constexpr int kBlockSizes[] = {kSizes...};
-  int offset = 0;
-  for (int k = 0; k < static_cast<int>(sizeof...(kSizes)); ++k) {
-    const int size = kBlockSizes[k];
-    if (double* j = jacobians[k]; j != nullptr) {
-      for (int c = 0; c < size; ++c) {
-        j[c] = slope_0 * da[offset + c];
-        j[size + c] = slope_1 * dalpha[offset + c];
-      }
-    }
-    offset += size;
-  }
-}
-
 // The hand-written evaluation of the start and goal terms (their functors'
 // Evaluate): a = (v - v_ref) / dT and alpha = (omega - omega_ref) / dT at
 // the start, (v_ref - v) / dT and (omega_ref - omega) / dT at the goal, with

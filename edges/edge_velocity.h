@@ -82,18 +82,8 @@ struct VelocityCost {
         d.v, low, limits.max_vel_x, limits.penalty_epsilon);
     const double slope_omega = PenaltyBoundToIntervalSlope(
         d.omega, limits.max_vel_theta, limits.penalty_epsilon);
-    for (int k = 0; k < 2; ++k) {
-      double* j = jacobians[k];
-      if (j == nullptr) continue;
-      for (int c = 0; c < 3; ++c) {
-        j[c] = slope_v * d.dv[3 * k + c];
-        j[3 + c] = slope_omega * d.domega[3 * k + c];
-      }
-    }
-    if (jacobians[2] != nullptr) {
-      jacobians[2][0] = slope_v * d.dv[D::kDt];
-      jacobians[2][1] = slope_omega * d.domega[D::kDt];
-    }
+    internal::WritePenaltyJacobians<3, 3, 1>(slope_v, d.dv, slope_omega,
+                                             d.domega, jacobians);
     return true;
   }
 };
