@@ -77,6 +77,33 @@ struct Term {
   int first_pair = 0;
 };
 
+// Whether a vertex's manifold is none or an IdentityPlusJacobianManifold.
+// The answer depends on the manifold's dynamic type alone, so there is one
+// dynamic_cast per type met (a band alternates two), not per vertex.
+class IdentityManifoldTest {
+ public:
+  bool operator()(const ceres::Manifold* manifold) {
+    if (manifold == nullptr) return true;
+    const std::type_info* type = &typeid(*manifold);
+    for (int i = 0; i < num_types_; ++i) {
+      if (types_[i] == type) return identity_[i];
+    }
+    const bool identity =
+        dynamic_cast<const IdentityPlusJacobianManifold*>(manifold) != nullptr;
+    if (num_types_ < kTypes) {
+      types_[num_types_] = type;
+      identity_[num_types_++] = identity;
+    }
+    return identity;
+  }
+
+ private:
+  static constexpr int kTypes = 4;
+  const std::type_info* types_[kTypes] = {};
+  bool identity_[kTypes] = {};
+  int num_types_ = 0;
+};
+
 // Sorts a short list of ints in place (adjacency lists of a few entries,
 // where std::sort's set-up costs more than the sort).
 inline void SortShort(int* begin, int* end) {
@@ -407,10 +434,7 @@ void SparseLmSolver::BuildTerms() {
   block_of.assign(max_id + 1, -1);
   terms_.reserve(graph_->NumEdges());
   sqrt_weights_.reserve(3 * graph_->NumEdges());
-  constexpr int kCastCache = 4;
-  const std::type_info* cast_types[kCastCache];
-  bool cast_identity[kCastCache];
-  int num_cast_types = 0;
+  IdentityManifoldTest is_identity;
   for (const auto& edge : graph_->edges()) {
     const char* name = edge->Name();
     if (config_ != nullptr && !config_->Enabled(name)) continue;
@@ -442,31 +466,7 @@ void SparseLmSolver::BuildTerms() {
                                                  : v->manifold()->TangentSize();
         CHECK_LE(block.ambient, kMaxAmbient) << name << ": vertex too large";
         CHECK(!v->HasBounds()) << "bounded vertices are solved by Ceres";
-        // The cast's answer depends on the manifold's dynamic type alone:
-        // one dynamic_cast per type met (a band alternates two), not per
-        // vertex.
-        const ceres::Manifold* manifold = v->manifold();
-        if (manifold == nullptr) {
-          block.identity_manifold = true;
-        } else {
-          const std::type_info* type = &typeid(*manifold);
-          int cached = 0;
-          while (cached < num_cast_types && cast_types[cached] != type) {
-            ++cached;
-          }
-          if (cached == num_cast_types) {
-            const bool identity =
-                dynamic_cast<const IdentityPlusJacobianManifold*>(manifold) !=
-                nullptr;
-            if (num_cast_types < kCastCache) {
-              cast_types[num_cast_types] = type;
-              cast_identity[num_cast_types++] = identity;
-            }
-            block.identity_manifold = identity;
-          } else {
-            block.identity_manifold = cast_identity[cached];
-          }
-        }
+        block.identity_manifold = is_identity(v->manifold());
         block.offset = num_parameters_;
         num_parameters_ += block.tangent;
         blocks_.push_back(std::move(block));
