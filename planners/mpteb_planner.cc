@@ -30,9 +30,8 @@ bool Enabled(const SocialContext& c, const char* name, double weight) {
 class HumanPool {
  public:
   explicit HumanPool(Graph* graph) : graph_(graph) {
-    // By exact type (VertexHuman is final): a typeid
-    // comparison, not a dynamic_cast per vertex of the graph (~1% of an
-    // MP-TEB cycle).
+    // By exact type (VertexHuman is final): a typeid comparison, not a
+    // dynamic_cast per vertex of the graph (~1% of an MP-TEB cycle).
     for (const auto& v : graph->vertices()) {
       if (typeid(*v) == typeid(VertexHuman)) {
         free_.push_back(static_cast<VertexHuman*>(v.get()));

@@ -64,8 +64,7 @@ Eigen::Vector2d PredictedPerson::MeanPositionAt(double t, int count) const {
   t = std::max(t, 0.0);
   const int piece = times.empty() ? -1 : PieceOf(times, t);
   auto at = [&](int k) {
-    return piece < 0 ? Eigen::Vector2d(position + velocity * t)
-                     : SampleAt(*this, samples[k], t, piece);
+    return piece < 0 ? PositionAt(t, k) : SampleAt(*this, samples[k], t, piece);
   };
   Eigen::Vector2d sum = Eigen::Vector2d::Zero();
   double weight = 0.0;
