@@ -9,7 +9,7 @@ namespace mpteb {
 VertexBase* Graph::AddVertex(std::unique_ptr<VertexBase> vertex) {
   CHECK(vertex != nullptr);
   CHECK(vertex->owner() == nullptr) << "vertex already in a graph";
-  vertex->set_id(next_id_++);
+  vertex->set_id(static_cast<int>(vertices_.size()));
   vertex->set_owner(this);
   vertices_.push_back(std::move(vertex));
   return vertices_.back().get();
@@ -40,9 +40,15 @@ void Graph::RemoveVertex(VertexBase* vertex) {
                          << edge->Name();
     }
   }
-  vertices_.erase(std::find_if(
-      vertices_.begin(), vertices_.end(),
-      [vertex](const std::unique_ptr<VertexBase>& v) { return v.get() == vertex; }));
+  const auto position = vertices_.begin() + vertex->id();
+  CHECK(position->get() == vertex);
+  // The vertices after it move up one place and take their new positions
+  // as ids, so that ids stay 0 .. NumVertices() - 1 however many vertices
+  // a band has inserted and removed over a run (the solver sizes its
+  // id-indexed scratch by the largest id).
+  for (auto it = vertices_.erase(position); it != vertices_.end(); ++it) {
+    (*it)->set_id((*it)->id() - 1);
+  }
 }
 
 void Graph::Clear() {

@@ -19,7 +19,8 @@ class Graph {
   Graph(const Graph&) = delete;
   Graph& operator=(const Graph&) = delete;
 
-  // Takes ownership; assigns the next id.  Returns the raw pointer.
+  // Takes ownership; the vertex's id is its index in vertices() (ids are
+  // 0 .. NumVertices() - 1 at all times).  Returns the raw pointer.
   template <typename V, typename... Args>
   V* AddVertex(Args&&... args) {
     auto vertex = std::make_unique<V>(std::forward<Args>(args)...);
@@ -39,7 +40,8 @@ class Graph {
   }
   EdgeBase* AddEdge(std::unique_ptr<EdgeBase> edge);
 
-  // Removes a vertex that no edge uses (CHECKed).
+  // Removes a vertex that no edge uses (CHECKed).  The vertices after it
+  // keep their order and addresses; their ids go down by one.
   void RemoveVertex(VertexBase* vertex);
 
   void ClearEdges() { edges_.clear(); }
@@ -58,7 +60,6 @@ class Graph {
  private:
   std::vector<std::unique_ptr<VertexBase>> vertices_;
   std::vector<std::unique_ptr<EdgeBase>> edges_;
-  int next_id_ = 0;
 };
 
 }  // namespace mpteb

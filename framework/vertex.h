@@ -45,7 +45,8 @@ class VertexBase {
   // is told not to take ownership.
   virtual ceres::Manifold* manifold() const { return nullptr; }
 
-  // Set by the Graph on insertion; -1 until then.
+  // The vertex's index in its Graph's vertices(), kept by the Graph; -1
+  // until inserted.
   int id() const { return id_; }
   void set_id(int id) { id_ = id; }
   // The graph that owns the vertex (set on insertion), so that a graph can

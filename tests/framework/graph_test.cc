@@ -1,5 +1,7 @@
 #include "framework/graph.h"
 
+#include <vector>
+
 #include "edges/edge_shortest_path.h"
 #include "edges/edge_time_optimal.h"
 #include "gtest/gtest.h"
@@ -57,8 +59,32 @@ TEST(Graph, RemoveVertexOnlyWhenUnused) {
   EXPECT_EQ(graph.NumVertices(), 2);
   EXPECT_TRUE(graph.Contains(a));
   EXPECT_TRUE(graph.Contains(b));
-  // Ids stay unique after a removal.
-  EXPECT_EQ(graph.AddVertex<VertexPose>(3, 0, 0)->id(), 3);
+  EXPECT_EQ(graph.AddVertex<VertexPose>(3, 0, 0)->id(), 2);
+}
+
+TEST(Graph, IdsStayTheVerticesPositions) {
+  // A band inserts and removes poses every planning cycle; the ids must not
+  // grow with the run (the solver's scratch is sized by the largest).
+  Graph graph;
+  std::vector<VertexPose*> poses;
+  for (int i = 0; i < 10; ++i) {
+    poses.push_back(graph.AddVertex<VertexPose>(i, 0, 0));
+  }
+  for (int cycle = 0; cycle < 1000; ++cycle) {
+    const int removed = (cycle * 7) % static_cast<int>(poses.size());
+    graph.RemoveVertex(poses[removed]);
+    poses.erase(poses.begin() + removed);
+    poses.push_back(graph.AddVertex<VertexPose>(cycle, 1.0, 0));
+  }
+  ASSERT_EQ(graph.NumVertices(), 10);
+  for (int i = 0; i < graph.NumVertices(); ++i) {
+    EXPECT_EQ(graph.vertices()[i]->id(), i);
+  }
+  // The order of insertion is kept, and so are the addresses.
+  for (size_t i = 0; i < poses.size(); ++i) {
+    EXPECT_EQ(graph.vertices()[i].get(), poses[i]);
+  }
+  EXPECT_DOUBLE_EQ(poses.back()->x(), 999.0);
 }
 
 }  // namespace
