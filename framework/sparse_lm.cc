@@ -279,17 +279,22 @@ class SparseLmSolver {
  private:
   void Reset();
   void BuildTerms();
-  // True if the terms and blocks BuildTerms() found have the structure of
-  // the previous solve on this thread (the same structure_key_), whose
-  // ordering and pattern are then still valid; stores the new key if not.
+  // True if the blocks and the terms on two or more free blocks that
+  // BuildTerms() found have the structure of the previous solve on this
+  // thread (the same structure_key_), whose ordering and pattern are then
+  // still valid; stores the new key if not.
   bool SameStructureAsBefore();
   // Renumbers the blocks in reverse Cuthill-McKee order.
   void OrderBlocks();
   // Renumbers the blocks in the order OrderBlocks() found last.
   void ApplyOrder();
   void BuildPattern();
-  // Term::first_pair for terms with the structure BuildPattern() saw last.
+  // Term::first_pair and term_pairs_: each term's pairs in the pattern
+  // BuildPattern() built last.
+  void FindTermPairs();
+  // The same for terms whose key matched the last FindTermPairs() call's.
   void AssignTermPairs();
+  void AssignSingleBlockPairs();
   // The per-solve arrays sized for the terms and blocks (and the blocks'
   // PlusJacobian offsets).
   void SizeScratch();
@@ -328,6 +333,9 @@ class SparseLmSolver {
   std::vector<double> jacobian_storage_;
   int jacobian_stride_ = 0;
   std::vector<int> term_pairs_;
+  // term_pairs_' leading entries that belong to terms on two or more free
+  // blocks (see FindTermPairs).
+  int shared_pairs_ = 0;
   // Block adjacency after OrderBlocks() (CSR, sorted lists).
   std::vector<int> neighbours_first_;
   std::vector<int> neighbours_;
@@ -384,14 +392,16 @@ class SparseLmSolver {
   std::vector<int> column_begin_;
   std::vector<int> outer_;
   std::vector<int> inner_;
-  // What OrderBlocks() and BuildPattern() depend on: the number of terms,
-  // each term's vertex count and block per vertex (in BuildTerms'
-  // numbering, -1 fixed), each block's ambient and tangent sizes and
-  // identity_manifold.  Their results (order_, pairs_, slots_, term_pairs_,
-  // the bandwidth, the matrix pattern, ldlt_'s analysis) are functions of
-  // it alone, so a solve with the key of the one before reuses them: a TEB
-  // planning call rebuilds the same graph in its later outer iterations
-  // (the third and fourth of the standard scene's four).
+  // What OrderBlocks() and BuildPattern() depend on: the blocks' ambient
+  // and tangent sizes and identity_manifold, and the free blocks (in
+  // BuildTerms' numbering) of each term on two or more of them.  Terms on
+  // one free block add only to its diagonal block, which every block has,
+  // so they are left out.  The results (order_, pairs_, slots_, the
+  // bandwidth, the matrix pattern, ldlt_'s analysis) are functions of the
+  // key alone, so a solve with the key of the one before reuses them and
+  // only looks its terms' pairs up: a TEB planning call rebuilds the same
+  // band in its later outer iterations, and MP-TEB's and the obstacles'
+  // terms, which change with the association, are all on one pose.
   std::vector<int> structure_key_;
   std::vector<int> candidate_key_;
   bool has_structure_ = false;
@@ -411,14 +421,17 @@ void SparseLmSolver::Reset() {
 bool SparseLmSolver::SameStructureAsBefore() {
   std::vector<int>& key = candidate_key_;
   key.clear();
-  key.push_back(static_cast<int>(terms_.size()));
-  for (const Term& term : terms_) key.push_back(term.num_vertices);
-  key.insert(key.end(), vertex_blocks_.begin(), vertex_blocks_.end());
   key.push_back(static_cast<int>(blocks_.size()));
   for (const Block& block : blocks_) {
     key.push_back(block.ambient);
     key.push_back(block.tangent);
     key.push_back(block.identity_manifold ? 1 : 0);
+  }
+  for (const Term& term : terms_) {
+    if (term.num_free < 2) continue;
+    key.push_back(term.num_free);
+    const int* free = free_blocks_.data() + term.first_free;
+    key.insert(key.end(), free, free + term.num_free);
   }
   if (has_structure_ && key == structure_key_) return true;
   structure_key_.swap(key);
@@ -713,7 +726,11 @@ void SparseLmSolver::BuildPattern() {
       diagonal_slots_[j] = outer[j + 1] - 1;
     }
   }
+  FindTermPairs();
+}
 
+void SparseLmSolver::FindTermPairs() {
+  const std::vector<int>& column_begin = column_begin_;
   auto find_pair = [&](int row, int col) {
     // The diagonal block is its column's last.
     if (row == col) return column_begin[col + 1] - 1;
@@ -737,8 +754,12 @@ void SparseLmSolver::BuildPattern() {
     CHECK(lo < column_begin[col + 1] && pairs_[lo].row_block == row);
     return lo;
   };
+  // The pairs of the terms on two or more free blocks first, in term
+  // order: they are what the structure key holds, so a solve that reuses
+  // the structure reuses them too (AssignTermPairs).
   term_pairs_.clear();
   for (Term& term : terms_) {
+    if (term.num_free < 2) continue;
     term.first_pair = static_cast<int>(term_pairs_.size());
     const int* free = free_blocks_.data() + term.first_free;
     for (int k = 0; k < term.num_free; ++k) {
@@ -750,18 +771,35 @@ void SparseLmSolver::BuildPattern() {
       }
     }
   }
+  shared_pairs_ = static_cast<int>(term_pairs_.size());
+  AssignSingleBlockPairs();
 }
 
 void SparseLmSolver::AssignTermPairs() {
-  // BuildPattern's loop over the terms without the lookups: each term's
-  // pairs are those of its free vertices (k, l) with block k <= block l,
-  // stored term after term.
+  // The terms on two or more free blocks have the structure FindTermPairs()
+  // saw last, so their pairs are its first shared_pairs_, in term order.
   int next = 0;
   for (Term& term : terms_) {
+    if (term.num_free < 2) continue;
     term.first_pair = next;
     next += term.num_free * (term.num_free + 1) / 2;
   }
-  CHECK_EQ(next, static_cast<int>(term_pairs_.size()));
+  CHECK_EQ(next, shared_pairs_);
+  AssignSingleBlockPairs();
+}
+
+void SparseLmSolver::AssignSingleBlockPairs() {
+  // A term on one free block adds to that block's diagonal pair, its
+  // column's last.
+  term_pairs_.resize(shared_pairs_);
+  for (Term& term : terms_) {
+    if (term.num_free >= 2) continue;
+    term.first_pair = static_cast<int>(term_pairs_.size());
+    if (term.num_free == 1) {
+      const int b = free_blocks_[term.first_free];
+      term_pairs_.push_back(column_begin_[b + 1] - 1);
+    }
+  }
 }
 
 void SparseLmSolver::SizeScratch() {

@@ -13,6 +13,7 @@
 #include "edges/edge_shortest_path.h"
 #include "edges/edge_time_optimal.h"
 #include "edges/edge_velocity.h"
+#include "edges/edge_via_point.h"
 #include "experiments/chain_scene.h"
 #include "framework/edge.h"
 #include "framework/edge_config.h"
@@ -390,15 +391,17 @@ TEST(SparseLm, ASolveAfterOthersGivesAFreshSolvesNumbers) {
   }
 }
 
-TEST(SparseLm, ReusesTheStructureOfTheSolveBeforeExactly) {
-  // A solve whose terms and blocks have the structure of the one before on
-  // its thread reuses that one's ordering and J^T J pattern: its numbers
-  // must be a fresh solver's, and a graph of another structure with the
-  // same counts (one edge's vertices swapped, one vertex fixed) must not
-  // reuse it.
+TEST(SparseLm, ReusesTheStructureOfTheSolveBefore) {
+  // A solve whose blocks and terms on two or more free blocks have the
+  // structure of the one before on its thread reuses that one's ordering
+  // and J^T J pattern, whatever its terms on one block (MP-TEB's and the
+  // obstacles', which follow the association): its numbers must be a fresh
+  // solver's, and a graph of another structure with the same counts (one
+  // edge's vertices swapped, one vertex fixed) must not reuse it.
   // BuildKinematicChain shifted sideways, plus one more kinematics edge
-  // (on poses 4 and 5, or 5 and 4), optionally with pose 3 fixed.
-  auto band = [](double shift, bool swapped, bool fixed) {
+  // (on poses 4 and 5, or 5 and 4), optionally with pose 3 fixed, and
+  // `pulls` via-point terms on poses 6, 7, ... before it.
+  auto band = [](double shift, bool swapped, bool fixed, int pulls = 0) {
     return [=](Graph* g) {
       BuildKinematicChain(g);
       std::vector<VertexPose*> poses;
@@ -409,6 +412,11 @@ TEST(SparseLm, ReusesTheStructureOfTheSolveBeforeExactly) {
         }
       }
       if (fixed) poses[3]->set_fixed(true);
+      for (int i = 0; i < pulls; ++i) {
+        g->AddEdge<EdgeViaPoint>(poses[6 + i],
+                                 Eigen::Vector2d(0.25 * (6 + i), 0.3))
+            ->SetWeight(2.0);
+      }
       g->AddEdge<EdgeKinematicsDiffDrive>(poses[swapped ? 5 : 4],
                                           poses[swapped ? 4 : 5])
           ->SetWeights({100.0, 1.0});
@@ -430,6 +438,8 @@ TEST(SparseLm, ReusesTheStructureOfTheSolveBeforeExactly) {
       {band(0.05, true, false), false},
       {band(0.1, false, false), false},
       {band(-0.05, false, false), true},
+      {band(-0.05, false, false, 2), true},
+      {band(0.0, false, false, 1), true},
       {band(0.0, false, true), false},
       {star(0.0), false},
       {star(0.3), true},
