@@ -63,9 +63,10 @@ struct OptimizerResult {
   // LM loop's "banded_cholesky" (J^T J banded after reordering) or
   // "sparse_ldlt" (Eigen::SimplicialLDLT, other graphs).
   std::string linear_solver;
-  // The sparse LM loop only: the terms and blocks had the structure of the
-  // solve before on this thread, whose ordering and J^T J pattern it
-  // reused (the numbers are the same either way).
+  // The sparse LM loop only: the blocks and their adjacency were those of
+  // the solve before on this thread or of a banded structure it kept, whose
+  // ordering and J^T J pattern it reused (the numbers are the same either
+  // way).
   bool structure_reused = false;
   // Where the trust region ended, to start a related solve from.
   double final_trust_region_radius = 0.0;

@@ -260,6 +260,53 @@ void BandTimesVector(const double* a, int n, int runtime_w, const double* x,
   }
 }
 
+// The index in `pairs` of the upper-triangle block (row, col), row <= col,
+// of a pattern whose column b's pairs are pairs[column_begin[b] ..
+// column_begin[b + 1]), rows ascending, the diagonal last; -1 if the
+// pattern has no such block.
+int FindPair(const std::vector<Pair>& pairs,
+             const std::vector<int>& column_begin, int row, int col) {
+  const int begin = column_begin[col];
+  const int end = column_begin[col + 1];
+  if (row == col) return end - 1;
+  // A column whose rows are consecutive blocks (every column of a band
+  // numbered along it) is indexed directly.
+  const int top = pairs[begin].row_block;
+  if (end - begin == col - top + 1) {
+    return row >= top ? begin + (row - top) : -1;
+  }
+  int lo = begin;
+  int hi = end - 1;  // the diagonal is not searched
+  while (lo < hi) {
+    const int mid = (lo + hi) / 2;
+    if (pairs[mid].row_block < row) {
+      lo = mid + 1;
+    } else {
+      hi = mid;
+    }
+  }
+  return lo < end - 1 && pairs[lo].row_block == row ? lo : -1;
+}
+
+// A banded ordering and pattern that OrderBlocks() and BuildPattern()
+// found, kept for later solves whose blocks and block adjacency are the
+// same (SparseLmSolver::UseCachedBand).
+struct BandStructure {
+  std::vector<int> sizes;      // SparseLmSolver::SizeKey()
+  std::vector<int> order;      // order_
+  std::vector<int> new_index;  // new_index_
+  std::vector<Pair> pairs;
+  std::vector<int> column_begin;
+  std::vector<int> slots;
+  int bandwidth = 0;
+  int off_diagonal_pairs = 0;
+};
+
+// Banded structures kept per thread.  An hteb cycle interleaves up to five
+// bands (one per homotopy class) on each thread, each resized from one
+// outer iteration to the next.
+constexpr int kBandCacheSize = 8;
+
 // Cost and count of the terms of one edge type (by Name() pointer).
 struct TypeCost {
   const char* name;
@@ -295,6 +342,20 @@ class SparseLmSolver {
   // The same for terms whose key matched the last FindTermPairs() call's.
   void AssignTermPairs();
   void AssignSingleBlockPairs();
+  // band_, work_, values_ and diagonal_slots_ for bandwidth_.
+  void SizeBand();
+  // The blocks' ambient and tangent sizes and identity_manifold, in
+  // BuildTerms' numbering, into size_key_.
+  void SizeKey();
+  // If a kept banded structure has the blocks' sizes and the terms' block
+  // adjacency, makes it this solve's (as OrderBlocks() and BuildPattern()
+  // would have built it) and returns true.
+  bool UseCachedBand();
+  // The terms' pairs in `s` (term_pairs_, as FindTermPairs() would find
+  // them after `s`'s ordering), if `s` has every block pair of the terms on
+  // two or more free blocks and no other.
+  bool MatchTermPairs(const BandStructure& s);
+  void CacheBand();
   // The per-solve arrays sized for the terms and blocks (and the blocks'
   // PlusJacobian offsets).
   void SizeScratch();
@@ -405,6 +466,12 @@ class SparseLmSolver {
   std::vector<int> structure_key_;
   std::vector<int> candidate_key_;
   bool has_structure_ = false;
+  // Most recently used first.
+  std::vector<BandStructure> band_cache_;
+  std::vector<int> size_key_;
+  // MatchTermPairs' marks of the pairs seen, by stamp.
+  std::vector<int> pair_stamps_;
+  int stamp_ = 0;
 };
 
 void SparseLmSolver::Reset() {
@@ -687,14 +754,7 @@ void SparseLmSolver::BuildPattern() {
             column * width + (row_block.offset - column + bandwidth_);
       }
     }
-    band_.assign(static_cast<size_t>(num_parameters_) * width, 0.0);
-    work_.resize(band_.size());
-    values_ = band_.data();
-    num_values_ = static_cast<int>(band_.size());
-    diagonal_slots_.resize(num_parameters_);
-    for (int j = 0; j < num_parameters_; ++j) {
-      diagonal_slots_[j] = j * width + bandwidth_;
-    }
+    SizeBand();
   } else {
     // Compressed columns; rows ascend within a column.
     std::vector<int>& outer = outer_;
@@ -729,30 +789,24 @@ void SparseLmSolver::BuildPattern() {
   FindTermPairs();
 }
 
+void SparseLmSolver::SizeBand() {
+  const int width = bandwidth_ + 1;
+  // Evaluate() zeroes the values before it accumulates.
+  band_.resize(static_cast<size_t>(num_parameters_) * width);
+  work_.resize(band_.size());
+  values_ = band_.data();
+  num_values_ = static_cast<int>(band_.size());
+  diagonal_slots_.resize(num_parameters_);
+  for (int j = 0; j < num_parameters_; ++j) {
+    diagonal_slots_[j] = j * width + bandwidth_;
+  }
+}
+
 void SparseLmSolver::FindTermPairs() {
-  const std::vector<int>& column_begin = column_begin_;
   auto find_pair = [&](int row, int col) {
-    // The diagonal block is its column's last.
-    if (row == col) return column_begin[col + 1] - 1;
-    // A column whose rows are consecutive blocks (every column of a band
-    // numbered along it) is indexed directly.
-    const int top = pairs_[column_begin[col]].row_block;
-    if (column_begin[col + 1] - column_begin[col] == col - top + 1) {
-      CHECK(row >= top);
-      return column_begin[col] + (row - top);
-    }
-    int lo = column_begin[col];
-    int hi = column_begin[col + 1];
-    while (lo < hi) {
-      const int mid = (lo + hi) / 2;
-      if (pairs_[mid].row_block < row) {
-        lo = mid + 1;
-      } else {
-        hi = mid;
-      }
-    }
-    CHECK(lo < column_begin[col + 1] && pairs_[lo].row_block == row);
-    return lo;
+    const int pair = FindPair(pairs_, column_begin_, row, col);
+    CHECK_GE(pair, 0) << "no J^T J block (" << row << ", " << col << ")";
+    return pair;
   };
   // The pairs of the terms on two or more free blocks first, in term
   // order: they are what the structure key holds, so a solve that reuses
@@ -800,6 +854,91 @@ void SparseLmSolver::AssignSingleBlockPairs() {
       term_pairs_.push_back(column_begin_[b + 1] - 1);
     }
   }
+}
+
+void SparseLmSolver::SizeKey() {
+  size_key_.clear();
+  size_key_.push_back(static_cast<int>(blocks_.size()));
+  for (const Block& block : blocks_) {
+    size_key_.push_back(block.ambient);
+    size_key_.push_back(block.tangent);
+    size_key_.push_back(block.identity_manifold ? 1 : 0);
+  }
+}
+
+bool SparseLmSolver::MatchTermPairs(const BandStructure& s) {
+  if (pair_stamps_.size() < s.pairs.size()) pair_stamps_.resize(s.pairs.size());
+  if (stamp_ == std::numeric_limits<int>::max()) {
+    std::fill(pair_stamps_.begin(), pair_stamps_.end(), 0);
+    stamp_ = 0;
+  }
+  const int stamp = ++stamp_;
+  int covered = 0;
+  term_pairs_.clear();
+  for (Term& term : terms_) {
+    if (term.num_free < 2) continue;
+    term.first_pair = static_cast<int>(term_pairs_.size());
+    const int* free = free_blocks_.data() + term.first_free;
+    for (int k = 0; k < term.num_free; ++k) {
+      const int a = s.new_index[free[k]];
+      for (int l = 0; l < term.num_free; ++l) {
+        const int b = s.new_index[free[l]];
+        if (a > b) continue;
+        const int pair = FindPair(s.pairs, s.column_begin, a, b);
+        if (pair < 0) return false;
+        term_pairs_.push_back(pair);
+        if (a != b && pair_stamps_[pair] != stamp) {
+          pair_stamps_[pair] = stamp;
+          ++covered;
+        }
+      }
+    }
+  }
+  return covered == s.off_diagonal_pairs;
+}
+
+bool SparseLmSolver::UseCachedBand() {
+  SizeKey();
+  for (size_t i = 0; i < band_cache_.size(); ++i) {
+    if (band_cache_[i].sizes != size_key_ || !MatchTermPairs(band_cache_[i])) {
+      continue;
+    }
+    std::rotate(band_cache_.begin(), band_cache_.begin() + i,
+                band_cache_.begin() + i + 1);
+    const BandStructure& s = band_cache_.front();
+    // The same ordering: the reverse Cuthill-McKee order is a function of
+    // the adjacency alone.
+    order_ = s.order;
+    ApplyOrder();
+    pairs_ = s.pairs;
+    column_begin_ = s.column_begin;
+    slots_ = s.slots;
+    bandwidth_ = s.bandwidth;
+    banded_ = true;
+    SizeBand();
+    shared_pairs_ = static_cast<int>(term_pairs_.size());
+    AssignSingleBlockPairs();
+    return true;
+  }
+  return false;
+}
+
+void SparseLmSolver::CacheBand() {
+  if (static_cast<int>(band_cache_.size()) < kBandCacheSize) {
+    band_cache_.emplace_back();
+  }
+  // The least recently used entry, its arrays' capacity reused.
+  std::rotate(band_cache_.begin(), band_cache_.end() - 1, band_cache_.end());
+  BandStructure& s = band_cache_.front();
+  s.sizes = size_key_;  // UseCachedBand's, in BuildTerms' numbering
+  s.order = order_;
+  s.new_index = new_index_;
+  s.pairs = pairs_;
+  s.column_begin = column_begin_;
+  s.slots = slots_;
+  s.bandwidth = bandwidth_;
+  s.off_diagonal_pairs =
+      static_cast<int>(pairs_.size()) - static_cast<int>(blocks_.size());
 }
 
 void SparseLmSolver::SizeScratch() {
@@ -1183,8 +1322,13 @@ OptimizerResult SparseLmSolver::Solve(const OptimizerOptions& options,
     AssignTermPairs();
   } else {
     analyzed_ = false;
-    OrderBlocks();
-    BuildPattern();
+    if (UseCachedBand()) {
+      result.structure_reused = true;
+    } else {
+      OrderBlocks();
+      BuildPattern();
+      if (banded_) CacheBand();
+    }
   }
   SizeScratch();
   int ambient_total = 0;

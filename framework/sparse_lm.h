@@ -16,9 +16,10 @@ namespace mpteb {
 // J^T J is accumulated into a sparse matrix whose pattern is built once
 // per solve from the edges' vertex pairs (vertices numbered in reverse
 // Cuthill-McKee order, which makes a band's J^T J banded without fill;
-// ordering and pattern are reused when a solve's terms and blocks have the
-// structure of the thread's solve before, OptimizerResult::
-// structure_reused), and each step is one banded Cholesky or
+// ordering and pattern are reused when a solve's blocks and block adjacency
+// are those of the thread's solve before or of one of its last eight banded
+// structures, OptimizerResult::structure_reused), and each step is one
+// banded Cholesky or
 // Eigen::SimplicialLDLT factorisation.
 //
 // Why it exists: a TEB band is a chain of ~100 small blocks solved for 5

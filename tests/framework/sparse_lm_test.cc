@@ -391,17 +391,20 @@ TEST(SparseLm, ASolveAfterOthersGivesAFreshSolvesNumbers) {
   }
 }
 
-TEST(SparseLm, ReusesTheStructureOfTheSolveBefore) {
-  // A solve whose blocks and terms on two or more free blocks have the
-  // structure of the one before on its thread reuses that one's ordering
-  // and J^T J pattern, whatever its terms on one block (MP-TEB's and the
-  // obstacles', which follow the association): its numbers must be a fresh
-  // solver's, and a graph of another structure with the same counts (one
-  // edge's vertices swapped, one vertex fixed) must not reuse it.
+TEST(SparseLm, ReusesTheStructureOfAnEarlierSolve) {
+  // A solve reuses the ordering and J^T J pattern of the solve before on its
+  // thread when its blocks and its terms on two or more free blocks are
+  // that one's, whatever its terms on one block (MP-TEB's and the
+  // obstacles', which follow the association), and otherwise those of an
+  // earlier banded solve with the same blocks and block adjacency.  Its
+  // numbers must be a fresh solver's every time, and a graph with the same
+  // counts but another adjacency (one edge between poses 2 and 9 instead of
+  // 4 and 5) or another vertex fixed must not reuse it.
+  enum Extra { kNear, kSwapped, kFar };
   // BuildKinematicChain shifted sideways, plus one more kinematics edge
-  // (on poses 4 and 5, or 5 and 4), optionally with pose 3 fixed, and
-  // `pulls` via-point terms on poses 6, 7, ... before it.
-  auto band = [](double shift, bool swapped, bool fixed, int pulls = 0) {
+  // (on poses 4 and 5, 5 and 4, or 2 and 9), optionally with pose 3 fixed,
+  // and `pulls` via-point terms on poses 6, 7, ... before it.
+  auto band = [](double shift, Extra extra, bool fixed, int pulls = 0) {
     return [=](Graph* g) {
       BuildKinematicChain(g);
       std::vector<VertexPose*> poses;
@@ -417,8 +420,9 @@ TEST(SparseLm, ReusesTheStructureOfTheSolveBefore) {
                                  Eigen::Vector2d(0.25 * (6 + i), 0.3))
             ->SetWeight(2.0);
       }
-      g->AddEdge<EdgeKinematicsDiffDrive>(poses[swapped ? 5 : 4],
-                                          poses[swapped ? 4 : 5])
+      const int a = extra == kNear ? 4 : extra == kSwapped ? 5 : 2;
+      const int b = extra == kNear ? 5 : extra == kSwapped ? 4 : 9;
+      g->AddEdge<EdgeKinematicsDiffDrive>(poses[a], poses[b])
           ->SetWeights({100.0, 1.0});
     };
   };
@@ -433,37 +437,44 @@ TEST(SparseLm, ReusesTheStructureOfTheSolveBefore) {
     bool reused;
   };
   const std::vector<Step> steps = {
-      {band(0.0, false, false), false},
-      {band(0.05, false, false), true},
-      {band(0.05, true, false), false},
-      {band(0.1, false, false), false},
-      {band(-0.05, false, false), true},
-      {band(-0.05, false, false, 2), true},
-      {band(0.0, false, false, 1), true},
-      {band(0.0, false, true), false},
-      {star(0.0), false},
+      {band(0.0, kNear, false), false},
+      {band(0.05, kNear, false), true},     // the solve before's
+      {band(0.05, kSwapped, false), true},  // the same adjacency
+      {band(0.1, kFar, false), false},
+      {band(-0.05, kNear, false), true},  // kept from two solves before
+      {band(-0.05, kNear, false, 2), true},
+      {band(0.0, kNear, false, 1), true},
+      {band(0.0, kNear, true), false},
+      {star(0.0), false},  // sparse
       {star(0.3), true},
-      {band(0.0, false, false), false},
+      {band(0.1, kFar, false), true},  // kept from seven solves before
+      {band(0.0, kNear, true), true},
   };
-  for (size_t i = 0; i < steps.size(); ++i) {
-    Solved fresh;
-    std::thread own([&] {
-      fresh = SolveWith(Backend::kSparseLm, Iterations(6), steps[i].build);
-    });
-    own.join();
-    const Solved solved =
-        SolveWith(Backend::kSparseLm, Iterations(6), steps[i].build);
-    ASSERT_TRUE(solved.result.usable()) << "step " << i;
-    EXPECT_FALSE(fresh.result.structure_reused) << "step " << i;
-    EXPECT_EQ(solved.result.structure_reused, steps[i].reused) << "step " << i;
-    EXPECT_EQ(solved.result.linear_solver, fresh.result.linear_solver);
-    EXPECT_EQ(solved.values, fresh.values) << "step " << i;
-    EXPECT_EQ(solved.result.final_cost, fresh.result.final_cost)
-        << "step " << i;
-    EXPECT_EQ(solved.result.summary.num_successful_steps,
-              fresh.result.summary.num_successful_steps)
-        << "step " << i;
-  }
+  // The sequence on a thread of its own, whose solver has seen nothing
+  // else; each fresh solve on another new thread.
+  std::thread sequence([&] {
+    for (size_t i = 0; i < steps.size(); ++i) {
+      Solved fresh;
+      std::thread own([&] {
+        fresh = SolveWith(Backend::kSparseLm, Iterations(6), steps[i].build);
+      });
+      own.join();
+      const Solved solved =
+          SolveWith(Backend::kSparseLm, Iterations(6), steps[i].build);
+      ASSERT_TRUE(solved.result.usable()) << "step " << i;
+      EXPECT_FALSE(fresh.result.structure_reused) << "step " << i;
+      EXPECT_EQ(solved.result.structure_reused, steps[i].reused)
+          << "step " << i;
+      EXPECT_EQ(solved.result.linear_solver, fresh.result.linear_solver);
+      EXPECT_EQ(solved.values, fresh.values) << "step " << i;
+      EXPECT_EQ(solved.result.final_cost, fresh.result.final_cost)
+          << "step " << i;
+      EXPECT_EQ(solved.result.summary.num_successful_steps,
+                fresh.result.summary.num_successful_steps)
+          << "step " << i;
+    }
+  });
+  sequence.join();
 }
 
 TEST(SparseLm, GraphsWithoutWorkAreNotErrors) {
