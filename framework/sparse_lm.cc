@@ -329,7 +329,7 @@ class SparseLmSolver {
   // True if the blocks and the terms on two or more free blocks that
   // BuildTerms() found have the structure of the previous solve on this
   // thread (the same structure_key_), whose ordering and pattern are then
-  // still valid; stores the new key if not.
+  // still valid; stores the new key if not.  Sets size_key_.
   bool SameStructureAsBefore();
   // Renumbers the blocks in reverse Cuthill-McKee order.
   void OrderBlocks();
@@ -347,8 +347,9 @@ class SparseLmSolver {
   // The blocks' ambient and tangent sizes and identity_manifold, in
   // BuildTerms' numbering, into size_key_.
   void SizeKey();
-  // If a kept banded structure has the blocks' sizes and the terms' block
-  // adjacency, makes it this solve's (as OrderBlocks() and BuildPattern()
+  // If a kept banded structure has the blocks' sizes (size_key_, after
+  // SameStructureAsBefore()) and the terms' block adjacency, makes it this
+  // solve's (as OrderBlocks() and BuildPattern()
   // would have built it) and returns true.
   bool UseCachedBand();
   // The terms' pairs in `s` (term_pairs_, as FindTermPairs() would find
@@ -486,14 +487,9 @@ void SparseLmSolver::Reset() {
 }
 
 bool SparseLmSolver::SameStructureAsBefore() {
+  SizeKey();
   std::vector<int>& key = candidate_key_;
-  key.clear();
-  key.push_back(static_cast<int>(blocks_.size()));
-  for (const Block& block : blocks_) {
-    key.push_back(block.ambient);
-    key.push_back(block.tangent);
-    key.push_back(block.identity_manifold ? 1 : 0);
-  }
+  key.assign(size_key_.begin(), size_key_.end());
   for (const Term& term : terms_) {
     if (term.num_free < 2) continue;
     key.push_back(term.num_free);
@@ -898,7 +894,7 @@ bool SparseLmSolver::MatchTermPairs(const BandStructure& s) {
 }
 
 bool SparseLmSolver::UseCachedBand() {
-  SizeKey();
+  // size_key_ is SameStructureAsBefore()'s, in BuildTerms' numbering.
   for (size_t i = 0; i < band_cache_.size(); ++i) {
     if (band_cache_[i].sizes != size_key_ || !MatchTermPairs(band_cache_[i])) {
       continue;
