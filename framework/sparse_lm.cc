@@ -356,6 +356,14 @@ class SparseLmSolver {
   // them after `s`'s ordering), if `s` has every block pair of the terms on
   // two or more free blocks and no other.
   bool MatchTermPairs(const BandStructure& s);
+  // term_pairs_ and Term::first_pair of the terms on two or more free
+  // blocks, their blocks renumbered by new_index (nullptr: as they are),
+  // looked up in the pattern (pairs, column_begin); false if one is
+  // missing.  With `covered`, also counts the distinct off-diagonal pairs
+  // found.
+  bool LookUpMultiBlockPairs(const std::vector<Pair>& pairs,
+                             const std::vector<int>& column_begin,
+                             const int* new_index, int* covered);
   void CacheBand();
   // The per-solve arrays sized for the terms and blocks (and the blocks'
   // PlusJacobian offsets).
@@ -799,30 +807,49 @@ void SparseLmSolver::SizeBand() {
 }
 
 void SparseLmSolver::FindTermPairs() {
-  auto find_pair = [&](int row, int col) {
-    const int pair = FindPair(pairs_, column_begin_, row, col);
-    CHECK_GE(pair, 0) << "no J^T J block (" << row << ", " << col << ")";
-    return pair;
-  };
   // The pairs of the terms on two or more free blocks first, in term
   // order: they are what the structure key holds, so a solve that reuses
   // the structure reuses them too (AssignTermPairs).
+  CHECK(LookUpMultiBlockPairs(pairs_, column_begin_, nullptr, nullptr))
+      << "a term's block pair is missing from the J^T J pattern";
+  shared_pairs_ = static_cast<int>(term_pairs_.size());
+  AssignSingleBlockPairs();
+}
+
+bool SparseLmSolver::LookUpMultiBlockPairs(const std::vector<Pair>& pairs,
+                                           const std::vector<int>& column_begin,
+                                           const int* new_index, int* covered) {
+  int stamp = 0;
+  if (covered != nullptr) {
+    *covered = 0;
+    if (pair_stamps_.size() < pairs.size()) pair_stamps_.resize(pairs.size());
+    if (stamp_ == std::numeric_limits<int>::max()) {
+      std::fill(pair_stamps_.begin(), pair_stamps_.end(), 0);
+      stamp_ = 0;
+    }
+    stamp = ++stamp_;
+  }
   term_pairs_.clear();
   for (Term& term : terms_) {
     if (term.num_free < 2) continue;
     term.first_pair = static_cast<int>(term_pairs_.size());
     const int* free = free_blocks_.data() + term.first_free;
     for (int k = 0; k < term.num_free; ++k) {
-      const int a = free[k];
+      const int a = new_index == nullptr ? free[k] : new_index[free[k]];
       for (int l = 0; l < term.num_free; ++l) {
-        const int b = free[l];
+        const int b = new_index == nullptr ? free[l] : new_index[free[l]];
         if (a > b) continue;
-        term_pairs_.push_back(find_pair(a, b));
+        const int pair = FindPair(pairs, column_begin, a, b);
+        if (pair < 0) return false;
+        term_pairs_.push_back(pair);
+        if (covered != nullptr && a != b && pair_stamps_[pair] != stamp) {
+          pair_stamps_[pair] = stamp;
+          ++*covered;
+        }
       }
     }
   }
-  shared_pairs_ = static_cast<int>(term_pairs_.size());
-  AssignSingleBlockPairs();
+  return true;
 }
 
 void SparseLmSolver::AssignTermPairs() {
@@ -863,34 +890,10 @@ void SparseLmSolver::SizeKey() {
 }
 
 bool SparseLmSolver::MatchTermPairs(const BandStructure& s) {
-  if (pair_stamps_.size() < s.pairs.size()) pair_stamps_.resize(s.pairs.size());
-  if (stamp_ == std::numeric_limits<int>::max()) {
-    std::fill(pair_stamps_.begin(), pair_stamps_.end(), 0);
-    stamp_ = 0;
-  }
-  const int stamp = ++stamp_;
   int covered = 0;
-  term_pairs_.clear();
-  for (Term& term : terms_) {
-    if (term.num_free < 2) continue;
-    term.first_pair = static_cast<int>(term_pairs_.size());
-    const int* free = free_blocks_.data() + term.first_free;
-    for (int k = 0; k < term.num_free; ++k) {
-      const int a = s.new_index[free[k]];
-      for (int l = 0; l < term.num_free; ++l) {
-        const int b = s.new_index[free[l]];
-        if (a > b) continue;
-        const int pair = FindPair(s.pairs, s.column_begin, a, b);
-        if (pair < 0) return false;
-        term_pairs_.push_back(pair);
-        if (a != b && pair_stamps_[pair] != stamp) {
-          pair_stamps_[pair] = stamp;
-          ++covered;
-        }
-      }
-    }
-  }
-  return covered == s.off_diagonal_pairs;
+  return LookUpMultiBlockPairs(s.pairs, s.column_begin, s.new_index.data(),
+                               &covered) &&
+         covered == s.off_diagonal_pairs;
 }
 
 bool SparseLmSolver::UseCachedBand() {
