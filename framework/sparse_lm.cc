@@ -349,8 +349,8 @@ class SparseLmSolver {
   void SizeKey();
   // If a kept banded structure has the blocks' sizes (size_key_, after
   // SameStructureAsBefore()) and the terms' block adjacency, makes it this
-  // solve's (as OrderBlocks() and BuildPattern()
-  // would have built it) and returns true.
+  // solve's (as OrderBlocks() and BuildPattern() would have built it) and
+  // returns true.
   bool UseCachedBand();
   // The terms' pairs in `s` (term_pairs_, as FindTermPairs() would find
   // them after `s`'s ordering), if `s` has every block pair of the terms on
@@ -929,7 +929,7 @@ void SparseLmSolver::CacheBand() {
   // The least recently used entry, its arrays' capacity reused.
   std::rotate(band_cache_.begin(), band_cache_.end() - 1, band_cache_.end());
   BandStructure& s = band_cache_.front();
-  s.sizes = size_key_;  // UseCachedBand's, in BuildTerms' numbering
+  s.sizes = size_key_;  // SameStructureAsBefore()'s, in BuildTerms' numbering
   s.order = order_;
   s.new_index = new_index_;
   s.pairs = pairs_;

@@ -19,8 +19,7 @@ namespace mpteb {
 // ordering and pattern are reused when a solve's blocks and block adjacency
 // are those of the thread's solve before or of one of its last eight banded
 // structures, OptimizerResult::structure_reused), and each step is one
-// banded Cholesky or
-// Eigen::SimplicialLDLT factorisation.
+// banded Cholesky or Eigen::SimplicialLDLT factorisation.
 //
 // Why it exists: a TEB band is a chain of ~100 small blocks solved for 5
 // iterations, rebuilt 4 times per planning call.  Measured on the standard
