@@ -6,12 +6,14 @@
 #include <deque>
 #include <functional>
 #include <limits>
+#include <memory>
 #include <mutex>
 #include <utility>
 
 #include "glog/logging.h"
 #include "oneapi/tbb/parallel_for.h"
 #include "oneapi/tbb/task_arena.h"
+#include "oneapi/tbb/task_group.h"
 #include "planners/band_checks.h"
 #include "planners/initial_path.h"
 #include "planners/meeting_point.h"
@@ -40,73 +42,118 @@ std::vector<Eigen::Vector2d> InitialPlan(const PlanRequest& request) {
   return plan;
 }
 
-// Runs the outer iterations [(*progress)[j], last[j]) of every band j,
-// calling step(j, i) for iteration i, on up to num_threads threads, and
-// counts them in *progress; a band stops at its first failed step
-// ((*failed)[j]).  One task is one outer iteration, taken first-in
-// first-out and its successor queued at the back, so the bands interleave:
-// 5 bands of 4 iterations on 2 threads take 10 iteration times, where one
-// task per band takes 12 (3 bands on one thread).  A worker that finds the
-// queue empty while other bands still run towards their last[j] asks
-// `idle` (under the lock; busy[j]: band j is running) for a band to give
-// one more iteration beyond its last[j], or -1 to leave.  Each band's
-// iterations run in order, so a band's result is the same on any number
-// of threads; which bands idle workers continue depends on timing.
-void RunOuterIterations(
-    const std::vector<int>& last, int num_threads,
-    const std::function<bool(size_t, int)>& step, std::vector<int>* progress,
-    std::vector<char>* failed,
-    const std::function<int(const std::vector<char>& busy)>& idle = nullptr) {
-  const size_t bands = last.size();
-  CHECK_EQ(progress->size(), bands);
-  CHECK_EQ(failed->size(), bands);
-  std::deque<std::pair<size_t, int>> queue;
-  int in_range = 0;  // bands with iterations left before their last[j]
-  for (size_t j = 0; j < bands; ++j) {
-    if (!(*failed)[j] && (*progress)[j] < last[j]) {
-      queue.emplace_back(j, (*progress)[j]);
-      ++in_range;
+// The outer iterations [(*progress)[j], last[j]) of every band j, as tasks
+// for the threads that call Work(): step(j, i) runs iteration i, and the
+// iterations done are counted in *progress; a band stops at its first
+// failed step ((*failed)[j]).  One task is one outer iteration, taken
+// first-in first-out and its successor queued at the back, so the bands
+// interleave: 5 bands of 4 iterations on 2 threads take 10 iteration
+// times, where one task per band takes 12 (3 bands on one thread).  A
+// worker that finds the queue empty while other bands still run towards
+// their last[j] asks `idle` (under the lock; busy[j]: band j is running)
+// for a band to give one more iteration beyond its last[j], or -1 to
+// leave.  Each band's iterations run in order, so a band's result is the
+// same on any number of threads; which bands idle workers continue
+// depends on timing.
+class OuterIterations {
+ public:
+  using Step = std::function<bool(size_t, int)>;
+  using Idle = std::function<int(const std::vector<char>& busy)>;
+
+  // running >= 0: that band's iteration (*progress)[running] was started
+  // outside before the queue existed; Ran() counts it when it ends.
+  OuterIterations(std::vector<int> last, Step step, std::vector<int>* progress,
+                  std::vector<char>* failed, Idle idle = nullptr,
+                  int running = -1)
+      : last_(std::move(last)),
+        step_(std::move(step)),
+        idle_(std::move(idle)),
+        progress_(progress),
+        failed_(failed) {
+    const size_t bands = last_.size();
+    CHECK_EQ(progress_->size(), bands);
+    CHECK_EQ(failed_->size(), bands);
+    CHECK_LT(running, static_cast<int>(bands));
+    busy_.assign(bands, 0);
+    for (size_t j = 0; j < bands; ++j) {
+      if ((*failed_)[j] || (*progress_)[j] >= last_[j]) continue;
+      ++in_range_;
+      if (static_cast<int>(j) == running) {
+        busy_[j] = 1;
+      } else {
+        queue_.emplace_back(j, (*progress_)[j]);
+      }
     }
   }
-  std::vector<char> busy(bands, 0);
-  std::mutex mutex;
-  auto worker = [&](int) {
-    std::unique_lock<std::mutex> lock(mutex);
+
+  // Tasks ready at the start: more threads than these have nothing to do.
+  int Queued() const { return static_cast<int>(queue_.size()); }
+
+  // Band j's iteration i, run outside, ended (ok: it succeeded).
+  void Ran(size_t j, int i, bool ok) {
+    std::lock_guard<std::mutex> lock(mutex_);
+    CHECK(busy_[j]);
+    Count(j, i, ok);
+  }
+
+  // Runs tasks until there are none left for this thread.
+  void Work() {
+    std::unique_lock<std::mutex> lock(mutex_);
     for (;;) {
       std::pair<size_t, int> task;
-      if (!queue.empty()) {
-        task = queue.front();
-        queue.pop_front();
-      } else if (idle && in_range > 0) {
-        const int j = idle(busy);
+      if (!queue_.empty()) {
+        task = queue_.front();
+        queue_.pop_front();
+      } else if (idle_ && in_range_ > 0) {
+        const int j = idle_(busy_);
         if (j < 0) return;
-        task = {static_cast<size_t>(j), (*progress)[j]};
+        task = {static_cast<size_t>(j), (*progress_)[j]};
       } else {
         return;
       }
       const auto [j, i] = task;
-      busy[j] = 1;
+      busy_[j] = 1;
       lock.unlock();
-      const bool ok = step(j, i);
+      const bool ok = step_(j, i);
       lock.lock();
-      busy[j] = 0;
-      if (ok) {
-        (*progress)[j] = i + 1;
-      } else {
-        (*failed)[j] = 1;
-      }
-      if (i < last[j] && (!ok || i + 1 == last[j])) --in_range;
-      if (ok && i + 1 < last[j]) queue.emplace_back(j, i + 1);
+      Count(j, i, ok);
     }
-  };
-  const int workers = std::min(
-      num_threads, static_cast<int>(std::max<size_t>(queue.size(), 1)));
+  }
+
+ private:
+  // Under the lock: band j's iteration i has ended.
+  void Count(size_t j, int i, bool ok) {
+    busy_[j] = 0;
+    if (ok) {
+      (*progress_)[j] = i + 1;
+    } else {
+      (*failed_)[j] = 1;
+    }
+    if (i < last_[j] && (!ok || i + 1 == last_[j])) --in_range_;
+    if (ok && i + 1 < last_[j]) queue_.emplace_back(j, i + 1);
+  }
+
+  const std::vector<int> last_;
+  const Step step_;
+  const Idle idle_;
+  std::vector<int>* progress_;
+  std::vector<char>* failed_;
+  std::mutex mutex_;
+  std::deque<std::pair<size_t, int>> queue_;
+  std::vector<char> busy_;
+  int in_range_ = 0;  // bands with iterations left before their last[j]
+};
+
+// Runs `iterations`' tasks on up to num_threads threads.
+void RunOuterIterations(OuterIterations* iterations, int num_threads) {
+  const int workers = std::min(num_threads, std::max(iterations->Queued(), 1));
   if (workers <= 1) {
-    worker(0);
+    iterations->Work();
     return;
   }
   tbb::task_arena arena(workers);
-  arena.execute([&] { tbb::parallel_for(0, workers, worker); });
+  arena.execute(
+      [&] { tbb::parallel_for(0, workers, [&](int) { iterations->Work(); }); });
 }
 
 // SelectCandidate's rule for which candidates take part, and the cost they
@@ -201,6 +248,7 @@ void HomotopyTebPlanner::Reset() {
   chosen_ = -1;
   chosen_optimizer_ = -1;
   classes_found_ = 0;
+  warm_ran_ahead_ = false;
   stall_.Clear();
 }
 
@@ -244,6 +292,7 @@ PlanResult HomotopyTebPlanner::Plan(const PlanRequest& request) {
   chosen_ = -1;
   chosen_optimizer_ = -1;
   classes_found_ = 0;
+  warm_ran_ahead_ = false;
   auto finish_time = [&] {
     result.solve_ms = std::chrono::duration<double, std::milli>(
                           std::chrono::steady_clock::now() - start_time)
@@ -258,92 +307,21 @@ PlanResult HomotopyTebPlanner::Plan(const PlanRequest& request) {
   if (config_.include_dynamic_obstacles && people_in_bands_) {
     AppendPeopleAsObstacles(request.people, &obstacles);
   }
-  // What the classes go around: also the people when they have no terms of
-  // their own in the bands, at their current positions or (with
-  // SetPeopleAtMeetingPoints) where the robot would meet them.
-  const std::vector<Eigen::Vector2d> initial_plan = InitialPlan(request);
-  Obstacles class_obstacles = obstacles;
-  if (config_.include_dynamic_obstacles && !people_in_bands_) {
-    if (meeting_horizon_ > 0.0) {
-      AppendPeopleAtMeetingPoints(request, initial_plan, &class_obstacles);
-    } else {
-      AppendPeopleAsObstacles(request.people, &class_obstacles);
-    }
-  }
-
-  // Candidate paths, one per class, around the inflated obstacles (dynamic
-  // ones and people at their current positions).
-  VisibilityGraphOptions graph_options;
-  graph_options.inflation =
-      config_.footprint.CircumscribedRadius() + config_.min_obstacle_dist;
-  const VisibilityGraph graph(class_obstacles, request.start.position(),
-                              request.goal.position(), graph_options);
-  const std::vector<Eigen::Vector2d>& charges = graph.charges();
-  const int max_classes =
-      config_.enable_homotopy_class_planning
-          ? std::max(1, config_.max_number_classes)
-          : 1;
-  const std::vector<ClassPath> paths = FindClassPaths(graph, max_classes);
-  classes_found_ = static_cast<int>(paths.size());
-  const HSignature initial_signature = ComputeHSignature(initial_plan, charges);
-
-  // Jobs: the band chosen last cycle (warm start; slot 0), then new classes
-  // until max_classes bands.
-  struct Job {
-    int optimizer = 0;
-    bool warm = false;
-    const ClassPath* path = nullptr;  // nullptr: warm or straight fallback
-  };
-  std::vector<Job> jobs;
-  HSignature warm_signature;
-  bool have_warm = false;
-  if (has_current_) {
-    TebBandOptimizer* warm = Optimizer(0);
-    warm->Prepare(request);
-    if (!warm->band().IsEmpty()) {
-      warm_signature = ComputeHSignature(BandPoints(warm->band()), charges);
-      have_warm = true;
-      jobs.push_back({0, true, nullptr});
-    }
-  }
-  for (const ClassPath& path : paths) {
-    if (static_cast<int>(jobs.size()) >= max_classes) break;
-    if (have_warm && path.signature == warm_signature) continue;
-    jobs.push_back({static_cast<int>(jobs.size()), false, &path});
-  }
-  const bool fallback = jobs.empty();
-  if (fallback) {
-    // No class around the inflated obstacles (e.g. the goal is walled in,
-    // or a gap narrower than the inflation): teb's straight line (or the
-    // global plan) as the one candidate.
-    jobs.push_back({0, false, nullptr});
-  }
-
-  // Optimise every band; one optimiser per band, so the solves share
-  // nothing but the read-only config, edge config and obstacles.  With
-  // screening, every band gets the first selection_screening_iterations
-  // outer iterations, and the selection_screening_keep best the rest
-  // (below).
-  const int outer = config_.no_outer_iterations;
-  const int screen =
-      jobs.size() > 1 && config_.selection_screening_iterations > 0
-          ? std::min(config_.selection_screening_iterations, outer)
-          : outer;
-  for (const Job& job : jobs) Optimizer(job.optimizer);
-  auto prepare_job = [&](size_t j) {
-    const Job& job = jobs[j];
-    TebBandOptimizer* optimizer = optimizers_[job.optimizer].get();
+  // How a band is set up for this cycle's first outer iteration: a warm
+  // one keeps its poses (Prepare below), a new one starts from `path` (or
+  // the straight line).
+  auto prepare_band = [&](TebBandOptimizer* optimizer, bool warm,
+                          const ClassPath* path) {
     optimizer->SetEdgeConfig(edge_config_);
     optimizer->SetEdgeHook(edge_hook_);
-    if (!job.warm) {
+    if (!warm) {
       optimizer->Reset();
       PlanRequest init;
       init.start = request.start;
       init.goal = request.goal;
       init.global_plan =
-          job.path != nullptr
-              ? PathPoses(job.path->points, request.start, request.goal)
-              : request.global_plan;
+          path != nullptr ? PathPoses(path->points, request.start, request.goal)
+                          : request.global_plan;
       optimizer->Prepare(init);
     }
     optimizer->SetObstacles(obstacles);
@@ -351,47 +329,141 @@ PlanResult HomotopyTebPlanner::Plan(const PlanRequest& request) {
     optimizer->SetStartVelocity(request.start_v, request.start_omega);
     optimizer->SetPreferredRotation(0);
   };
+
+  // The band chosen last cycle, warm-started; its poses before this
+  // cycle's iterations give its class.
+  TebBandOptimizer* warm_optimizer = nullptr;
+  std::vector<Eigen::Vector2d> warm_points;
+  if (has_current_) {
+    TebBandOptimizer* warm = Optimizer(0);
+    warm->Prepare(request);
+    if (!warm->band().IsEmpty()) {
+      warm_points = BandPoints(warm->band());
+      warm_optimizer = warm;
+    }
+  }
+  const bool have_warm = warm_optimizer != nullptr;
+
+  // Candidate paths, one per class, around the inflated obstacles (dynamic
+  // ones and people at their current positions).  What the classes go
+  // around: also the people when they have no terms of their own in the
+  // bands, at their current positions or (with SetPeopleAtMeetingPoints)
+  // where the robot would meet them.
+  const std::vector<Eigen::Vector2d> initial_plan = InitialPlan(request);
+  VisibilityGraphOptions graph_options;
+  graph_options.inflation =
+      config_.footprint.CircumscribedRadius() + config_.min_obstacle_dist;
+  const int max_classes =
+      config_.enable_homotopy_class_planning
+          ? std::max(1, config_.max_number_classes)
+          : 1;
+  std::unique_ptr<VisibilityGraph> graph;
+  std::vector<ClassPath> paths;
+  HSignature initial_signature;
+
+  // Jobs: the warm band (slot 0), then new classes until max_classes bands.
+  struct Job {
+    int optimizer = 0;
+    bool warm = false;
+    const ClassPath* path = nullptr;  // nullptr: warm or straight fallback
+  };
+  std::vector<Job> jobs;
+  bool fallback = false;
+  // Optimise every band; one optimiser per band, so the solves share
+  // nothing but the read-only config, edge config and obstacles.  With
+  // screening, every band gets the first selection_screening_iterations
+  // outer iterations, and the selection_screening_keep best the rest
+  // (below).
+  const int outer = config_.no_outer_iterations;
+  int screen = outer;
+  std::vector<int> progress;
+  std::vector<char> failed;
+  std::vector<double> screened_cost;
+
+  // Searches the classes and sets up the jobs and their candidates; reads
+  // no optimiser, so the warm band can iterate meanwhile.
+  auto set_up_jobs = [&] {
+    Obstacles class_obstacles = obstacles;
+    if (config_.include_dynamic_obstacles && !people_in_bands_) {
+      if (meeting_horizon_ > 0.0) {
+        AppendPeopleAtMeetingPoints(request, initial_plan, &class_obstacles);
+      } else {
+        AppendPeopleAsObstacles(request.people, &class_obstacles);
+      }
+    }
+    graph = std::make_unique<VisibilityGraph>(
+        class_obstacles, request.start.position(), request.goal.position(),
+        graph_options);
+    paths = FindClassPaths(*graph, max_classes);
+    classes_found_ = static_cast<int>(paths.size());
+    initial_signature = ComputeHSignature(initial_plan, graph->charges());
+    HSignature warm_signature;
+    if (have_warm) {
+      warm_signature = ComputeHSignature(warm_points, graph->charges());
+      jobs.push_back({0, true, nullptr});
+    }
+    for (const ClassPath& path : paths) {
+      if (static_cast<int>(jobs.size()) >= max_classes) break;
+      if (have_warm && path.signature == warm_signature) continue;
+      jobs.push_back({static_cast<int>(jobs.size()), false, &path});
+    }
+    fallback = jobs.empty();
+    if (fallback) {
+      // No class around the inflated obstacles (e.g. the goal is walled
+      // in, or a gap narrower than the inflation): teb's straight line (or
+      // the global plan) as the one candidate.
+      jobs.push_back({0, false, nullptr});
+    }
+    if (jobs.size() > 1 && config_.selection_screening_iterations > 0) {
+      screen = std::min(config_.selection_screening_iterations, outer);
+    }
+    // Optimizer(i) may grow optimizers_, so the warm band's iteration
+    // holds its optimiser's pointer, not an index into it.
+    for (const Job& job : jobs) Optimizer(job.optimizer);
+    // One candidate per job, read out when its band has had the screening
+    // iterations (or, below, when it failed on the way).
+    candidates_.resize(jobs.size());
+    for (size_t j = 0; j < jobs.size(); ++j) {
+      const Job& job = jobs[j];
+      CandidateBand& c = candidates_[j];
+      c.optimizer_index = job.optimizer;
+      c.warm_start = job.warm;
+      c.fallback = fallback;
+      if (job.path != nullptr) {
+        c.initial_path = job.path->points;
+        c.initial_signature = job.path->signature;
+      }
+    }
+    progress.assign(jobs.size(), 0);
+    failed.assign(jobs.size(), 0);
+    screened_cost.assign(jobs.size(), 0.0);
+  };
+
   // Read out, drop duplicates, select.
   auto read_out = [&](const TebBandOptimizer& optimizer, CandidateBand* c) {
     c->cost = optimizer.total_cost();
     c->trajectory = BandTrajectory(optimizer.band());
     c->clearance = BandCheckClearance(optimizer.band(), config_, obstacles);
     c->collides = !(c->clearance > 0.0);
-    c->signature = ComputeHSignature(BandPoints(optimizer.band()), charges);
+    c->signature =
+        ComputeHSignature(BandPoints(optimizer.band()), graph->charges());
     c->initial_plan_class = c->signature == initial_signature;
   };
-  // One candidate per job, read out when its band has had the screening
-  // iterations (or, below, when it failed on the way).
-  candidates_.resize(jobs.size());
-  for (size_t j = 0; j < jobs.size(); ++j) {
-    const Job& job = jobs[j];
+  auto screened = [&](size_t j) {
     CandidateBand& c = candidates_[j];
-    c.optimizer_index = job.optimizer;
-    c.warm_start = job.warm;
-    c.fallback = fallback;
-    if (job.path != nullptr) {
-      c.initial_path = job.path->points;
-      c.initial_signature = job.path->signature;
-    }
-  }
+    read_out(*optimizers_[c.optimizer_index], &c);
+    screened_cost[j] =
+        c.collides ? std::numeric_limits<double>::infinity() : c.cost;
+  };
   // The screening (or, without it, every iteration).  While the last bands
   // are screened, an idle thread continues the screened band of lowest
   // screened cost (it is nearly always among those finished below); its
   // screened result was read out at the screening iteration, before.
-  std::vector<int> progress(jobs.size(), 0);
-  std::vector<char> failed(jobs.size(), 0);
-  std::vector<double> screened_cost(jobs.size(), 0.0);
   auto step = [&](size_t j, int i) {
-    if (i == 0) prepare_job(j);
-    CandidateBand& c = candidates_[j];
-    if (!optimizers_[c.optimizer_index]->OptimizeIterations(i, i + 1)) {
-      return false;
-    }
-    if (i + 1 == screen) {
-      read_out(*optimizers_[c.optimizer_index], &c);
-      screened_cost[j] =
-          c.collides ? std::numeric_limits<double>::infinity() : c.cost;
-    }
+    TebBandOptimizer* optimizer = optimizers_[jobs[j].optimizer].get();
+    if (i == 0) prepare_band(optimizer, jobs[j].warm, jobs[j].path);
+    if (!optimizer->OptimizeIterations(i, i + 1)) return false;
+    if (i + 1 == screen) screened(j);
     return true;
   };
   auto continue_best = [&](const std::vector<char>& busy) {
@@ -407,11 +479,63 @@ PlanResult HomotopyTebPlanner::Plan(const PlanRequest& request) {
     }
     return best;
   };
-  RunOuterIterations(std::vector<int>(jobs.size(), screen), num_threads_, step,
-                     &progress, &failed,
-                     screen < outer
-                         ? continue_best
-                         : std::function<int(const std::vector<char>&)>());
+  auto make_screening = [&](int running) {
+    return std::make_unique<OuterIterations>(
+        std::vector<int>(jobs.size(), screen), step, &progress, &failed,
+        screen < outer ? OuterIterations::Idle(continue_best) : nullptr,
+        running);
+  };
+
+  if (have_warm && num_threads_ > 1) {
+    // The warm band's first iteration needs nothing from the class search:
+    // it starts on a second thread while this one searches, and goes on
+    // with the screening when both are done.  If no thread has taken it up
+    // by the end of the search, it is queued as usual.
+    enum class Warm { kPending, kClaimed, kRunning, kDone };
+    std::mutex mutex;  // guards warm and screening's creation
+    Warm warm = Warm::kPending;
+    bool warm_ok = false;
+    std::unique_ptr<OuterIterations> screening;
+    auto warm_ahead = [&] {
+      {
+        std::lock_guard<std::mutex> lock(mutex);
+        if (warm != Warm::kPending) return;
+        warm = Warm::kRunning;
+      }
+      prepare_band(warm_optimizer, /*warm=*/true, nullptr);
+      const bool ok = warm_optimizer->OptimizeIterations(0, 1);
+      std::unique_lock<std::mutex> lock(mutex);
+      warm = Warm::kDone;
+      warm_ok = ok;
+      if (screening == nullptr) return;  // the search counts it
+      lock.unlock();
+      if (ok && screen == 1) screened(0);
+      screening->Ran(0, 0, ok);
+      screening->Work();
+    };
+    tbb::task_arena arena(2);
+    arena.execute([&] {
+      tbb::task_group group;
+      group.run(warm_ahead);
+      set_up_jobs();
+      {
+        std::lock_guard<std::mutex> lock(mutex);
+        if (warm == Warm::kPending) warm = Warm::kClaimed;
+        warm_ran_ahead_ = warm != Warm::kClaimed;
+        if (warm == Warm::kDone) {
+          progress[0] = warm_ok ? 1 : 0;
+          failed[0] = warm_ok ? 0 : 1;
+          if (warm_ok && screen == 1) screened(0);
+        }
+        screening = make_screening(warm == Warm::kRunning ? 0 : -1);
+      }
+      screening->Work();
+      group.wait();
+    });
+  } else {
+    set_up_jobs();
+    RunOuterIterations(make_screening(-1).get(), num_threads_);
+  }
   for (size_t j = 0; j < jobs.size(); ++j) {
     CandidateBand& c = candidates_[j];
     c.outer_iterations = screen;
@@ -422,21 +546,32 @@ PlanResult HomotopyTebPlanner::Plan(const PlanRequest& request) {
   // Finishes screened bands: the remaining outer iterations (from where the
   // screening left each), interleaved on the threads.
   auto finish = [&](const std::vector<int>& which) {
+    const std::vector<int> before = progress;
     std::vector<int> last = progress;  // no iterations for the others
     for (int b : which) last[b] = outer;
-    RunOuterIterations(
-        last, num_threads_,
+    OuterIterations finishing(
+        last,
         [&](size_t j, int i) {
-          return optimizers_[candidates_[j].optimizer_index]
-              ->OptimizeIterations(i, i + 1);
+          CandidateBand& c = candidates_[j];
+          if (!optimizers_[c.optimizer_index]->OptimizeIterations(i, i + 1)) {
+            return false;
+          }
+          // Read out on the band's thread, while others may still run.
+          if (i + 1 == outer) read_out(*optimizers_[c.optimizer_index], &c);
+          return true;
         },
         &progress, &failed);
+    RunOuterIterations(&finishing, num_threads_);
     for (int b : which) {
       CandidateBand& c = candidates_[b];
       c.solver_ok = !failed[b] && progress[b] == outer;
       c.outer_iterations = outer;
       c.screened_out = false;
-      read_out(*optimizers_[c.optimizer_index], &c);
+      // Read out here: a band that failed on the way (as it was left), and
+      // one the screening had already taken to the end.
+      if (!c.solver_ok || before[b] >= outer) {
+        read_out(*optimizers_[c.optimizer_index], &c);
+      }
     }
   };
   // The class in use is the warm band's class after this cycle's solve.

@@ -94,7 +94,8 @@ void MarkDuplicateClasses(std::vector<CandidateBand>* candidates);
 //     updateAndPrune) and counts as one of the classes; each other class
 //     initialises a new band from its path;
 //  3. all bands are optimised in parallel (TBB, one TebBandOptimizer each,
-//     `num_threads` at a time, one task per outer iteration;
+//     `num_threads` at a time, one task per outer iteration, the warm
+//     band's first one beside the class search of step 1;
 //     TebConfig::num_threads is Ceres' per solve): by default every band
 //     gets selection_screening_iterations outer iterations and the
 //     selection_screening_keep best the rest (0: every band in full);
@@ -155,6 +156,10 @@ class HomotopyTebPlanner : public LocalPlanner {
   // Classes the visibility-graph search found in the last cycle (before
   // the warm band and the max_number_classes cut).
   int classes_found() const { return classes_found_; }
+  // Whether the last cycle's warm band ran its first outer iteration on a
+  // second thread beside the class search (it does when a TBB worker takes
+  // it up before the search ends; else it is queued with the others).
+  bool warm_ran_ahead() const { return warm_ran_ahead_; }
   // The band the last result follows (empty when there was none).
   const TimedElasticBand& band() const;
 
@@ -180,6 +185,7 @@ class HomotopyTebPlanner : public LocalPlanner {
   int chosen_ = -1;
   int chosen_optimizer_ = -1;
   int classes_found_ = 0;
+  bool warm_ran_ahead_ = false;
   TimedElasticBand empty_band_;
 };
 

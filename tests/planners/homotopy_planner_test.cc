@@ -494,19 +494,77 @@ TEST(HomotopyTebPlanner, ScreeningFallsBackWhenTheSelectedBandCollides) {
 }
 
 TEST(HomotopyTebPlanner, ThreadsDoNotChangeTheResult) {
-  const Scene scene = StandardScene();
-  HomotopyTebPlanner one(scene.config, nullptr, 1);
-  HomotopyTebPlanner two(scene.config, nullptr, 2);
-  const PlanResult a = one.Plan(scene.request);
-  const PlanResult b = two.Plan(scene.request);
-  EXPECT_EQ(a.status, b.status);
-  EXPECT_DOUBLE_EQ(a.total_cost, b.total_cost);
-  ASSERT_EQ(one.candidates().size(), two.candidates().size());
-  for (size_t i = 0; i < one.candidates().size(); ++i) {
-    EXPECT_DOUBLE_EQ(one.candidates()[i].cost, two.candidates()[i].cost);
-    EXPECT_EQ(one.candidates()[i].signature, two.candidates()[i].signature);
+  // Over warm cycles too: from the second cycle on, the warm band's first
+  // iteration may run beside the class search (warm_ran_ahead), and an idle
+  // thread may take a screened band further (with 2 outer iterations, to
+  // the end) before the selection.  The two-thread planner runs its cycles
+  // back to back, so that TBB's worker is awake to take the warm band up.
+  struct Cycle {
+    PlanRequest request;
+    PlanResult result;
+    std::vector<CandidateBand> candidates;
+    int chosen = -1;
+  };
+  int ahead = 0;
+  for (int outer : {4, 2}) {
+    Scene scene = StandardScene();
+    scene.config.no_outer_iterations = outer;
+    HomotopyTebPlanner two(scene.config, nullptr, 2);
+    std::vector<Cycle> cycles;
+    PlanRequest request = scene.request;
+    for (int cycle = 0; cycle < 8; ++cycle) {
+      Cycle c;
+      c.request = request;
+      c.result = two.Plan(request);
+      c.candidates = two.candidates();
+      c.chosen = two.chosen_index();
+      if (cycle > 0) {
+        EXPECT_TRUE(c.candidates[0].warm_start);
+        ahead += two.warm_ran_ahead() ? 1 : 0;
+      } else {
+        EXPECT_FALSE(two.warm_ran_ahead());
+      }
+      ASSERT_EQ(c.result.status, PlanStatus::kOk) << c.result.reason;
+      // The robot drives a little along the chosen band.
+      ASSERT_GE(c.result.trajectory.size(), 3u);
+      const TrajectoryPoint& p = c.result.trajectory[2];
+      request.start = {p.x, p.y, p.theta};
+      request.start_v = p.v;
+      request.start_omega = p.omega;
+      cycles.push_back(std::move(c));
+    }
+    HomotopyTebPlanner one(scene.config, nullptr, 1);
+    for (size_t cycle = 0; cycle < cycles.size(); ++cycle) {
+      SCOPED_TRACE("outer " + std::to_string(outer) + " cycle " +
+                   std::to_string(cycle));
+      const Cycle& b = cycles[cycle];
+      const PlanResult a = one.Plan(b.request);
+      EXPECT_FALSE(one.warm_ran_ahead());
+      EXPECT_EQ(a.status, b.result.status);
+      EXPECT_EQ(a.total_cost, b.result.total_cost);
+      EXPECT_EQ(a.v, b.result.v);
+      EXPECT_EQ(a.omega, b.result.omega);
+      ASSERT_EQ(one.candidates().size(), b.candidates.size());
+      for (size_t i = 0; i < b.candidates.size(); ++i) {
+        const CandidateBand& ca = one.candidates()[i];
+        const CandidateBand& cb = b.candidates[i];
+        EXPECT_EQ(ca.warm_start, cb.warm_start);
+        EXPECT_EQ(ca.cost, cb.cost) << i;
+        EXPECT_EQ(ca.signature, cb.signature) << i;
+        EXPECT_EQ(ca.trajectory.size(), cb.trajectory.size()) << i;
+        EXPECT_EQ(ca.outer_iterations, cb.outer_iterations) << i;
+        EXPECT_EQ(ca.screened_out, cb.screened_out) << i;
+      }
+      EXPECT_EQ(one.chosen_index(), b.chosen);
+    }
   }
-  EXPECT_EQ(one.chosen_index(), two.chosen_index());
+  // Which path the warm band took is up to the machine's timing; say so
+  // rather than pass quietly when the one beside the search never ran.
+  if (ahead == 0) {
+    GTEST_SKIP() << "no cycle ran the warm band beside the class search "
+                    "(no TBB worker free in time); compared the queued path "
+                    "only";
+  }
 }
 
 }  // namespace
