@@ -49,12 +49,11 @@ std::vector<Eigen::Vector2d> InitialPlan(const PlanRequest& request) {
 // first-in first-out and its successor queued at the back, so the bands
 // interleave: 5 bands of 4 iterations on 2 threads take 10 iteration
 // times, where one task per band takes 12 (3 bands on one thread).  A
-// worker that finds the queue empty while other bands still run towards
-// their last[j] asks `idle` (under the lock; busy[j]: band j is running)
-// for a band to give one more iteration beyond its last[j], or -1 to
-// leave.  Each band's iterations run in order, so a band's result is the
-// same on any number of threads; which bands idle workers continue
-// depends on timing.
+// worker that finds the queue empty asks `idle` (under the lock; busy[j]:
+// band j is running) for a band to give one more iteration beyond its
+// last[j], or -1 to leave.  Each band's iterations run in order, so a
+// band's result is the same on any number of threads; which bands idle
+// workers continue depends on timing.
 class OuterIterations {
  public:
   using Step = std::function<bool(size_t, int)>;
@@ -77,7 +76,6 @@ class OuterIterations {
     busy_.assign(bands, 0);
     for (size_t j = 0; j < bands; ++j) {
       if ((*failed_)[j] || (*progress_)[j] >= last_[j]) continue;
-      ++in_range_;
       if (static_cast<int>(j) == running) {
         busy_[j] = 1;
       } else {
@@ -104,7 +102,7 @@ class OuterIterations {
       if (!queue_.empty()) {
         task = queue_.front();
         queue_.pop_front();
-      } else if (idle_ && in_range_ > 0) {
+      } else if (idle_) {
         const int j = idle_(busy_);
         if (j < 0) return;
         task = {static_cast<size_t>(j), (*progress_)[j]};
@@ -129,7 +127,6 @@ class OuterIterations {
     } else {
       (*failed_)[j] = 1;
     }
-    if (i < last_[j] && (!ok || i + 1 == last_[j])) --in_range_;
     if (ok && i + 1 < last_[j]) queue_.emplace_back(j, i + 1);
   }
 
@@ -141,7 +138,6 @@ class OuterIterations {
   std::mutex mutex_;
   std::deque<std::pair<size_t, int>> queue_;
   std::vector<char> busy_;
-  int in_range_ = 0;  // bands with iterations left before their last[j]
 };
 
 // Runs `iterations`' tasks on up to num_threads threads.
@@ -466,24 +462,78 @@ PlanResult HomotopyTebPlanner::Plan(const PlanRequest& request) {
     if (i + 1 == screen) screened(j);
     return true;
   };
-  auto continue_best = [&](const std::vector<char>& busy) {
-    int best = -1;
+  // The candidates as the screening leaves them, and the selection among
+  // them: the class in use is the warm band's class after this cycle's
+  // solve; returns the selectable candidates, best first.
+  auto mark_screened = [&](std::vector<CandidateBand>* c) {
+    for (size_t j = 0; j < c->size(); ++j) {
+      (*c)[j].outer_iterations = screen;
+      (*c)[j].solver_ok = progress[j] >= screen;
+    }
+  };
+  auto select = [&](std::vector<CandidateBand>* c, int* chosen) {
+    for (CandidateBand& b : *c) {
+      b.current_class = have_warm && b.signature == (*c)[0].signature;
+    }
+    MarkDuplicateClasses(c);
+    *chosen = SelectCandidate(config_, c);
+    std::vector<int> order;
+    for (size_t i = 0; i < c->size(); ++i) {
+      if (Selectable((*c)[i])) order.push_back(static_cast<int>(i));
+    }
+    std::stable_sort(order.begin(), order.end(), [&](int a, int b) {
+      return SelectionKey((*c)[a]) < SelectionKey((*c)[b]);
+    });
+    return order;
+  };
+  auto keep = [&](const std::vector<int>& order) {
+    return std::min(order.size(),
+                    static_cast<size_t>(config_.selection_screening_keep));
+  };
+  // What an idle thread does in the screening (under its lock).  While the
+  // last bands are screened: continue the screened band of lowest screened
+  // cost.  Once all are: continue the bands the screening keeps (as select
+  // will find them below, on the same read-outs), least advanced first, so
+  // that their remaining iterations start without waiting for the others'.
+  // The choice only decides what runs when; each band's result is the same.
+  std::vector<int> kept;
+  bool kept_known = false;
+  auto idle = [&](const std::vector<char>& busy) {
+    bool all_screened = true;
     for (size_t j = 0; j < jobs.size(); ++j) {
-      if (progress[j] < screen || progress[j] >= outer || failed[j] ||
-          busy[j] || !std::isfinite(screened_cost[j])) {
-        continue;
+      if (!failed[j] && progress[j] < screen) all_screened = false;
+    }
+    int best = -1;
+    if (!all_screened) {
+      for (size_t j = 0; j < jobs.size(); ++j) {
+        if (progress[j] < screen || progress[j] >= outer || failed[j] ||
+            busy[j] || !std::isfinite(screened_cost[j])) {
+          continue;
+        }
+        if (best < 0 || screened_cost[j] < screened_cost[best]) {
+          best = static_cast<int>(j);
+        }
       }
-      if (best < 0 || screened_cost[j] < screened_cost[best]) {
-        best = static_cast<int>(j);
-      }
+      return best;
+    }
+    if (!kept_known) {
+      std::vector<CandidateBand> c = candidates_;
+      mark_screened(&c);
+      int chosen = -1;
+      kept = select(&c, &chosen);
+      kept.resize(keep(kept));
+      kept_known = true;
+    }
+    for (int b : kept) {
+      if (busy[b] || failed[b] || progress[b] >= outer) continue;
+      if (best < 0 || progress[b] < progress[best]) best = b;
     }
     return best;
   };
   auto make_screening = [&](int running) {
     return std::make_unique<OuterIterations>(
         std::vector<int>(jobs.size(), screen), step, &progress, &failed,
-        screen < outer ? OuterIterations::Idle(continue_best) : nullptr,
-        running);
+        screen < outer ? OuterIterations::Idle(idle) : nullptr, running);
   };
 
   if (have_warm && num_threads_ > 1) {
@@ -536,10 +586,8 @@ PlanResult HomotopyTebPlanner::Plan(const PlanRequest& request) {
     set_up_jobs();
     RunOuterIterations(make_screening(-1).get(), num_threads_);
   }
-  for (size_t j = 0; j < jobs.size(); ++j) {
-    CandidateBand& c = candidates_[j];
-    c.outer_iterations = screen;
-    c.solver_ok = progress[j] >= screen;
+  mark_screened(&candidates_);
+  for (CandidateBand& c : candidates_) {
     // Failed within the screening iterations: the band as it was left.
     if (!c.solver_ok) read_out(*optimizers_[c.optimizer_index], &c);
   }
@@ -574,30 +622,17 @@ PlanResult HomotopyTebPlanner::Plan(const PlanRequest& request) {
       }
     }
   };
-  // The class in use is the warm band's class after this cycle's solve.
-  for (CandidateBand& c : candidates_) {
-    c.current_class = have_warm && c.signature == candidates_[0].signature;
-  }
-  MarkDuplicateClasses(&candidates_);
-  chosen_ = SelectCandidate(config_, &candidates_);
+  const std::vector<int> order = select(&candidates_, &chosen_);
   if (screen < outer) {
     // Screened: the selection_screening_keep best by the screened selection
     // costs are finished and selected among; if all of them collide, the
     // next best one, until one does not or none is left.
-    std::vector<int> order;
-    for (size_t i = 0; i < candidates_.size(); ++i) {
-      if (Selectable(candidates_[i])) order.push_back(static_cast<int>(i));
-    }
-    std::stable_sort(order.begin(), order.end(), [&](int a, int b) {
-      return SelectionKey(candidates_[a]) < SelectionKey(candidates_[b]);
-    });
     for (CandidateBand& c : candidates_) c.screened_out = true;
-    const size_t keep = std::min(
-        order.size(), static_cast<size_t>(config_.selection_screening_keep));
-    finish(std::vector<int>(order.begin(), order.begin() + keep));
+    const size_t kept_count = keep(order);
+    finish(std::vector<int>(order.begin(), order.begin() + kept_count));
     MarkDuplicateClasses(&candidates_);
     chosen_ = SelectCandidate(config_, &candidates_);
-    for (size_t next = keep; chosen_ < 0 && next < order.size(); ++next) {
+    for (size_t next = kept_count; chosen_ < 0 && next < order.size(); ++next) {
       finish({order[next]});
       MarkDuplicateClasses(&candidates_);
       chosen_ = SelectCandidate(config_, &candidates_);
