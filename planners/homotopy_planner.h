@@ -60,8 +60,8 @@ struct CandidateBand {
   int outer_iterations = 0;
   // Outer iterations its optimiser actually ran, >= outer_iterations: while
   // the last bands are screened an idle thread may continue a screened
-  // band (RunOuterIterations in homotopy_planner.cc), whether or not it is then
-  // finished; a failed iteration counts.
+  // band (OuterIterations in homotopy_planner.cc), whether or not it is
+  // then finished; a failed iteration counts.
   int iterations_run = 0;
 
   // "chosen", "collides", "duplicate", "solver-failed" or "candidate".
