@@ -5,6 +5,7 @@
 
 #include "edges/robot_footprint.h"
 #include "framework/edge.h"
+#include "framework/geometry.h"
 #include "framework/obstacles.h"
 #include "framework/penalties.h"
 #include "vertices/vertex_human.h"
@@ -85,6 +86,60 @@ struct PredictedHumanCost {
                                                 params.penalty_epsilon);
     residual[1] =
         scale * PenaltyBoundFromBelow(d, params.human_inflation_dist, 0.0);
+    return true;
+  }
+
+  // Hand-written derivatives (framework/edge.h) for the point and circular
+  // footprints, whose distance is |p - h| minus constants: operator()'s
+  // Jet arithmetic step for step, so the Jacobians equal autodiff's
+  // exactly.  With a person at distance r = |p - h| (SafeNorm), dr/dp =
+  // (2 (p - h)) / (2 r) (Jet's sqrt of the squared norm; below
+  // kSafeNormEpsilon SafeNorm's quadratic), dr/dh = -dr/dp, and theta does
+  // not enter.  The other footprints use autodiff.
+  static constexpr bool kAnalyticJacobian = true;
+  bool AnalyticJacobianApplies() const {
+    return footprint->type == RobotFootprint::Type::kPoint ||
+           footprint->type == RobotFootprint::Type::kCircular;
+  }
+  bool Evaluate(double const* const* parameters, double* residual,
+                double** jacobians) const {
+    const double* pose = parameters[0];
+    const double* human = parameters[1];
+    if (!(*this)(pose, human, residual)) return false;
+    if (jacobians == nullptr) return true;
+    // The Jet's derivative parts of the squared norm, dx * dx + dy * dy:
+    // x.a * 1 + 1 * x.a per coordinate.
+    const double x = pose[0] - human[0];
+    const double y = pose[1] - human[1];
+    const double squared = x * x + y * y;
+    double dx;
+    double dy;
+    if (squared > kSafeNormEpsilon * kSafeNormEpsilon) {
+      const double inverse = 1.0 / (2.0 * std::sqrt(squared));
+      dx = (x + x) * inverse;
+      dy = (y + y) * inverse;
+    } else {
+      const double inverse = 1.0 / kSafeNormEpsilon;
+      dx = 0.5 * ((x + x) * inverse);
+      dy = 0.5 * ((y + y) * inverse);
+    }
+    const double scale = std::sqrt(params.sample_weight);
+    for (int k = 0; k < 2; ++k) {
+      // residual_k = scale * (bound_k - d) on the penalty's active branch,
+      // where bound_k - d > 0 (or NaN); else the constant 0.
+      const bool active = residual[k] != 0.0;
+      const double slope_x = active ? scale * -dx : 0.0;
+      const double slope_y = active ? scale * -dy : 0.0;
+      if (jacobians[0] != nullptr) {
+        jacobians[0][3 * k + 0] = slope_x;
+        jacobians[0][3 * k + 1] = slope_y;
+        jacobians[0][3 * k + 2] = 0.0;
+      }
+      if (jacobians[1] != nullptr) {
+        jacobians[1][2 * k + 0] = -slope_x;
+        jacobians[1][2 * k + 1] = -slope_y;
+      }
+    }
     return true;
   }
 };

@@ -161,6 +161,52 @@ TEST(EdgePredictedHuman, JacobianMatchesNumericForEveryFootprint) {
   }
 }
 
+TEST(EdgePredictedHuman, HandWrittenJacobiansEqualAutodiff) {
+  // The point and circular footprints take the hand-written path; the
+  // others autodiff.  Points within 2 m of the person (both hinges active,
+  // one, or none) and, for SafeNorm's quadratic branch, on the person.
+  unsigned seed = 470;
+  for (const auto& f : testing::TestFootprints()) {
+    const bool analytic = f.footprint.type == RobotFootprint::Type::kPoint ||
+                          f.footprint.type == RobotFootprint::Type::kCircular;
+    for (double radius : {0.0, 0.3}) {
+      for (double weight : {1.0, 1.0 / 3.0, 0.0}) {
+        Graph graph;
+        VertexPose* pose = graph.AddVertex<VertexPose>();
+        VertexHuman* human = graph.AddVertex<VertexHuman>(1.0, -0.5, 0, 1.0);
+        PredictedHumanParams params;
+        params.person_radius = radius;
+        params.sample_weight = weight;
+        EdgePredictedHuman edge(pose, human, &f.footprint, params);
+        edge.SetWeights({50.0, 2.0});
+        EXPECT_TRUE(edge.HasAnalyticJacobian());
+        if (!analytic) {
+          EXPECT_FALSE(edge.functor().AnalyticJacobianApplies()) << f.name;
+          continue;
+        }
+        EXPECT_TRUE(edge.functor().AnalyticJacobianApplies()) << f.name;
+        auto near_person = [](const std::vector<VertexBase*>& v,
+                              std::mt19937* rng) {
+          std::uniform_real_distribution<double> u(-2.0, 2.0);
+          testing::SampleHuman(v[1], rng);
+          const double* h = v[1]->data();
+          static_cast<VertexPose*>(v[0])->Set(h[0] + u(*rng), h[1] + u(*rng),
+                                              u(*rng));
+        };
+        EXPECT_TRUE(testing::AnalyticJacobianEqualsAutodiffAtRandomPoints(
+            edge, near_person, 200, seed++))
+            << f.name << " radius " << radius << " weight " << weight;
+        // On the person, and a hair off it: SafeNorm's quadratic branch.
+        for (double offset : {0.0, 1e-12, -3e-10}) {
+          pose->Set(1.0 + offset, -0.5 - offset, 0.3);
+          EXPECT_TRUE(testing::AnalyticJacobianEqualsAutodiff(edge))
+              << f.name << " offset " << offset;
+        }
+      }
+    }
+  }
+}
+
 TEST(EdgePredictedHuman, FiniteAtDegenerateInputs) {
   Graph graph;
   VertexPose* pose = graph.AddVertex<VertexPose>(1.0, -1.0, M_PI);
