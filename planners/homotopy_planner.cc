@@ -567,6 +567,7 @@ PlanResult HomotopyTebPlanner::Plan(const PlanRequest& request) {
     arena.execute([&] {
       tbb::task_group group;
       group.run(warm_ahead);
+      if (class_search_hook_) class_search_hook_();
       set_up_jobs();
       {
         std::lock_guard<std::mutex> lock(mutex);

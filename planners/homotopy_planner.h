@@ -1,6 +1,7 @@
 #ifndef MPTEB_PLANNERS_HOMOTOPY_PLANNER_H_
 #define MPTEB_PLANNERS_HOMOTOPY_PLANNER_H_
 
+#include <functional>
 #include <memory>
 #include <string>
 #include <vector>
@@ -142,6 +143,12 @@ class HomotopyTebPlanner : public LocalPlanner {
   // metres away it says little (and in a corridor the graph may hold no
   // class at all until they are close).
   void SetPeopleAtMeetingPoints(double horizon) { meeting_horizon_ = horizon; }
+  // For tests: called on the searching thread just before the class search
+  // whenever the warm band's first iteration has been handed to a second
+  // thread (see warm_ran_ahead()), e.g. to give that thread time to start.
+  void SetClassSearchHookForTesting(std::function<void()> hook) {
+    class_search_hook_ = std::move(hook);
+  }
   // How often the stall recovery dropped the warm band (TebConfig::stall_*).
   int stall_resets() const { return stall_.resets(); }
 
@@ -186,6 +193,7 @@ class HomotopyTebPlanner : public LocalPlanner {
   int chosen_optimizer_ = -1;
   int classes_found_ = 0;
   bool warm_ran_ahead_ = false;
+  std::function<void()> class_search_hook_;
   TimedElasticBand empty_band_;
 };
 

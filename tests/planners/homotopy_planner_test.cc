@@ -2,10 +2,12 @@
 
 #include <algorithm>
 #include <atomic>
+#include <chrono>
 #include <cmath>
 #include <mutex>
 #include <random>
 #include <set>
+#include <thread>
 
 #include "experiments/scene.h"
 #include "framework/geometry.h"
@@ -497,8 +499,9 @@ TEST(HomotopyTebPlanner, ThreadsDoNotChangeTheResult) {
   // Over warm cycles too: from the second cycle on, the warm band's first
   // iteration may run beside the class search (warm_ran_ahead), and an idle
   // thread may take a screened band further (with 2 outer iterations, to
-  // the end) before the selection.  The two-thread planner runs its cycles
-  // back to back, so that TBB's worker is awake to take the warm band up.
+  // the end) before the selection.  Whether the warm band runs ahead is up
+  // to the timing of TBB's worker; the two-thread planner waits for it a
+  // little before each class search.
   struct Cycle {
     PlanRequest request;
     PlanResult result;
@@ -510,6 +513,10 @@ TEST(HomotopyTebPlanner, ThreadsDoNotChangeTheResult) {
     Scene scene = StandardScene();
     scene.config.no_outer_iterations = outer;
     HomotopyTebPlanner two(scene.config, nullptr, 2);
+    // Under load (ctest -j2) TBB's worker may not wake before the search
+    // ends; a pause before the search lets it take the warm band up.
+    two.SetClassSearchHookForTesting(
+        [] { std::this_thread::sleep_for(std::chrono::milliseconds(50)); });
     std::vector<Cycle> cycles;
     PlanRequest request = scene.request;
     for (int cycle = 0; cycle < 8; ++cycle) {
