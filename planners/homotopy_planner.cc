@@ -451,10 +451,9 @@ PlanResult HomotopyTebPlanner::Plan(const PlanRequest& request) {
     screened_cost[j] =
         c.collides ? std::numeric_limits<double>::infinity() : c.cost;
   };
-  // The screening (or, without it, every iteration).  While the last bands
-  // are screened, an idle thread continues the screened band of lowest
-  // screened cost (it is nearly always among those finished below); its
-  // screened result was read out at the screening iteration, before.
+  // One task of the screening (or, without it, of every iteration): band
+  // j's outer iteration i, read out at the screening iteration (a band
+  // continued beyond it keeps that read-out until it is finished).
   auto step = [&](size_t j, int i) {
     TebBandOptimizer* optimizer = optimizers_[jobs[j].optimizer].get();
     if (i == 0) prepare_band(optimizer, jobs[j].warm, jobs[j].path);
@@ -492,10 +491,11 @@ PlanResult HomotopyTebPlanner::Plan(const PlanRequest& request) {
   };
   // What an idle thread does in the screening (under its lock).  While the
   // last bands are screened: continue the screened band of lowest screened
-  // cost.  Once all are: continue the bands the screening keeps (as select
-  // will find them below, on the same read-outs), least advanced first, so
-  // that their remaining iterations start without waiting for the others'.
-  // The choice only decides what runs when; each band's result is the same.
+  // cost (it is nearly always among those kept).  Once all are: continue the
+  // bands the screening keeps (as select will find them below, on the same
+  // read-outs), least advanced first, so that their remaining iterations start
+  // without waiting for the others'. The choice only decides what runs when;
+  // each band's result is the same.
   std::vector<int> kept;
   bool kept_known = false;
   auto idle = [&](const std::vector<char>& busy) {
