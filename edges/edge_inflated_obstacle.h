@@ -4,6 +4,7 @@
 #include "edges/edge_obstacle.h"
 #include "edges/robot_footprint.h"
 #include "framework/edge.h"
+#include "framework/geometry.h"
 #include "framework/obstacles.h"
 #include "framework/penalties.h"
 #include "vertices/vertex_pose.h"
@@ -43,6 +44,42 @@ struct InflatedObstacleCost {
     residual[0] = PenaltyBoundFromBelow(d, params.min_obstacle_dist,
                                         params.penalty_epsilon);
     residual[1] = PenaltyBoundFromBelow(d, params.inflation_dist, 0.0);
+    return true;
+  }
+
+  // Hand-written derivatives (framework/edge.h) where the distance is |p -
+  // o| minus constants (a point or circular footprint, a point or circle
+  // obstacle): SafeNormJetGradient, equal to autodiff exactly; theta does
+  // not enter.  The other shapes use autodiff.
+  static constexpr bool kAnalyticJacobian = true;
+  bool AnalyticJacobianApplies() const {
+    return (footprint->type == RobotFootprint::Type::kPoint ||
+            footprint->type == RobotFootprint::Type::kCircular) &&
+           (obstacle->type == Obstacle::Type::kPoint ||
+            obstacle->type == Obstacle::Type::kCircle);
+  }
+  bool Evaluate(double const* const* parameters, double* residual,
+                double** jacobians) const {
+    const double* pose = parameters[0];
+    if (!(*this)(pose, residual)) return false;
+    if (jacobians == nullptr || jacobians[0] == nullptr) return true;
+    // As RobotFootprint::Distance (at time 0) and PointObstacleDistance
+    // compute the offset.
+    const double x =
+        (pose[0] - obstacle->velocity.x() * 0.0) - obstacle->points[0].x();
+    const double y =
+        (pose[1] - obstacle->velocity.y() * 0.0) - obstacle->points[0].y();
+    double dx;
+    double dy;
+    SafeNormJetGradient(x, y, &dx, &dy);
+    for (int k = 0; k < 2; ++k) {
+      // residual_k = bound_k - d on the penalty's active branch, where it
+      // is > 0 (or NaN); else the constant 0.
+      const bool active = residual[k] != 0.0;
+      jacobians[0][3 * k + 0] = active ? -dx : 0.0;
+      jacobians[0][3 * k + 1] = active ? -dy : 0.0;
+      jacobians[0][3 * k + 2] = 0.0;
+    }
     return true;
   }
 };

@@ -107,22 +107,9 @@ struct PredictedHumanCost {
     const double* human = parameters[1];
     if (!(*this)(pose, human, residual)) return false;
     if (jacobians == nullptr) return true;
-    // The Jet's derivative parts of the squared norm, dx * dx + dy * dy:
-    // x.a * 1 + 1 * x.a per coordinate.
-    const double x = pose[0] - human[0];
-    const double y = pose[1] - human[1];
-    const double squared = x * x + y * y;
     double dx;
     double dy;
-    if (squared > kSafeNormEpsilon * kSafeNormEpsilon) {
-      const double inverse = 1.0 / (2.0 * std::sqrt(squared));
-      dx = (x + x) * inverse;
-      dy = (y + y) * inverse;
-    } else {
-      const double inverse = 1.0 / kSafeNormEpsilon;
-      dx = 0.5 * ((x + x) * inverse);
-      dy = 0.5 * ((y + y) * inverse);
-    }
+    SafeNormJetGradient(pose[0] - human[0], pose[1] - human[1], &dx, &dy);
     const double scale = std::sqrt(params.sample_weight);
     for (int k = 0; k < 2; ++k) {
       // residual_k = scale * (bound_k - d) on the penalty's active branch,

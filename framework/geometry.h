@@ -30,6 +30,25 @@ T SafeNorm(const T& x, const T& y) {
   return T(0.5) * (squared / T(kSafeNormEpsilon) + T(kSafeNormEpsilon));
 }
 
+// The derivatives of SafeNorm(x, y) by x and y exactly as ceres::Jet
+// arithmetic gives them when x and y each carry one unit derivative
+// (x * x contributes x * 1 + 1 * x, Jet's sqrt divides by 2 sqrt, the
+// quadratic branch's Jet division multiplies by the inverse): for
+// hand-written Jacobians that must equal autodiff's bit for bit
+// (kAnalyticJacobian in framework/edge.h).
+inline void SafeNormJetGradient(double x, double y, double* dx, double* dy) {
+  const double squared = x * x + y * y;
+  if (squared > kSafeNormEpsilon * kSafeNormEpsilon) {
+    const double inverse = 1.0 / (2.0 * std::sqrt(squared));
+    *dx = (x + x) * inverse;
+    *dy = (y + y) * inverse;
+  } else {
+    const double inverse = 1.0 / kSafeNormEpsilon;
+    *dx = 0.5 * ((x + x) * inverse);
+    *dy = 0.5 * ((y + y) * inverse);
+  }
+}
+
 namespace geometry_internal {
 inline double Value(double x) { return x; }
 template <typename T, int N>

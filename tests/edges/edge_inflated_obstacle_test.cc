@@ -90,6 +90,47 @@ TEST(EdgeInflatedObstacle, JacobianMatchesNumericForEveryFootprintAndObstacle) {
   }
 }
 
+TEST(EdgeInflatedObstacle, HandWrittenJacobiansEqualAutodiff) {
+  // Point and circular footprints against point and circle obstacles take
+  // the hand-written path (also a moving obstacle: the edge reads it at
+  // time 0); the other pairs autodiff.  Random poses around the obstacle,
+  // and on it (SafeNorm's quadratic branch).
+  unsigned seed = 130;
+  std::vector<testing::NamedObstacle> obstacles = testing::TestObstacles();
+  Obstacle moving = Obstacle::Circle(1.0, 0.0, 0.3);
+  moving.velocity = {-0.7, 0.4};
+  obstacles.push_back({"moving circle", moving});
+  for (const auto& f : testing::TestFootprints()) {
+    for (const auto& o : obstacles) {
+      Graph graph;
+      VertexPose* pose = graph.AddVertex<VertexPose>();
+      EdgeInflatedObstacle edge(pose, &o.obstacle, &f.footprint,
+                                ObstacleParams());
+      edge.SetWeights({50.0, 0.1});
+      const bool analytic =
+          (f.footprint.type == RobotFootprint::Type::kPoint ||
+           f.footprint.type == RobotFootprint::Type::kCircular) &&
+          (o.obstacle.type == Obstacle::Type::kPoint ||
+           o.obstacle.type == Obstacle::Type::kCircle);
+      EXPECT_EQ(edge.functor().AnalyticJacobianApplies(), analytic)
+          << f.name << " vs " << o.name;
+      if (!analytic) continue;
+      EXPECT_TRUE(testing::AnalyticJacobianEqualsAutodiffAtRandomPoints(
+          edge,
+          [](const std::vector<VertexBase*>& v, std::mt19937* rng) {
+            testing::SamplePoseNearObstacles(v[0]->data(), rng);
+          },
+          200, ++seed))
+          << f.name << " vs " << o.name;
+      for (double offset : {0.0, 1e-12, -3e-10}) {
+        pose->Set(1.0 + offset, offset, -0.4);
+        EXPECT_TRUE(testing::AnalyticJacobianEqualsAutodiff(edge))
+            << f.name << " vs " << o.name << " offset " << offset;
+      }
+    }
+  }
+}
+
 TEST(EdgeInflatedObstacle, FiniteAtDegenerateInputs) {
   Scene scene;
   const Obstacle dot = Obstacle::Segment(1.0, 0.0, 1.0, 0.0);
