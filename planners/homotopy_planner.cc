@@ -349,10 +349,9 @@ PlanResult HomotopyTebPlanner::Plan(const PlanRequest& request) {
   VisibilityGraphOptions graph_options;
   graph_options.inflation =
       config_.footprint.CircumscribedRadius() + config_.min_obstacle_dist;
-  const int max_classes =
-      config_.enable_homotopy_class_planning
-          ? std::max(1, config_.max_number_classes)
-          : 1;
+  const int max_classes = config_.enable_homotopy_class_planning
+                              ? std::max(1, config_.max_number_classes)
+                              : 1;
   std::unique_ptr<VisibilityGraph> graph;
   std::vector<ClassPath> paths;
   HSignature initial_signature;
@@ -546,6 +545,12 @@ PlanResult HomotopyTebPlanner::Plan(const PlanRequest& request) {
     Warm warm = Warm::kPending;
     bool warm_ok = false;
     std::unique_ptr<OuterIterations> screening;
+    // The warm band's first iteration as step(0, 0) would end it, counted
+    // in `screening`, which holds band 0 as running.
+    auto count_warm = [&](bool ok) {
+      if (ok && screen == 1) screened(0);
+      screening->Ran(0, 0, ok);
+    };
     auto warm_ahead = [&] {
       {
         std::lock_guard<std::mutex> lock(mutex);
@@ -559,11 +564,10 @@ PlanResult HomotopyTebPlanner::Plan(const PlanRequest& request) {
       warm_ok = ok;
       if (screening == nullptr) return;  // the search counts it
       lock.unlock();
-      if (ok && screen == 1) screened(0);
-      screening->Ran(0, 0, ok);
+      count_warm(ok);
       screening->Work();
     };
-    tbb::task_arena arena(2);
+    tbb::task_arena arena(num_threads_);
     arena.execute([&] {
       tbb::task_group group;
       group.run(warm_ahead);
@@ -573,12 +577,14 @@ PlanResult HomotopyTebPlanner::Plan(const PlanRequest& request) {
         std::lock_guard<std::mutex> lock(mutex);
         if (warm == Warm::kPending) warm = Warm::kClaimed;
         warm_ran_ahead_ = warm != Warm::kClaimed;
-        if (warm == Warm::kDone) {
-          progress[0] = warm_ok ? 1 : 0;
-          failed[0] = warm_ok ? 0 : 1;
-          if (warm_ok && screen == 1) screened(0);
-        }
-        screening = make_screening(warm == Warm::kRunning ? 0 : -1);
+        screening = make_screening(warm == Warm::kClaimed ? -1 : 0);
+        // Finished before the queue existed: counted here.
+        if (warm == Warm::kDone) count_warm(warm_ok);
+      }
+      // Threads beyond the two, as RunOuterIterations would use them.
+      const int workers = std::min(num_threads_, static_cast<int>(jobs.size()));
+      for (int w = 2; w < workers; ++w) {
+        group.run([&] { screening->Work(); });
       }
       screening->Work();
       group.wait();

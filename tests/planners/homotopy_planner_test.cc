@@ -8,6 +8,7 @@
 #include <random>
 #include <set>
 #include <thread>
+#include <utility>
 
 #include "experiments/scene.h"
 #include "framework/geometry.h"
@@ -334,7 +335,8 @@ TEST(HomotopyTebPlanner, WalledInGoalIsInfeasibleWithAReason) {
   EXPECT_FALSE(result.trajectory.empty());
 }
 
-TEST(HomotopyTebPlanner, GapsNarrowerThanTheInflationFallBackToTheStraightBand) {
+TEST(HomotopyTebPlanner,
+     GapsNarrowerThanTheInflationFallBackToTheStraightBand) {
   // Points 0.78 m apart: the 0.5 m inflation closes the gaps, so there is no
   // class, but the straight band squeezes through with ~0.39 m clearance.
   TebConfig config;
@@ -352,7 +354,8 @@ TEST(HomotopyTebPlanner, WarmStartKeepsTheChosenBandAsACandidate) {
   const Scene scene = StandardScene();
   HomotopyTebPlanner planner(scene.config);
   ASSERT_EQ(planner.Plan(scene.request).status, PlanStatus::kOk);
-  const HSignature first = planner.candidates()[planner.chosen_index()].signature;
+  const HSignature first =
+      planner.candidates()[planner.chosen_index()].signature;
   PlanRequest next = scene.request;
   next.start = {0.1, 0.0, 0.0};
   const PlanResult result = planner.Plan(next);
@@ -500,8 +503,9 @@ TEST(HomotopyTebPlanner, ThreadsDoNotChangeTheResult) {
   // iteration may run beside the class search (warm_ran_ahead), and an idle
   // thread may take a screened band further (with 2 outer iterations, to
   // the end) before the selection.  Whether the warm band runs ahead is up
-  // to the timing of TBB's worker; the two-thread planner waits for it a
-  // little before each class search.
+  // to the timing of TBB's worker; the planner on 2 (or 3: a third worker
+  // joins the screening) threads waits for it a little before each class
+  // search.
   struct Cycle {
     PlanRequest request;
     PlanResult result;
@@ -509,10 +513,11 @@ TEST(HomotopyTebPlanner, ThreadsDoNotChangeTheResult) {
     int chosen = -1;
   };
   int ahead = 0;
-  for (int outer : {4, 2}) {
+  for (const auto& [threads, outer] :
+       std::vector<std::pair<int, int>>{{2, 4}, {2, 2}, {3, 4}}) {
     Scene scene = StandardScene();
     scene.config.no_outer_iterations = outer;
-    HomotopyTebPlanner two(scene.config, nullptr, 2);
+    HomotopyTebPlanner two(scene.config, nullptr, threads);
     // Under load (ctest -j2) TBB's worker may not wake before the search
     // ends; a pause before the search lets it take the warm band up.
     two.SetClassSearchHookForTesting(
@@ -542,8 +547,8 @@ TEST(HomotopyTebPlanner, ThreadsDoNotChangeTheResult) {
     }
     HomotopyTebPlanner one(scene.config, nullptr, 1);
     for (size_t cycle = 0; cycle < cycles.size(); ++cycle) {
-      SCOPED_TRACE("outer " + std::to_string(outer) + " cycle " +
-                   std::to_string(cycle));
+      SCOPED_TRACE("threads " + std::to_string(threads) + " outer " +
+                   std::to_string(outer) + " cycle " + std::to_string(cycle));
       const Cycle& b = cycles[cycle];
       const PlanResult a = one.Plan(b.request);
       EXPECT_FALSE(one.warm_ran_ahead());
