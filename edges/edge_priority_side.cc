@@ -18,13 +18,16 @@ void CheckParams(const PrioritySideParams& params) {
   CHECK(std::isfinite(params.min_person_speed) &&
         params.min_person_speed >= 0.0)
       << "min_person_speed " << params.min_person_speed;
+  CHECK(!std::isinf(params.frame_heading))
+      << "frame_heading " << params.frame_heading;
 }
 
 }  // namespace
 
 EdgePrioritySide::EdgePrioritySide(VertexPose* pose, VertexHuman* person,
                                    const PrioritySideParams& params)
-    : Edge(PrioritySideCost{static_cast<double>(params.side), params.margin},
+    : Edge(PrioritySideCost{static_cast<double>(params.side), params.margin,
+                            params.frame_heading},
            pose, person) {
   CheckParams(params);
 }
@@ -38,7 +41,8 @@ bool PriorityApplies(const Eigen::Vector3d& robot_pose,
   const Eigen::Vector2d heading(std::cos(robot_pose.z()),
                                 std::sin(robot_pose.z()));
   // Each test is written so that a NaN fails it.
-  if (!(robot_velocity_world.dot(heading) >= -params.min_person_speed)) {
+  if (!params.while_reversing &&
+      !(robot_velocity_world.dot(heading) >= -params.min_person_speed)) {
     return false;
   }
   const double longitudinal = (person - robot_pose.head<2>()).dot(heading);

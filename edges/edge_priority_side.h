@@ -2,6 +2,7 @@
 #define MPTEB_EDGES_EDGE_PRIORITY_SIDE_H_
 
 #include <cmath>
+#include <limits>
 
 #include "Eigen/Core"
 #include "framework/edge.h"
@@ -25,6 +26,16 @@ struct PrioritySideParams {
   double range = 4.0;
   double oncoming_angle_deg = 60.0;
   double min_person_speed = 0.1;
+  // PriorityApplies only: also on poses where the robot reverses (it still
+  // faces the people ahead, and backing up is how a band gives way in a
+  // narrow passage).  false: teb-like forward meetings only.
+  bool while_reversing = false;
+  // NaN (the paper's eq. 7): the lateral offset is measured across the
+  // pose's heading theta_i.  Finite: across this fixed heading instead (the
+  // caller gives the reverse of the person's walking direction), so the
+  // residual depends on the pose's position only: a band cannot satisfy
+  // the term by turning toward the wall, only by moving over.
+  double frame_heading = std::numeric_limits<double>::quiet_NaN();
 };
 
 namespace priority_side_internal {
@@ -40,7 +51,8 @@ inline constexpr double kCapBlendFraction = 0.25;
 // person's position h at the pose's time t_i (the person the caller found
 // ahead and oncoming, see PriorityApplies):
 //
-//   lateral = cos(theta_i) (h_y - y_i) - sin(theta_i) (h_x - x_i)      [m]
+//   lateral = cos(phi) (h_y - y_i) - sin(phi) (h_x - x_i)              [m]
+//   phi     = theta_i, or the fixed frame_heading when it is finite
 //   u       = max(margin - side * lateral, 0)                          [m]
 //   e       = SoftCap(u, cap),  cap = 2 * margin                       [m]
 //
@@ -78,12 +90,20 @@ inline constexpr double kCapBlendFraction = 0.25;
 struct PrioritySideCost {
   double side = 1.0;
   double margin = 0.8;
+  // Finite: the heading the lateral offset is measured across, instead of
+  // the pose's theta (PrioritySideParams::frame_heading).
+  double frame_heading = std::numeric_limits<double>::quiet_NaN();
 
   template <typename T>
   bool operator()(const T* const pose, const T* const human,
                   T* residual) const {
     T s, c;
-    SinCos(pose[2], &s, &c);
+    if (std::isfinite(frame_heading)) {
+      s = T(std::sin(frame_heading));
+      c = T(std::cos(frame_heading));
+    } else {
+      SinCos(pose[2], &s, &c);
+    }
     const T lateral = c * (human[1] - pose[1]) - s * (human[0] - pose[0]);
     T u = T(margin) - T(side) * lateral;
     if (u < T(0.0)) u = T(0.0);

@@ -349,6 +349,7 @@ PlanResult HomotopyTebPlanner::Plan(const PlanRequest& request) {
   VisibilityGraphOptions graph_options;
   graph_options.inflation =
       config_.footprint.CircumscribedRadius() + config_.min_obstacle_dist;
+  graph_options.person_inflation = class_person_inflation_;
   const int max_classes = config_.enable_homotopy_class_planning
                               ? std::max(1, config_.max_number_classes)
                               : 1;

@@ -143,6 +143,12 @@ class HomotopyTebPlanner : public LocalPlanner {
   // metres away it says little (and in a corridor the graph may hold no
   // class at all until they are close).
   void SetPeopleAtMeetingPoints(double horizon) { meeting_horizon_ = horizon; }
+  // >= 0: people are inflated by this much in the class search instead of
+  // the footprint's radius + min_obstacle_dist (VisibilityGraphOptions::
+  // person_inflation); negative (the default): as every obstacle.
+  void SetClassPersonInflation(double inflation) {
+    class_person_inflation_ = inflation;
+  }
   // For tests: called on the searching thread just before the class search
   // whenever the warm band's first iteration has been handed to a second
   // thread (see warm_ran_ahead()), e.g. to give that thread time to start.
@@ -182,6 +188,7 @@ class HomotopyTebPlanner : public LocalPlanner {
   TebBandOptimizer::EdgeHook edge_hook_;
   bool people_in_bands_ = true;
   double meeting_horizon_ = 0.0;
+  double class_person_inflation_ = -1.0;
   StallDetector stall_;
   // One per band; [0] holds the band chosen last cycle when has_current_.
   // Pointers, because each optimiser keeps &config_ and its edges point at

@@ -45,6 +45,8 @@ const std::vector<DoubleField>& DoubleFields() {
       {"people_range", &MptebConfig::people_range, 0.0, kInf},
       {"social_horizon", &MptebConfig::social_horizon, 0.0, kInf},
       {"class_meeting_horizon", &MptebConfig::class_meeting_horizon, 0.0, 60.0},
+      {"class_person_inflation", &MptebConfig::class_person_inflation, -1.0,
+       100.0},
   };
   return fields;
 }
@@ -52,7 +54,8 @@ const std::vector<DoubleField>& DoubleFields() {
 }  // namespace
 
 std::set<std::string> MptebConfig::KnownKeys() {
-  std::set<std::string> keys = {"base_planner", "traffic_side", "max_samples"};
+  std::set<std::string> keys = {"base_planner", "traffic_side", "max_samples",
+                                "priority_while_reversing", "priority_frame"};
   for (const DoubleField& f : DoubleFields()) keys.insert(f.name);
   return keys;
 }
@@ -64,7 +67,11 @@ void MptebConfig::ApplyYaml(const YamlMap& map) {
   }
   base_planner = map.GetEnum("base_planner", {"teb", "hteb"}, base_planner);
   traffic_side = map.GetEnum("traffic_side", {"right", "left"}, traffic_side);
+  priority_frame =
+      map.GetEnum("priority_frame", {"robot", "person"}, priority_frame);
   max_samples = map.GetInt("max_samples", max_samples, 1, 100);
+  priority_while_reversing =
+      map.GetBool("priority_while_reversing", priority_while_reversing);
   if (human_inflation_dist < min_human_dist) {
     map.Fail("human_inflation_dist",
              "must be >= min_human_dist (" + std::to_string(min_human_dist) +

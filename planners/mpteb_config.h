@@ -77,6 +77,22 @@ struct MptebConfig {
   double priority_margin = 0.8;        // m
   double priority_range = 6.0;         // m
   double priority_oncoming_angle_deg = 60.0;
+  // Also on band poses that reverse (PrioritySideParams::while_reversing):
+  // in the corridor the bands wait for the person by backing up in the
+  // middle, where the forward-only gating leaves the term out.  Fourteenth
+  // session, 40 development seeds in Table 1's setting
+  // (experiments/development/corridor_mechanisms.yaml): corridor 22 -> 21
+  // successes of 40 alone, 24 -> 27 with the walls at 0.25 m; one
+  // multi_persons collision.  Off.
+  bool priority_while_reversing = false;
+  // What the priority side's lateral offset is measured across: "robot",
+  // the band pose's heading (the paper's eq. 7), or "person", the reverse
+  // of the person's predicted walking direction at that time
+  // (PrioritySideParams::frame_heading), so that turning toward the wall
+  // does not satisfy the term.  Same runs: corridor 22 -> 3 successes of
+  // 40 (the band, which moves sideways only by turning, loses the term's
+  // pull on its heading), multi_persons 0.874 -> 0.850 m.  "robot".
+  std::string priority_frame = "robot";
 
   // EdgePersonalSpace (beyond the paper): asymmetric Gaussian proxemics.
   // Off by default, so that `mpteb` is the paper's eq. 8; measured on
@@ -106,6 +122,14 @@ struct MptebConfig {
   // band slows down, the meeting point comes nearer and the detour gets
   // sharper still, until the robot stands in the person's way.
   double class_meeting_horizon = 0.0;  // s
+  // hteb base, >= 0: people are inflated by this much (m) in the class
+  // search instead of the footprint's radius + min_obstacle_dist;
+  // negative (the default): as every obstacle.  For experiments that
+  // change the walls' clearance alone: with min_obstacle_dist 0.25 the
+  // people shrink in the class search too, and multi_persons fell from
+  // 0.874 to 0.838 m (2 collisions in 40 seeds); 0.7 (Table 1's 0.2 +
+  // 0.5) restores it (corridor_mechanisms.yaml).
+  double class_person_inflation = -1.0;  // m
 
   // Overrides the fields named in `map` (the `mpteb:` section); InputError
   // for an unknown key (with the nearest known one) or a value out of range.

@@ -132,6 +132,7 @@ SocialEdgeCounts AddSocialEdges(const SocialContext& context,
   priority_params.side = c.Side();
   priority_params.margin = c.priority_margin;
   priority_params.range = c.priority_range;
+  priority_params.while_reversing = c.priority_while_reversing;
   priority_params.oncoming_angle_deg = c.priority_oncoming_angle_deg;
   const double reach = teb.footprint.CircumscribedRadius();
   const double personal_cutoff = 3.0 * c.personal_space_sigma_front;
@@ -218,7 +219,12 @@ SocialEdgeCounts AddSocialEdges(const SocialContext& context,
           PriorityApplies(Eigen::Vector3d(p.x(), p.y(), pose->theta()),
                           robot_velocity, mean, velocity, priority_params)) {
         VertexHuman* h = pool.Get(mean, person.id, time);
-        graph->AddEdge<EdgePrioritySide>(pose, h, priority_params)
+        PrioritySideParams params = priority_params;
+        // Gated on a walking person, so the direction is defined.
+        if (c.priority_frame == "person") {
+          params.frame_heading = std::atan2(-velocity.y(), -velocity.x());
+        }
+        graph->AddEdge<EdgePrioritySide>(pose, h, params)
             ->SetWeight(c.delta_mp * c.weight_priority_side);
         ++counts.priority_side;
       }
@@ -264,6 +270,7 @@ MptebPlanner::MptebPlanner(const TebConfig& teb, const MptebConfig& mpteb,
   if (mpteb_.base_planner == "hteb") {
     auto homotopy = std::make_unique<HomotopyTebPlanner>(teb_, edges_);
     homotopy->SetEdgeHook(hook);
+    homotopy->SetClassPersonInflation(mpteb_.class_person_inflation);
     homotopy->SetPeopleInBands(!PredictedHumanEnabled());
     homotopy->SetPeopleAtMeetingPoints(mpteb_.class_meeting_horizon);
     base_ = std::move(homotopy);

@@ -387,7 +387,11 @@ void VisibilityGraph::BuildRegions(const Obstacles& obstacles,
     // this keeps start and goal at about twice the polygon's reach.
     const double limit =
         0.5 * nearest * std::cos(M_PI / options.circle_sides) - kMergeSlack;
-    double inflation = std::max(kMinInflation, std::min(options.inflation, limit));
+    const bool person = o.id >= 0 || o.IsDynamic();
+    const double wanted = person && options.person_inflation >= 0.0
+                              ? options.person_inflation
+                              : options.inflation;
+    double inflation = std::max(kMinInflation, std::min(wanted, limit));
     InflatedShape shape = Inflate(o, inflation, options.circle_sides);
     // Circles' polygons reach further (their error grows with the radius):
     // shrink until start and goal are outside.

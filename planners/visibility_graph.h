@@ -18,6 +18,9 @@ struct VisibilityGraphOptions {
   // Added around every obstacle, m (the hteb planner passes the footprint's
   // circumscribed radius + min_obstacle_dist).
   double inflation = 0.5;
+  // >= 0: added around people (obstacles with an id or a velocity) instead
+  // of `inflation`; negative: `inflation` for every obstacle.
+  double person_inflation = -1.0;
   // Sides of the regular polygon that circumscribes an inflated point or
   // circle (and the rounded ends of inflated segments and polygons).
   int circle_sides = 8;

@@ -20,10 +20,42 @@ PrioritySideParams LeftHandTraffic() {
   return params;
 }
 
-// The person's lateral offset in the robot frame, the paper's e_pri.
-double Lateral(const double* pose, const double* human) {
-  return std::cos(pose[2]) * (human[1] - pose[1]) -
-         std::sin(pose[2]) * (human[0] - pose[0]);
+// The person's lateral offset in the robot frame, the paper's e_pri (or
+// across params.frame_heading when it is finite).
+double Lateral(const double* pose, const double* human,
+               const PrioritySideParams& params = PrioritySideParams()) {
+  const double heading =
+      std::isfinite(params.frame_heading) ? params.frame_heading : pose[2];
+  return std::cos(heading) * (human[1] - pose[1]) -
+         std::sin(heading) * (human[0] - pose[0]);
+}
+
+// Autodiff against numeric differences at 200 random points, away from the
+// hinge's kinks.
+::testing::AssertionResult JacobiansMatch(const PrioritySideParams& params,
+                                          unsigned seed) {
+  Graph graph;
+  VertexPose* pose = graph.AddVertex<VertexPose>();
+  VertexHuman* human = graph.AddVertex<VertexHuman>();
+  EdgePrioritySide edge(pose, human, params);
+  const double cap = 2.0 * params.margin;
+  const double b = 0.25 * cap;
+  return testing::JacobiansMatchNumericAtRandomPoints(
+      edge,
+      [](const std::vector<VertexBase*>& v, std::mt19937* rng) {
+        testing::SampleAll(v, rng);
+      },
+      [&](const EdgeBase& e) {
+        return testing::StencilStaysInOneRegion(e, [&](const EdgeBase& x) {
+          const double u = params.margin -
+                           params.side * Lateral(x.vertex(0)->data(),
+                                                 x.vertex(1)->data(), params);
+          return std::vector<int>{testing::Side(u, 0.0),
+                                  testing::Side(u, cap - b),
+                                  testing::Side(u, cap + b)};
+        });
+      },
+      200, seed);
 }
 
 TEST(EdgePrioritySide, ZeroWithThePersonOnThePassingSide) {
@@ -116,29 +148,7 @@ TEST(EdgePrioritySide, JacobianMatchesNumeric) {
   unsigned seed = 520;
   for (const PrioritySideParams& params :
        {PrioritySideParams(), LeftHandTraffic()}) {
-    Graph graph;
-    VertexPose* pose = graph.AddVertex<VertexPose>();
-    VertexHuman* human = graph.AddVertex<VertexHuman>();
-    EdgePrioritySide edge(pose, human, params);
-    const double cap = 2.0 * params.margin;
-    const double b = 0.25 * cap;
-    EXPECT_TRUE(testing::JacobiansMatchNumericAtRandomPoints(
-        edge,
-        [](const std::vector<VertexBase*>& v, std::mt19937* rng) {
-          testing::SampleAll(v, rng);
-        },
-        [&](const EdgeBase& e) {
-          return testing::StencilStaysInOneRegion(e, [&](const EdgeBase& x) {
-            const double u =
-                params.margin -
-                params.side * Lateral(x.vertex(0)->data(), x.vertex(1)->data());
-            return std::vector<int>{testing::Side(u, 0.0),
-                                    testing::Side(u, cap - b),
-                                    testing::Side(u, cap + b)};
-          });
-        },
-        200, ++seed))
-        << "side " << params.side;
+    EXPECT_TRUE(JacobiansMatch(params, ++seed)) << "side " << params.side;
   }
 }
 
@@ -164,6 +174,65 @@ TEST(EdgePrioritySide, FiniteAtDegenerateInputs) {
   EXPECT_TRUE(testing::ErrorNear(edge, {1.6}, 0.0));
 }
 
+// frame_heading: the lateral offset across a fixed heading, whatever the
+// pose's theta.
+PrioritySideParams FixedFrame(double heading) {
+  PrioritySideParams params;
+  params.frame_heading = heading;
+  return params;
+}
+
+TEST(EdgePrioritySide, FixedFrameIgnoresTheHeading) {
+  Graph graph;
+  VertexPose* pose = graph.AddVertex<VertexPose>(0.0, 0.0, 0.0);
+  VertexHuman* human = graph.AddVertex<VertexHuman>(1.0, 0.2, 0, 1.0);
+  EdgePrioritySide edge(pose, human, FixedFrame(0.0));
+  // Across +x, person at (1.0, 0.2): lateral 0.2, e = 0.6 for every theta
+  // (with theta 0.7 the robot frame would give cos 0.7 * 0.2 - sin 0.7 * 1
+  // = -0.49, on the wrong side).
+  for (double theta : {0.0, 0.7, -1.2, M_PI}) {
+    pose->Set(0.0, 0.0, theta);
+    EXPECT_TRUE(testing::ErrorNear(edge, {0.6}, 1e-12)) << theta;
+  }
+  // Across +y (frame pi/2), robot at (1, 1), person at (0.8, 2.0): lateral
+  // = cos(pi/2) * 1.0 - sin(pi/2) * (0.8 - 1) = 0.2, e = 0.6.
+  EdgePrioritySide up(pose, human, FixedFrame(M_PI / 2.0));
+  pose->Set(1.0, 1.0, -0.4);
+  human->set_estimate({0.8, 2.0});
+  EXPECT_TRUE(testing::ErrorNear(up, {0.6}, 1e-12));
+  // Person 1.0 m to the left across the fixed heading: zero, although the
+  // robot turned so that, in its own frame, they would be on its right.
+  pose->Set(0.0, 0.0, 1.2);
+  human->set_estimate({2.0, 1.0});
+  EXPECT_TRUE(testing::ErrorIsZero(edge));
+  EdgePrioritySide robot_frame(pose, human, PrioritySideParams());
+  EXPECT_GT(robot_frame.ComputeError()[0], 0.8);
+}
+
+TEST(EdgePrioritySide, FixedFrameJacobianMatchesNumeric) {
+  unsigned seed = 620;
+  // Not 0 or pi: there sin(heading) is ~1e-16, which the relative check
+  // compares against numeric noise.
+  for (double heading : {0.3, 2.5, -3.0}) {
+    EXPECT_TRUE(JacobiansMatch(FixedFrame(heading), ++seed))
+        << "heading " << heading;
+  }
+}
+
+TEST(EdgePrioritySide, FixedFrameFiniteAtDegenerateInputs) {
+  Graph graph;
+  VertexPose* pose = graph.AddVertex<VertexPose>(1.0, 1.0, M_PI);
+  VertexHuman* human = graph.AddVertex<VertexHuman>(1.0, 1.0, 0, 1.0);
+  EdgePrioritySide edge(pose, human, FixedFrame(M_PI));
+  // The robot on the person: lateral 0, e = margin.
+  EXPECT_TRUE(testing::ErrorAndJacobiansFinite(edge));
+  EXPECT_TRUE(testing::ErrorNear(edge, {0.8}, 1e-12));
+  // Saturated: finite.
+  human->set_estimate({0.0, 10.0});
+  EXPECT_TRUE(testing::ErrorAndJacobiansFinite(edge));
+  EXPECT_TRUE(testing::ErrorNear(edge, {1.6}, 0.0));
+}
+
 TEST(EdgePrioritySide, BadParametersAreProgrammerErrors) {
   Graph graph;
   VertexPose* pose = graph.AddVertex<VertexPose>();
@@ -174,6 +243,10 @@ TEST(EdgePrioritySide, BadParametersAreProgrammerErrors) {
   PrioritySideParams no_margin;
   no_margin.margin = 0.0;
   EXPECT_DEATH(EdgePrioritySide(pose, human, no_margin), "margin");
+  EXPECT_DEATH(
+      EdgePrioritySide(pose, human,
+                       FixedFrame(std::numeric_limits<double>::infinity())),
+      "frame_heading");
 }
 
 // PriorityApplies: robot at the origin facing +x driving at 0.5 m/s.
@@ -257,6 +330,16 @@ TEST(PriorityApplies, NotWhileReversingOrForNonFiniteInputs) {
                                {-1.0, 0.0}, params));
   EXPECT_FALSE(PriorityApplies(Robot(), RobotVelocity(), {2.0, 0.3}, {nan, 0.0},
                                params));
+  // while_reversing: a backing robot still meets the people ahead of it
+  // (and its velocity is not read).
+  PrioritySideParams reversing;
+  reversing.while_reversing = true;
+  EXPECT_TRUE(PriorityApplies(Robot(), {-0.5, 0.0}, {2.0, 0.3}, {-1.0, 0.0},
+                              reversing));
+  EXPECT_TRUE(
+      PriorityApplies(Robot(), {nan, 0.0}, {2.0, 0.3}, {-1.0, 0.0}, reversing));
+  EXPECT_FALSE(PriorityApplies(Robot(), {-0.5, 0.0}, {-2.0, 0.3}, {1.0, 0.0},
+                               reversing));
   PrioritySideParams bad;
   bad.side = 0;
   EXPECT_DEATH(

@@ -2,8 +2,10 @@
 
 #include <cmath>
 #include <random>
+#include <string>
 
 #include "edges/builtin_edges.h"
+#include "edges/edge_priority_side.h"
 #include "framework/input_error.h"
 #include "gtest/gtest.h"
 #include "planners/homotopy_planner.h"
@@ -268,6 +270,64 @@ TEST(MptebPlanner, CommandsAreFiniteAndWithinLimitsInRandomCrowds) {
   }
 }
 
+// The priority-side edges AddSocialEdges puts on `band` for a person 3 m
+// ahead walking at the robot, and their summed squared error.
+SocialEdgeCounts PrioritySideOn(TimedElasticBand* band,
+                                const MptebConfig& mpteb, double* cost) {
+  const TebConfig teb = Robot();
+  SocialContext context;
+  context.teb = &teb;
+  context.mpteb = &mpteb;
+  context.people = {Walker(1, {3.0, 0.1}, {-0.8, 0.0})};
+  band->graph()->ClearEdges();
+  const SocialEdgeCounts counts = AddSocialEdges(context, band, 1.0);
+  *cost = 0.0;
+  for (const auto& edge : band->graph()->edges()) {
+    if (std::string(edge->Name()) != EdgePrioritySide::kName) continue;
+    for (double e : edge->ComputeError()) *cost += e * e;
+  }
+  return counts;
+}
+
+TEST(MptebPlanner, PriorityWhileReversingGatesBackingPoses) {
+  // A band that backs away from the person, facing them.
+  TimedElasticBand band;
+  band.InitStraight({0, 0, 0}, {-2, 0, 0}, 0.2, 6, true);
+  ASSERT_NEAR(band.pose(2)->theta(), 0.0, 1e-12);
+  MptebConfig config;
+  double cost = 0.0;
+  EXPECT_EQ(PrioritySideOn(&band, config, &cost).priority_side, 0);
+  config.priority_while_reversing = true;
+  EXPECT_GT(PrioritySideOn(&band, config, &cost).priority_side, 0);
+  EXPECT_GT(cost, 0.0);
+}
+
+TEST(MptebPlanner, PriorityFrameOfThePersonIgnoresTheBandsHeadings) {
+  TimedElasticBand band;
+  band.InitStraight({0, 0, 0}, {2, 0, 0}, 0.5, 6, false);
+  MptebConfig robot_frame;
+  MptebConfig person_frame;
+  person_frame.priority_frame = "person";
+  double robot_cost = 0.0, person_cost = 0.0;
+  const int edges =
+      PrioritySideOn(&band, robot_frame, &robot_cost).priority_side;
+  ASSERT_GT(edges, 0);
+  EXPECT_EQ(PrioritySideOn(&band, person_frame, &person_cost).priority_side,
+            edges);
+  // Facing the person head-on the two frames agree.
+  EXPECT_NEAR(person_cost, robot_cost, 1e-12);
+  // Turned 0.3 rad to the right, the robot frame sees the person further to
+  // the left (cheaper); across the person's walking direction nothing moved.
+  for (int i = 1; i + 1 < band.NumPoses(); ++i) {
+    band.pose(i)->Set(band.pose(i)->x(), band.pose(i)->y(), -0.3);
+  }
+  double turned_robot = 0.0, turned_person = 0.0;
+  PrioritySideOn(&band, robot_frame, &turned_robot);
+  PrioritySideOn(&band, person_frame, &turned_person);
+  EXPECT_LT(turned_robot, robot_cost - 0.1);
+  EXPECT_NEAR(turned_person, person_cost, 1e-12);
+}
+
 TEST(MptebConfig, ReadsTheMptebSectionAndRejectsBadKeys) {
   const PlannerParams params = ReadPlannerParams(
       YAML::Load("mpteb: {delta_mp: 2.0, traffic_side: left}\n"), "p.yaml");
@@ -285,6 +345,16 @@ TEST(MptebConfig, ReadsTheMptebSectionAndRejectsBadKeys) {
                         "p.yaml")
           .mpteb.class_meeting_horizon,
       6.0);
+  EXPECT_FALSE(params.mpteb.priority_while_reversing);          // default
+  EXPECT_EQ(params.mpteb.priority_frame, "robot");              // default
+  EXPECT_DOUBLE_EQ(params.mpteb.class_person_inflation, -1.0);  // default
+  const PlannerParams options = ReadPlannerParams(
+      YAML::Load("mpteb: {priority_while_reversing: true, priority_frame: "
+                 "person, class_person_inflation: 0.25}\n"),
+      "p.yaml");
+  EXPECT_TRUE(options.mpteb.priority_while_reversing);
+  EXPECT_EQ(options.mpteb.priority_frame, "person");
+  EXPECT_DOUBLE_EQ(options.mpteb.class_person_inflation, 0.25);
   auto message = [](const std::string& yaml) {
     try {
       ReadPlannerParams(YAML::Load(yaml), "p.yaml");
@@ -304,6 +374,17 @@ TEST(MptebConfig, ReadsTheMptebSectionAndRejectsBadKeys) {
   const std::string share = message("mpteb: {constant_velocity_sample: 1}\n");
   EXPECT_NE(share.find("mpteb.constant_velocity_sample"), std::string::npos)
       << share;
+  const std::string frame = message("mpteb: {priority_frame: world}\n");
+  EXPECT_NE(frame.find("priority_frame"), std::string::npos) << frame;
+  EXPECT_NE(frame.find("person"), std::string::npos) << frame;
+  const std::string reversing =
+      message("mpteb: {priority_while_reversing: 3}\n");
+  EXPECT_NE(reversing.find("priority_while_reversing"), std::string::npos)
+      << reversing;
+  const std::string inflation =
+      message("mpteb: {class_person_inflation: -2}\n");
+  EXPECT_NE(inflation.find("class_person_inflation"), std::string::npos)
+      << inflation;
   const std::string side = message("mpteb: {traffic_side: up}\n");
   EXPECT_NE(side.find("right"), std::string::npos) << side;
   const std::string order =

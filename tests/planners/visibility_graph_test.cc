@@ -188,6 +188,41 @@ TEST(VisibilityGraph, OverlappingObstaclesMergeAndCloseTheGap) {
   }
 }
 
+TEST(VisibilityGraph, PersonInflationOpensAGapBesideAPerson) {
+  // A wall along y = -1.0 (inflated by 0.35 m: blocked below about -0.65)
+  // and a person (a circle with an id) at (5, 0.3), 1.0 m from the wall
+  // surface to surface.  Inflated by 1.0 m the person closes the gap; by
+  // 0.25 m they block only down to about -0.3 (the polygons overshoot the
+  // disc by up to 8%), which leaves a channel around y = -0.45.
+  Obstacle person = Obstacle::Circle(5.0, 0.3, 0.3);
+  person.id = 7;
+  const Obstacles obstacles = {Obstacle::Segment(-1.0, -1.0, 11.0, -1.0),
+                               person};
+  VisibilityGraphOptions options = Inflation(0.35);
+  options.person_inflation = 1.0;
+  const VisibilityGraph closed(obstacles, kStart, kGoal, options);
+  EXPECT_FALSE(closed.PointIsFree({5.0, -0.45}));
+  for (const ClassPath& path : FindClassPaths(closed, 5)) {
+    EXPECT_GT(CrossingY(path, 5.0), 0.3) << "passes below the person";
+  }
+  options.person_inflation = 0.25;
+  const VisibilityGraph open(obstacles, kStart, kGoal, options);
+  EXPECT_TRUE(open.PointIsFree({5.0, -0.45}));
+  const std::vector<ClassPath> paths = FindClassPaths(open, 5);
+  ExpectPathsValid(open, paths);
+  int below = 0;
+  for (const ClassPath& path : paths) {
+    if (CrossingY(path, 5.0) < 0.3) ++below;
+  }
+  EXPECT_EQ(below, 1);
+  // Negative: people get `inflation` like everything else (0.35 leaves the
+  // channel open too); the wall is inflated by 0.35 in every case.
+  options.person_inflation = -1.0;
+  const VisibilityGraph same(obstacles, kStart, kGoal, options);
+  EXPECT_TRUE(same.PointIsFree({5.0, -0.5}));
+  EXPECT_FALSE(same.PointIsFree({5.0, -0.7}));
+}
+
 TEST(VisibilityGraph, ExactlyTouchingObstaclesMerge) {
   // Inflated discs touch at (5, 0): a zero-width gap is no gap.
   const VisibilityGraph graph(
