@@ -132,8 +132,9 @@ SocialEdgeCounts AddSocialEdges(const SocialContext& context,
   priority_params.side = c.Side();
   priority_params.margin = c.priority_margin;
   priority_params.range = c.priority_range;
-  priority_params.while_reversing = c.priority_while_reversing;
   priority_params.oncoming_angle_deg = c.priority_oncoming_angle_deg;
+  priority_params.while_reversing = c.priority_while_reversing;
+  const bool person_frame = c.priority_frame == "person";
   const double reach = teb.footprint.CircumscribedRadius();
   const double personal_cutoff = 3.0 * c.personal_space_sigma_front;
   std::vector<Eigen::Vector2d> robot_path =
@@ -221,7 +222,7 @@ SocialEdgeCounts AddSocialEdges(const SocialContext& context,
         VertexHuman* h = pool.Get(mean, person.id, time);
         PrioritySideParams params = priority_params;
         // Gated on a walking person, so the direction is defined.
-        if (c.priority_frame == "person") {
+        if (person_frame) {
           params.frame_heading = std::atan2(-velocity.y(), -velocity.x());
         }
         graph->AddEdge<EdgePrioritySide>(pose, h, params)
