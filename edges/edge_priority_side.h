@@ -148,6 +148,8 @@ class EdgePrioritySide final
 // and the robot is not reversing (robot_velocity_world against its heading
 // by more than min_person_speed): the edge measures sides against the
 // heading, and a robot backing up is not meeting the people ahead of it.
+// With params.while_reversing the last test is left out (and
+// robot_velocity_world is not read).
 // A standing robot (zero velocity) is gated on its heading.  robot_pose is
 // (x, y, theta) in the world frame, the velocities are world-frame, m/s.
 // False for non-finite inputs.  CHECKs the parameters.
