@@ -259,6 +259,44 @@ TEST(HomotopyTebPlanner, MeetingPointsMoveTheClassesToWhereTheTwoMeet) {
   }
 }
 
+// A person 5 m ahead, 1.0 m above a wall (surface to surface): inflated
+// like the wall (robot radius + min_obstacle_dist = 0.7 m) they close the
+// gap, and the only class passes above them; inflated by 0.1 m, a class
+// passes between them and the wall.
+TEST(HomotopyTebPlanner, ClassPersonInflationOpensAClassBesideAPerson) {
+  PlanRequest request = Request({Obstacle::Segment(-1.0, -1.3, 11.0, -1.3)});
+  PredictedPerson person;
+  person.id = 1;
+  person.position = {5.0, 0.0};
+  person.velocity = {-0.5, 0.0};
+  request.people = {person};
+  TebConfig config;
+  config.footprint = RobotFootprint::Circular(0.2);
+  for (const double inflation : {-1.0, 0.1}) {
+    HomotopyTebPlanner planner(config);
+    planner.SetPeopleInBands(false);
+    planner.SetClassPersonInflation(inflation);
+    const PlanResult result = planner.Plan(request);
+    ASSERT_NE(result.status, PlanStatus::kFailed) << result.reason;
+    int above = 0, below = 0;
+    for (const CandidateBand& c : planner.candidates()) {
+      const std::vector<Eigen::Vector2d>& path = c.initial_path;
+      for (size_t i = 0; i + 1 < path.size(); ++i) {
+        const Eigen::Vector2d& a = path[i];
+        const Eigen::Vector2d& b = path[i + 1];
+        if ((a.x() - 5.0) * (b.x() - 5.0) > 0.0 || a.x() == b.x()) continue;
+        const double y =
+            a.y() + (b.y() - a.y()) * (5.0 - a.x()) / (b.x() - a.x());
+        if (y > 0.3) ++above;
+        if (y < -0.3 && y > -1.3) ++below;
+        break;
+      }
+    }
+    EXPECT_EQ(above, 1) << inflation;
+    EXPECT_EQ(below, inflation < 0.0 ? 0 : 1) << inflation;
+  }
+}
+
 TEST(HomotopyTebPlanner, NoObstaclesGiveOneClass) {
   TebConfig config;
   HomotopyTebPlanner planner(config);
