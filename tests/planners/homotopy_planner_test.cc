@@ -4,6 +4,7 @@
 #include <atomic>
 #include <chrono>
 #include <cmath>
+#include <limits>
 #include <mutex>
 #include <random>
 #include <set>
@@ -208,17 +209,32 @@ TEST(MarkDuplicateClasses, KeepsTheBestOfEachClass) {
   EXPECT_FALSE(c[3].duplicate);
 }
 
-// |y| of a polyline where it crosses x (linear between its points); -1 when
-// it does not reach x.
-double LateralAt(const std::vector<Eigen::Vector2d>& path, double x) {
+// y of a polyline where it first crosses x (linear between its points);
+// NaN when it does not reach x.
+double YAt(const std::vector<Eigen::Vector2d>& path, double x) {
   for (size_t i = 0; i + 1 < path.size(); ++i) {
     const Eigen::Vector2d& a = path[i];
     const Eigen::Vector2d& b = path[i + 1];
     if ((a.x() - x) * (b.x() - x) <= 0.0 && a.x() != b.x()) {
-      return std::abs(a.y() + (b.y() - a.y()) * (x - a.x()) / (b.x() - a.x()));
+      return a.y() + (b.y() - a.y()) * (x - a.x()) / (b.x() - a.x());
     }
   }
-  return -1.0;
+  return std::numeric_limits<double>::quiet_NaN();
+}
+
+// |YAt|; -1 when the path does not reach x.
+double LateralAt(const std::vector<Eigen::Vector2d>& path, double x) {
+  const double y = YAt(path, x);
+  return std::isnan(y) ? -1.0 : std::abs(y);
+}
+
+// A person walking at constant velocity (no predicted samples).
+PredictedPerson Walker(Eigen::Vector2d position, Eigen::Vector2d velocity) {
+  PredictedPerson person;
+  person.id = 1;
+  person.position = position;
+  person.velocity = velocity;
+  return person;
 }
 
 // A person 9 m ahead walking at the robot (1 m/s each; the goal 16 m
@@ -229,11 +245,7 @@ TEST(HomotopyTebPlanner, MeetingPointsMoveTheClassesToWhereTheTwoMeet) {
   PlanRequest request = Request({});
   request.goal = {16.0, 0.0, 0.0};
   request.start_v = 1.0;
-  PredictedPerson person;
-  person.id = 1;
-  person.position = {9.0, 0.0};
-  person.velocity = {-1.0, 0.0};
-  request.people = {person};
+  request.people = {Walker({9.0, 0.0}, {-1.0, 0.0})};
   TebConfig config;
   config.max_vel_x = 1.0;
   config.footprint = RobotFootprint::Circular(0.2);
@@ -265,11 +277,7 @@ TEST(HomotopyTebPlanner, MeetingPointsMoveTheClassesToWhereTheTwoMeet) {
 // passes between them and the wall.
 TEST(HomotopyTebPlanner, ClassPersonInflationOpensAClassBesideAPerson) {
   PlanRequest request = Request({Obstacle::Segment(-1.0, -1.3, 11.0, -1.3)});
-  PredictedPerson person;
-  person.id = 1;
-  person.position = {5.0, 0.0};
-  person.velocity = {-0.5, 0.0};
-  request.people = {person};
+  request.people = {Walker({5.0, 0.0}, {-0.5, 0.0})};
   TebConfig config;
   config.footprint = RobotFootprint::Circular(0.2);
   for (const double inflation : {-1.0, 0.1}) {
@@ -280,17 +288,9 @@ TEST(HomotopyTebPlanner, ClassPersonInflationOpensAClassBesideAPerson) {
     ASSERT_NE(result.status, PlanStatus::kFailed) << result.reason;
     int above = 0, below = 0;
     for (const CandidateBand& c : planner.candidates()) {
-      const std::vector<Eigen::Vector2d>& path = c.initial_path;
-      for (size_t i = 0; i + 1 < path.size(); ++i) {
-        const Eigen::Vector2d& a = path[i];
-        const Eigen::Vector2d& b = path[i + 1];
-        if ((a.x() - 5.0) * (b.x() - 5.0) > 0.0 || a.x() == b.x()) continue;
-        const double y =
-            a.y() + (b.y() - a.y()) * (5.0 - a.x()) / (b.x() - a.x());
-        if (y > 0.3) ++above;
-        if (y < -0.3 && y > -1.3) ++below;
-        break;
-      }
+      const double y = YAt(c.initial_path, 5.0);  // NaN counts as neither
+      if (y > 0.3) ++above;
+      if (y < -0.3 && y > -1.3) ++below;
     }
     EXPECT_EQ(above, 1) << inflation;
     EXPECT_EQ(below, inflation < 0.0 ? 0 : 1) << inflation;
