@@ -21,6 +21,7 @@ mpteb_add_library(planners
     band_checks.cc
     dwa_config.cc
     dwa_planner.cc
+    give_way.cc
     h_signature.cc
     homotopy_planner.cc
     initial_path.cc
@@ -38,6 +39,7 @@ mpteb_add_library(planners
     band_checks.h
     dwa_config.h
     dwa_planner.h
+    give_way.h
     h_signature.h
     homotopy_planner.h
     initial_path.h

@@ -47,6 +47,9 @@ const std::vector<DoubleField>& DoubleFields() {
       {"class_meeting_horizon", &MptebConfig::class_meeting_horizon, 0.0, 60.0},
       {"class_person_inflation", &MptebConfig::class_person_inflation, -1.0,
        100.0},
+      {"give_way_range", &MptebConfig::give_way_range, 0.0, 1000.0},
+      {"give_way_width", &MptebConfig::give_way_width, -1.0, 100.0},
+      {"give_way_advance", &MptebConfig::give_way_advance, 0.0, 100.0},
   };
   return fields;
 }
@@ -54,8 +57,9 @@ const std::vector<DoubleField>& DoubleFields() {
 }  // namespace
 
 std::set<std::string> MptebConfig::KnownKeys() {
-  std::set<std::string> keys = {"base_planner", "traffic_side", "max_samples",
-                                "priority_while_reversing", "priority_frame"};
+  std::set<std::string> keys = {"base_planner",   "traffic_side",
+                                "max_samples",    "priority_while_reversing",
+                                "priority_frame", "give_way"};
   for (const DoubleField& f : DoubleFields()) keys.insert(f.name);
   return keys;
 }
@@ -72,6 +76,7 @@ void MptebConfig::ApplyYaml(const YamlMap& map) {
   max_samples = map.GetInt("max_samples", max_samples, 1, 100);
   priority_while_reversing =
       map.GetBool("priority_while_reversing", priority_while_reversing);
+  give_way = map.GetBool("give_way", give_way);
   if (human_inflation_dist < min_human_dist) {
     map.Fail("human_inflation_dist",
              "must be >= min_human_dist (" + std::to_string(min_human_dist) +

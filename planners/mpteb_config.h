@@ -130,6 +130,24 @@ struct MptebConfig {
   // 0.874 to 0.838 m (2 collisions in 40 seeds); 0.7 (Table 1's 0.2 +
   // 0.5) restores it (corridor_mechanisms.yaml).
   double class_person_inflation = -1.0;  // m
+  // Give way in narrow passages (GiveWay, planners/give_way.h; beyond the
+  // paper's planner, after its rule for corridors): when a person comes
+  // the other way, within give_way_range, through a passage narrower
+  // than give_way_width, the robot drives to a spot give_way_advance
+  // along the plan on its priority side (traffic_side, min_obstacle_dist
+  // from the walls) and waits there until the person has passed.  Width
+  // < 0: per person, what the robot and the person need to pass at
+  // min_obstacle_dist from their walls and min_human_dist apart.
+  // Fifteenth session, 40 development seeds in Table 1's setting
+  // (experiments/development/give_way.yaml): corridor 22 -> 28, 38, 40 and
+  // 39 successes of 40 with the spot 1, 2, 3 and 4 m ahead (at 1 m the
+  // robot, still moving, cannot get 0.4 m sideways in time and backs up
+  // in the middle), turn_right 0.978 -> 0.99-1.02 m and faster; the open
+  // scenes unchanged, bit for bit.  The advance is 3 m, the best of these.
+  bool give_way = false;
+  double give_way_range = 8.0;    // m
+  double give_way_width = -1.0;   // m
+  double give_way_advance = 3.0;  // m
 
   // Overrides the fields named in `map` (the `mpteb:` section); InputError
   // for an unknown key (with the nearest known one) or a value out of range.

@@ -280,11 +280,26 @@ MptebPlanner::MptebPlanner(const TebConfig& teb, const MptebConfig& mpteb,
     single->band_optimizer()->SetEdgeHook(hook);
     base_ = std::move(single);
   }
+  if (mpteb_.give_way) {
+    GiveWayParams params;
+    params.side = mpteb_.Side();
+    params.range = mpteb_.give_way_range;
+    params.width = mpteb_.give_way_width;
+    params.advance = mpteb_.give_way_advance;
+    params.oncoming_angle_deg = mpteb_.priority_oncoming_angle_deg;
+    params.robot_radius = teb_.footprint.CircumscribedRadius();
+    params.wall_clearance = teb_.min_obstacle_dist;
+    params.min_human_dist = mpteb_.min_human_dist;
+    give_way_ = std::make_unique<GiveWay>(params);
+  }
 }
 
 MptebPlanner::~MptebPlanner() = default;
 
-void MptebPlanner::Reset() { base_->Reset(); }
+void MptebPlanner::Reset() {
+  base_->Reset();
+  if (give_way_) give_way_->Reset();
+}
 
 SocialEdgeCounts MptebPlanner::last_counts() const {
   SocialEdgeCounts c;
@@ -327,7 +342,28 @@ PlanResult MptebPlanner::Plan(const PlanRequest& request) {
   if (mpteb_.base_planner != "hteb" && PredictedHumanEnabled()) {
     inner.people.clear();
   }
+  std::optional<Pose2d> spot;
+  if (give_way_) {
+    const int before = give_way_->person();
+    spot = give_way_->Update(request);
+    // A new goal: the bands warm-started toward the old one would be
+    // dragged across the passage.
+    if (give_way_->person() != before) base_->Reset();
+    if (spot) {
+      inner.goal = *spot;
+      inner.global_plan = {request.start, *spot};
+    }
+  }
   result = base_->Plan(inner);
+  if (spot && result.status == PlanStatus::kGoalReached) {
+    result.status = PlanStatus::kOk;
+    result.v = 0.0;
+    result.omega = 0.0;
+  }
+  if (spot && result.status == PlanStatus::kOk) {
+    result.reason =
+        "giving way to person " + std::to_string(give_way_->person());
+  }
 
   // The base planner did not see the people: check the start of the band
   // against every predicted sample.

@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "framework/edge_config.h"
+#include "planners/give_way.h"
 #include "planners/mpteb_config.h"
 #include "planners/planner.h"
 #include "planners/teb_band_optimizer.h"
@@ -72,7 +73,9 @@ SocialEdgeCounts AddSocialEdges(const SocialContext& context,
 // obstacles instead (eq. 6 as printed, teb's EdgeDynamicObstacle), so an
 // ablation never makes them invisible.  Before a band is commanded its
 // first feasibility_check_no_poses poses are checked against the people's
-// predicted positions (every sample used).
+// predicted positions (every sample used).  With MptebConfig::give_way the
+// band's goal is GiveWay's spot while it gives way (the status is then kOk,
+// and the command zero once the spot is reached).
 class MptebPlanner : public LocalPlanner {
  public:
   MptebPlanner(const TebConfig& teb, const MptebConfig& mpteb,
@@ -98,6 +101,7 @@ class MptebPlanner : public LocalPlanner {
   const EdgeConfig* edges_;
   SocialContext context_;
   std::unique_ptr<LocalPlanner> base_;
+  std::unique_ptr<GiveWay> give_way_;  // null unless MptebConfig::give_way
   struct Counts;
   std::unique_ptr<Counts> counts_;
 };

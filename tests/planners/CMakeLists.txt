@@ -10,6 +10,7 @@ mpteb_add_test(dwa_test SOURCES dwa_planner_test.cc DEPS mpteb::planners)
 
 mpteb_add_test(mpteb_test
   SOURCES
+    give_way_test.cc
     meeting_point_test.cc
     mpteb_planner_test.cc
   DEPS mpteb::planners)

@@ -11,28 +11,11 @@
 #include "planners/homotopy_planner.h"
 #include "planners/planner_factory.h"
 #include "planners/teb_planner.h"
+#include "tests/planners/mpteb_test_people.h"
 #include "vertices/vertex_human.h"
 
 namespace mpteb {
 namespace {
-
-// A person predicted at constant velocity, as samples (so the edges use
-// the time-indexed path, not the constant-velocity fallback).
-PredictedPerson Walker(int id, Eigen::Vector2d position,
-                       Eigen::Vector2d velocity) {
-  PredictedPerson p;
-  p.id = id;
-  p.position = position;
-  p.velocity = velocity;
-  for (int j = 1; j <= 12; ++j) {
-    p.times.push_back(0.4 * j);
-  }
-  std::vector<Eigen::Vector2d> sample;
-  for (double t : p.times) sample.push_back(position + velocity * t);
-  p.samples = {sample};
-  p.weights = {1.0};
-  return p;
-}
 
 // Robot at the origin heading +x to (8, 0); a person 5 m ahead walking
 // straight at it.
@@ -42,14 +25,6 @@ PlanRequest HeadOn() {
   request.goal = {8.0, 0.0, 0.0};
   request.people = {Walker(1, {5.0, 0.0}, {-0.8, 0.0})};
   return request;
-}
-
-TebConfig Robot() {
-  TebConfig c;
-  c.max_vel_x = 1.0;
-  c.max_vel_theta = 0.5;
-  c.footprint = RobotFootprint::Circular(0.2);
-  return c;
 }
 
 // A planner is called at 10 Hz and warm-starts from its previous band: a
@@ -355,6 +330,15 @@ TEST(MptebConfig, ReadsTheMptebSectionAndRejectsBadKeys) {
   EXPECT_TRUE(options.mpteb.priority_while_reversing);
   EXPECT_EQ(options.mpteb.priority_frame, "person");
   EXPECT_DOUBLE_EQ(options.mpteb.class_person_inflation, 0.25);
+  EXPECT_FALSE(params.mpteb.give_way);  // default
+  const PlannerParams give_way = ReadPlannerParams(
+      YAML::Load("mpteb: {give_way: true, give_way_range: 6, "
+                 "give_way_width: 3, give_way_advance: 2.5}\n"),
+      "p.yaml");
+  EXPECT_TRUE(give_way.mpteb.give_way);
+  EXPECT_DOUBLE_EQ(give_way.mpteb.give_way_range, 6.0);
+  EXPECT_DOUBLE_EQ(give_way.mpteb.give_way_width, 3.0);
+  EXPECT_DOUBLE_EQ(give_way.mpteb.give_way_advance, 2.5);
   auto message = [](const std::string& yaml) {
     try {
       ReadPlannerParams(YAML::Load(yaml), "p.yaml");
@@ -385,6 +369,11 @@ TEST(MptebConfig, ReadsTheMptebSectionAndRejectsBadKeys) {
       message("mpteb: {class_person_inflation: -2}\n");
   EXPECT_NE(inflation.find("class_person_inflation"), std::string::npos)
       << inflation;
+  const std::string advance = message("mpteb: {give_way_advance: -1}\n");
+  EXPECT_NE(advance.find("mpteb.give_way_advance"), std::string::npos)
+      << advance;
+  const std::string maybe = message("mpteb: {give_way: maybe}\n");
+  EXPECT_NE(maybe.find("give_way"), std::string::npos) << maybe;
   const std::string side = message("mpteb: {traffic_side: up}\n");
   EXPECT_NE(side.find("right"), std::string::npos) << side;
   const std::string order =

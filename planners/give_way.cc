@@ -1,0 +1,219 @@
+#include "planners/give_way.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+#include "glog/logging.h"
+
+namespace mpteb {
+namespace {
+
+constexpr double kStep = 0.02;  // m, FreeRoom's march
+// A ray measuring a passage's width is a disc of this radius, so that its
+// 2 cm steps cannot jump over a wall drawn as a segment.
+constexpr double kProbe = 0.05;  // m
+// The passage's width is measured every this much along the plan.
+constexpr double kWidthStep = 0.5;  // m
+// Spots are tried every this much back along the plan until one has this
+// much room to the side.
+constexpr double kSpotStep = 0.25;  // m
+constexpr double kMinRoom = 0.1;    // m
+
+Eigen::Vector2d Right(const Eigen::Vector2d& d) { return {d.y(), -d.x()}; }
+
+// The passage's free width across the plan at c (at most about `max`).
+double Width(const Obstacles& obstacles, const PathPoint& c, double max) {
+  const Eigen::Vector2d n = Right(c.direction);
+  return FreeRoom(obstacles, c.position, n, kProbe, max) +
+         FreeRoom(obstacles, c.position, -n, kProbe, max) + 2.0 * kProbe;
+}
+
+// Arc length along `path` of the point closest to p, and the distance to it.
+void Project(const std::vector<Eigen::Vector2d>& path, const Eigen::Vector2d& p,
+             double* s, double* distance) {
+  double best = std::numeric_limits<double>::infinity();
+  double walked = 0.0;
+  *s = 0.0;
+  for (size_t j = 0; j + 1 < path.size(); ++j) {
+    const Eigen::Vector2d ab = path[j + 1] - path[j];
+    const double length = ab.norm();
+    const double u =
+        length > 1e-12
+            ? std::clamp((p - path[j]).dot(ab) / (length * length), 0.0, 1.0)
+            : 0.0;
+    const double d = (path[j] + u * ab - p).norm();
+    if (d < best) {
+      best = d;
+      *s = walked + u * length;
+    }
+    walked += length;
+  }
+  if (path.size() == 1) best = (path[0] - p).norm();
+  *distance = best;
+}
+
+}  // namespace
+
+double FreeRoom(const Obstacles& obstacles, const Eigen::Vector2d& from,
+                const Eigen::Vector2d& direction, double clearance,
+                double max) {
+  auto clear = [&](const Eigen::Vector2d& p) {
+    for (const Obstacle& o : obstacles) {
+      if (!o.IsDynamic() && o.Distance(p) < clearance) return false;
+    }
+    return true;
+  };
+  if (!clear(from)) return 0.0;
+  double s = 0.0;
+  while (s + kStep <= max && clear(from + (s + kStep) * direction)) s += kStep;
+  return s;
+}
+
+PathPoint PointAlong(const std::vector<Eigen::Vector2d>& path, double s,
+                     const Eigen::Vector2d& fallback) {
+  CHECK(!path.empty());
+  PathPoint point{path.front(), fallback};
+  double walked = 0.0;
+  for (size_t j = 0; j + 1 < path.size(); ++j) {
+    const Eigen::Vector2d ab = path[j + 1] - path[j];
+    const double length = ab.norm();
+    if (length <= 1e-9) continue;
+    point.direction = ab / length;
+    const double u = std::clamp((s - walked) / length, 0.0, 1.0);
+    point.position = path[j] + u * ab;
+    if (s <= walked + length) return point;
+    walked += length;
+  }
+  return point;
+}
+
+GiveWay::GiveWay(const GiveWayParams& params) : params_(params) {
+  CHECK(params_.side == 1 || params_.side == -1);
+  CHECK_GE(params_.lost_calls, 1);
+}
+
+void GiveWay::Reset() {
+  person_ = -1;
+  lost_ = 0;
+  done_.clear();
+}
+
+std::vector<Eigen::Vector2d> GiveWay::PlanAhead(
+    const PlanRequest& request) const {
+  const Eigen::Vector2d robot = request.start.position();
+  std::vector<Eigen::Vector2d> plan;
+  for (const Pose2d& p : request.global_plan) plan.push_back(p.position());
+  if (plan.size() < 2) plan = {robot, request.goal.position()};
+  double s = 0.0;
+  double distance = 0.0;
+  Project(plan, robot, &s, &distance);
+  // From the robot's position on: the plan beyond its closest point.
+  std::vector<Eigen::Vector2d> ahead = {robot};
+  double walked = 0.0;
+  for (size_t j = 0; j + 1 < plan.size(); ++j) {
+    walked += (plan[j + 1] - plan[j]).norm();
+    if (walked > s + 1e-9) ahead.push_back(plan[j + 1]);
+  }
+  return ahead;
+}
+
+std::optional<Pose2d> GiveWay::Trigger(const PlanRequest& request) {
+  const Eigen::Vector2d robot = request.start.position();
+  const std::vector<Eigen::Vector2d> ahead = PlanAhead(request);
+  const Eigen::Vector2d heading(std::cos(request.start.theta),
+                                std::sin(request.start.theta));
+  for (const PredictedPerson& person : request.people) {
+    if (done_.count(person.id)) continue;
+    if ((person.position - robot).norm() > params_.range) continue;
+    const double needed =
+        params_.width >= 0.0
+            ? params_.width
+            : 2.0 * (params_.robot_radius + params_.wall_clearance) +
+                  params_.min_human_dist + 2.0 * person.radius;
+    // In the passage ahead: near the plan, not behind the robot.
+    double s_person = 0.0;
+    double off_plan = 0.0;
+    Project(ahead, person.position, &s_person, &off_plan);
+    if (off_plan > 0.5 * needed || s_person <= 0.0) continue;
+    const PathPoint there = PointAlong(ahead, s_person, heading);
+    if (!Oncoming(person, there.direction)) continue;
+    // Narrow all the way between the robot and the person: the two are in
+    // the same passage.  (Not yet where a junction or an open stretch
+    // lies between them: they might not meet in a narrow place at all.)
+    bool narrow = true;
+    for (double s = 0.0; s <= s_person && narrow; s += kWidthStep) {
+      narrow = Width(request.obstacles, PointAlong(ahead, s, heading), needed) <
+               needed;
+    }
+    if (!narrow) continue;
+    // The spot: `advance` along the plan (at most 2 m short of the
+    // person), or, where the robot cannot get aside there (a doorway),
+    // the first place before it where it can.  At most half the needed
+    // width off the plan: where the passage opens up (a junction) the spot
+    // stays by the plan.
+    const double s_max =
+        std::clamp(s_person - 2.0, 0.0, std::max(params_.advance, 0.0));
+    PathPoint c;
+    double room = 0.0;
+    for (double s = s_max;; s = std::max(s - kSpotStep, 0.0)) {
+      c = PointAlong(ahead, s, heading);
+      room = FreeRoom(
+          request.obstacles, c.position, params_.side * Right(c.direction),
+          params_.robot_radius + params_.wall_clearance, 0.5 * needed);
+      if (room >= kMinRoom || s <= 0.0) break;
+    }
+    const Eigen::Vector2d p =
+        c.position + room * params_.side * Right(c.direction);
+    person_ = person.id;
+    // With the plan extended 10 m behind the robot, so that people behind
+    // it have an arc length too.
+    path_ = ahead;
+    path_.insert(
+        path_.begin(),
+        ahead.front() - 10.0 * PointAlong(ahead, 0.0, heading).direction);
+    spot_ = {p.x(), p.y(), std::atan2(c.direction.y(), c.direction.x())};
+    lost_ = 0;
+    return spot_;
+  }
+  return std::nullopt;
+}
+
+std::optional<Pose2d> GiveWay::Update(const PlanRequest& request) {
+  if (person_ >= 0) {
+    const PredictedPerson* person = nullptr;
+    for (const PredictedPerson& p : request.people) {
+      if (p.id == person_) person = &p;
+    }
+    bool passed = false;
+    if (person != nullptr) {
+      // Along the plan as it was when the spot was chosen (the request's
+      // plan now starts at the spot).
+      double s_person = 0.0;
+      double s_robot = 0.0;
+      double off_plan = 0.0;
+      Project(path_, person->position, &s_person, &off_plan);
+      Project(path_, request.start.position(), &s_robot, &off_plan);
+      passed = s_person < s_robot - params_.passed_behind;
+      const Eigen::Vector2d direction =
+          PointAlong(path_, s_person, path_.back() - path_.front()).direction;
+      lost_ = Oncoming(*person, direction) ? 0 : lost_ + 1;
+    } else {
+      ++lost_;
+    }
+    if (!passed && lost_ < params_.lost_calls) return spot_;
+    done_.insert(person_);
+    person_ = -1;
+  }
+  return Trigger(request);
+}
+
+bool GiveWay::Oncoming(const PredictedPerson& person,
+                       const Eigen::Vector2d& direction) const {
+  const double speed = person.velocity.norm();
+  return speed > params_.min_speed &&
+         -person.velocity.dot(direction) >=
+             std::cos(params_.oncoming_angle_deg * M_PI / 180.0) * speed;
+}
+
+}  // namespace mpteb

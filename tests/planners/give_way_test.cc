@@ -1,0 +1,284 @@
+#include "planners/give_way.h"
+
+#include <cmath>
+#include <string>
+
+#include "gtest/gtest.h"
+#include "planners/mpteb_planner.h"
+#include "tests/planners/mpteb_test_people.h"
+
+namespace mpteb {
+namespace {
+
+// Two walls along x at y = -half and y = +half, from x = -2 to 12.
+Obstacles Corridor(double half) {
+  return {Obstacle::Segment(-2.0, -half, 12.0, -half),
+          Obstacle::Segment(-2.0, half, 12.0, half)};
+}
+
+// The paper's corridor (2.2 m wide): the robot at the origin heading +x to
+// (7.5, 0), a person 6 m ahead walking toward it 0.3 m to its left.
+PlanRequest CorridorRequest() {
+  PlanRequest request;
+  request.start = {0.0, 0.0, 0.0};
+  request.goal = {7.5, 0.0, 0.0};
+  request.obstacles = Corridor(1.1);
+  request.people = {Walker(1, {6.0, 0.3}, {-1.0, 0.0})};
+  return request;
+}
+
+TEST(FreeRoom, StopsAtTheClearanceFromAWall) {
+  const Obstacles walls = Corridor(1.1);
+  // From the middle toward the right wall, keeping 0.7 m: 1.1 - 0.7.
+  EXPECT_NEAR(FreeRoom(walls, {0.0, 0.0}, {0.0, -1.0}, 0.7, 3.0), 0.4, 0.021);
+  // At most `max`.
+  EXPECT_NEAR(FreeRoom(walls, {0.0, 0.0}, {0.0, -1.0}, 0.05, 0.3), 0.3, 0.021);
+  // Already too close at the start.
+  EXPECT_EQ(FreeRoom(walls, {0.0, 0.0}, {0.0, -1.0}, 1.2, 3.0), 0.0);
+  // Along the corridor: up to its closed end is open.
+  EXPECT_NEAR(FreeRoom(walls, {0.0, 0.0}, {1.0, 0.0}, 0.7, 3.0), 3.0, 0.021);
+}
+
+TEST(FreeRoom, IgnoresDynamicObstaclesAndCannotJumpAThinWall) {
+  Obstacle moving = Obstacle::Circle(0.0, -0.5, 0.2);
+  moving.velocity = {1.0, 0.0};
+  EXPECT_NEAR(FreeRoom({moving}, {0.0, 0.0}, {0.0, -1.0}, 0.05, 2.0), 2.0,
+              0.021);
+  // A segment across the ray at 0.51 m: a probe of 5 cm stops short of it.
+  const Obstacles wall = {Obstacle::Segment(-1.0, -0.51, 1.0, -0.51)};
+  EXPECT_NEAR(FreeRoom(wall, {0.0, 0.0}, {0.0, -1.0}, 0.05, 2.0), 0.46, 0.021);
+}
+
+TEST(PointAlong, WalksAPolylineAndClampsToItsEnds) {
+  const std::vector<Eigen::Vector2d> path = {
+      {0.0, 0.0}, {2.0, 0.0}, {2.0, 3.0}};
+  const PathPoint in_second = PointAlong(path, 3.0, {1.0, 0.0});
+  EXPECT_NEAR(in_second.position.x(), 2.0, 1e-12);
+  EXPECT_NEAR(in_second.position.y(), 1.0, 1e-12);
+  EXPECT_NEAR(in_second.direction.y(), 1.0, 1e-12);
+  const PathPoint beyond = PointAlong(path, 10.0, {1.0, 0.0});
+  EXPECT_NEAR(beyond.position.y(), 3.0, 1e-12);
+  const PathPoint before = PointAlong(path, -1.0, {1.0, 0.0});
+  EXPECT_NEAR(before.position.norm(), 0.0, 1e-12);
+  EXPECT_NEAR(before.direction.x(), 1.0, 1e-12);
+  // One point (or zero-length segments): the fallback direction.
+  const PathPoint single =
+      PointAlong({{1.0, 1.0}, {1.0, 1.0}}, 0.5, {0.0, -1.0});
+  EXPECT_NEAR(single.position.x(), 1.0, 1e-12);
+  EXPECT_NEAR(single.direction.y(), -1.0, 1e-12);
+}
+
+TEST(GiveWay, PullsOverToTheRightInANarrowCorridor) {
+  GiveWay give_way{GiveWayParams()};
+  const auto spot = give_way.Update(CorridorRequest());
+  ASSERT_TRUE(spot.has_value());
+  // advance 3 m along the plan; 1.1 m wall - (0.2 m radius + 0.5 m).
+  EXPECT_NEAR(spot->x, 3.0, 1e-9);
+  EXPECT_NEAR(spot->y, -0.4, 0.021);
+  EXPECT_NEAR(spot->theta, 0.0, 1e-12);
+  EXPECT_EQ(give_way.person(), 1);
+}
+
+TEST(GiveWay, LeftHandTrafficPullsOverToTheLeft) {
+  GiveWayParams params;
+  params.side = -1;
+  GiveWay give_way(params);
+  const auto spot = give_way.Update(CorridorRequest());
+  ASSERT_TRUE(spot.has_value());
+  EXPECT_NEAR(spot->y, 0.4, 0.021);
+}
+
+TEST(GiveWay, NothingWhereThereIsRoomToPass) {
+  // 2.6 m wide: more than the 2.5 m that the robot and the person need.
+  PlanRequest wide = CorridorRequest();
+  wide.obstacles = Corridor(1.3);
+  GiveWay give_way{GiveWayParams()};
+  EXPECT_FALSE(give_way.Update(wide).has_value());
+  EXPECT_EQ(give_way.person(), -1);
+  // An explicit width above it makes the same passage narrow.
+  GiveWayParams params;
+  params.width = 3.0;
+  GiveWay stricter(params);
+  EXPECT_TRUE(stricter.Update(wide).has_value());
+}
+
+TEST(GiveWay, OnlyForOncomingPeopleInRangeAndInThePassage) {
+  GiveWay give_way{GiveWayParams()};
+  PlanRequest same_way = CorridorRequest();
+  same_way.people[0].velocity = {1.0, 0.0};
+  EXPECT_FALSE(give_way.Update(same_way).has_value());
+  PlanRequest standing = CorridorRequest();
+  standing.people[0].velocity = {0.1, 0.0};
+  EXPECT_FALSE(give_way.Update(standing).has_value());
+  PlanRequest far = CorridorRequest();
+  far.people[0].position = {9.0, 0.3};  // 9 m > range 8 m
+  EXPECT_FALSE(give_way.Update(far).has_value());
+  PlanRequest behind = CorridorRequest();
+  behind.people[0].position = {-1.5, 0.3};
+  EXPECT_FALSE(give_way.Update(behind).has_value());
+  PlanRequest aside = CorridorRequest();
+  aside.obstacles.clear();
+  aside.people[0].position = {4.0, 3.0};  // far off the plan
+  aside.obstacles = Corridor(1.1);
+  EXPECT_FALSE(give_way.Update(aside).has_value());
+  // None of these used the person up: the oncoming one still triggers.
+  EXPECT_TRUE(give_way.Update(CorridorRequest()).has_value());
+}
+
+TEST(GiveWay, ADoorwayAheadStopsTheSpotShortOfIt) {
+  // The corridor with a door frame at x = 3 (a 1.2 m opening): the spot 3
+  // m ahead would be in the doorway, where there is no room to the side.
+  PlanRequest request = CorridorRequest();
+  request.obstacles.push_back(
+      Obstacle::Polygon({{2.9, -1.1}, {3.1, -1.1}, {3.1, -0.6}, {2.9, -0.6}}));
+  request.obstacles.push_back(
+      Obstacle::Polygon({{2.9, 0.6}, {3.1, 0.6}, {3.1, 1.1}, {2.9, 1.1}}));
+  GiveWay give_way{GiveWayParams()};
+  const auto spot = give_way.Update(request);
+  ASSERT_TRUE(spot.has_value());
+  // At x = 2.25 the jamb's corner (2.9, -0.6) leaves 0.6 - sqrt(0.7^2 -
+  // 0.65^2) = 0.34 m; at 2.5, 0.03 m (< 0.1).
+  EXPECT_NEAR(spot->x, 2.25, 1e-9);
+  EXPECT_NEAR(spot->y, -0.34, 0.021);
+}
+
+TEST(GiveWay, NotWhileOpenSpaceLiesBetween) {
+  // Open space with a door at x = 3 between the robot and the person: not
+  // one passage (the documented limit), so no spot.
+  PlanRequest request = CorridorRequest();
+  request.obstacles = {
+      Obstacle::Polygon({{2.9, -4.0}, {3.1, -4.0}, {3.1, -0.6}, {2.9, -0.6}}),
+      Obstacle::Polygon({{2.9, 0.6}, {3.1, 0.6}, {3.1, 4.0}, {2.9, 4.0}})};
+  GiveWay give_way{GiveWayParams()};
+  EXPECT_FALSE(give_way.Update(request).has_value());
+}
+
+TEST(GiveWay, KeepsItsSpotUntilThePersonHasPassed) {
+  GiveWay give_way{GiveWayParams()};
+  PlanRequest request = CorridorRequest();
+  const auto first = give_way.Update(request);
+  ASSERT_TRUE(first.has_value());
+  // The robot at the spot, the person level with it: still waiting, and
+  // the spot does not move.
+  request.start = {3.0, -0.4, 0.0};
+  request.people[0].position = {3.2, 0.3};
+  const auto level = give_way.Update(request);
+  ASSERT_TRUE(level.has_value());
+  EXPECT_DOUBLE_EQ(level->x, first->x);
+  EXPECT_DOUBLE_EQ(level->y, first->y);
+  // 0.6 m behind the robot (more than passed_behind 0.5): released.
+  request.people[0].position = {2.4, 0.3};
+  EXPECT_FALSE(give_way.Update(request).has_value());
+  EXPECT_EQ(give_way.person(), -1);
+  // The same person again ahead is not given way to twice ...
+  EXPECT_FALSE(give_way.Update(CorridorRequest()).has_value());
+  // ... unless the episode starts again.
+  give_way.Reset();
+  EXPECT_TRUE(give_way.Update(CorridorRequest()).has_value());
+}
+
+TEST(GiveWay, ReleasedWhenThePersonIsLostOrStops) {
+  GiveWayParams params;
+  params.lost_calls = 3;
+  GiveWay give_way(params);
+  ASSERT_TRUE(give_way.Update(CorridorRequest()).has_value());
+  PlanRequest lost = CorridorRequest();
+  lost.people.clear();
+  EXPECT_TRUE(give_way.Update(lost).has_value());
+  EXPECT_TRUE(give_way.Update(lost).has_value());
+  EXPECT_FALSE(give_way.Update(lost).has_value());  // the third call
+
+  GiveWay waits(params);
+  ASSERT_TRUE(waits.Update(CorridorRequest()).has_value());
+  PlanRequest stopped = CorridorRequest();
+  stopped.people[0].velocity = {0.0, 0.0};
+  EXPECT_TRUE(waits.Update(stopped).has_value());
+  // Walking again resets the count.
+  EXPECT_TRUE(waits.Update(CorridorRequest()).has_value());
+  EXPECT_TRUE(waits.Update(stopped).has_value());
+  EXPECT_TRUE(waits.Update(stopped).has_value());
+  EXPECT_FALSE(waits.Update(stopped).has_value());
+}
+
+TEST(GiveWay, WaitsForBothToBeInTheSameArmOfACorner) {
+  // An L-shaped corridor, 2.2 m wide: along x to (4, 0), then down along
+  // -y; the person comes up the vertical arm.
+  PlanRequest request;
+  request.start = {1.0, 0.0, 0.0};
+  request.goal = {4.0, -7.0, -M_PI / 2};
+  request.global_plan = {{1.0, 0.0, 0.0}, {4.0, 0.0, 0.0}, {4.0, -7.0, 0.0}};
+  request.obstacles = {Obstacle::Segment(2.9, -8.0, 2.9, -1.1),
+                       Obstacle::Segment(5.1, -8.0, 5.1, 1.1),
+                       Obstacle::Segment(-2.0, 1.1, 5.1, 1.1),
+                       Obstacle::Segment(-2.0, -1.1, 2.9, -1.1)};
+  request.people = {Walker(1, {4.0, -4.0}, {0.0, 1.0})};
+  GiveWay give_way{GiveWayParams()};
+  // The corner between them is wide.
+  EXPECT_FALSE(give_way.Update(request).has_value());
+  // Both in the vertical arm.
+  request.start = {4.0, -1.5, -M_PI / 2};
+  request.global_plan = {{4.0, -1.5, 0.0}, {4.0, -7.0, 0.0}};
+  request.people[0].position = {4.0, -6.0};
+  const auto spot = give_way.Update(request);
+  ASSERT_TRUE(spot.has_value());
+  // 2.5 m along (2 m short of the person), heading -y; its right is -x,
+  // where the wall at x = 2.9 leaves 1.1 - 0.7 m.
+  EXPECT_NEAR(spot->x, 3.6, 0.021);
+  EXPECT_NEAR(spot->y, -4.0, 1e-9);
+  EXPECT_NEAR(spot->theta, -M_PI / 2, 1e-12);
+}
+
+TEST(GiveWay, ReleasedOnceThePersonIsBehindEvenTheStartOfThePlan) {
+  // The person 2 m ahead when the spot is chosen: the spot is beside the
+  // robot (0 m along), and the person walks on past it.  Behind is along
+  // the plan as it was, extended behind its start.
+  PlanRequest request = CorridorRequest();
+  request.people[0].position = {2.0, 0.3};
+  GiveWay give_way{GiveWayParams()};
+  const auto spot = give_way.Update(request);
+  ASSERT_TRUE(spot.has_value());
+  EXPECT_NEAR(spot->x, 0.0, 1e-9);
+  request.start = *spot;
+  request.people[0].position = {-0.3, 0.3};  // 0.3 m behind
+  EXPECT_TRUE(give_way.Update(request).has_value());
+  request.people[0].position = {-0.6, 0.3};  // 0.6 m behind
+  EXPECT_FALSE(give_way.Update(request).has_value());
+}
+
+// MptebPlanner with give_way: the band goes to the spot, the command stops
+// there, and the status stays kOk.
+TEST(MptebGiveWay, TheBandEndsAtTheSpotAndTheRobotWaitsThere) {
+  MptebConfig config;
+  config.give_way = true;
+  config.base_planner = "teb";
+  MptebPlanner planner(Robot(), config);
+  PlanRequest request = CorridorRequest();
+  PlanResult result;
+  for (int i = 0; i < 5; ++i) result = planner.Plan(request);
+  ASSERT_EQ(result.status, PlanStatus::kOk) << result.reason;
+  EXPECT_EQ(result.reason, "giving way to person 1");
+  ASSERT_FALSE(result.trajectory.empty());
+  EXPECT_NEAR(result.trajectory.back().x, 3.0, 0.05);
+  EXPECT_NEAR(result.trajectory.back().y, -0.4, 0.05);
+  // At the spot: zero command, still kOk.
+  request.start = {3.0, -0.4, 0.0};
+  request.people[0].position = {5.0, 0.3};
+  result = planner.Plan(request);
+  EXPECT_EQ(result.status, PlanStatus::kOk) << result.reason;
+  EXPECT_EQ(result.v, 0.0);
+  EXPECT_EQ(result.omega, 0.0);
+  EXPECT_EQ(result.reason, "giving way to person 1");
+
+  // Off by default: the band goes toward the goal.
+  MptebConfig off;
+  off.base_planner = "teb";
+  MptebPlanner plain(Robot(), off);
+  PlanResult ahead;
+  for (int i = 0; i < 5; ++i) ahead = plain.Plan(CorridorRequest());
+  EXPECT_EQ(ahead.reason.find("giving way"), std::string::npos);
+  ASSERT_FALSE(ahead.trajectory.empty());
+  EXPECT_GT(ahead.trajectory.back().x, 5.0);
+}
+
+}  // namespace
+}  // namespace mpteb
