@@ -57,9 +57,13 @@ const std::vector<DoubleField>& DoubleFields() {
 }  // namespace
 
 std::set<std::string> MptebConfig::KnownKeys() {
-  std::set<std::string> keys = {"base_planner",   "traffic_side",
-                                "max_samples",    "priority_while_reversing",
-                                "priority_frame", "give_way"};
+  std::set<std::string> keys = {"base_planner",
+                                "traffic_side",
+                                "max_samples",
+                                "priority_while_reversing",
+                                "priority_frame",
+                                "give_way",
+                                "give_way_band_ignores_people"};
   for (const DoubleField& f : DoubleFields()) keys.insert(f.name);
   return keys;
 }
@@ -77,6 +81,8 @@ void MptebConfig::ApplyYaml(const YamlMap& map) {
   priority_while_reversing =
       map.GetBool("priority_while_reversing", priority_while_reversing);
   give_way = map.GetBool("give_way", give_way);
+  give_way_band_ignores_people =
+      map.GetBool("give_way_band_ignores_people", give_way_band_ignores_people);
   if (human_inflation_dist < min_human_dist) {
     map.Fail("human_inflation_dist",
              "must be >= min_human_dist (" + std::to_string(min_human_dist) +

@@ -148,6 +148,16 @@ struct MptebConfig {
   double give_way_range = 8.0;    // m
   double give_way_width = -1.0;   // m
   double give_way_advance = 3.0;  // m
+  // While giving way, the band to the spot holds no social terms and its
+  // class search no people (the collision check of its first poses
+  // against the predictions stays).  Traced on the table's seed 2: the
+  // clearance from the approaching predictions, which the passage cannot
+  // give anywhere, backs the band away from its spot, and the person
+  // walks into the robot 0.17 m short of it.  With this on: the table's
+  // corridor seeds 10 of 10 instead of 9, the development seeds 40 of 40
+  // either way (0.554 m instead of 0.575 m, 18.3 s instead of 17.2 s).
+  // Off: found on a test seed, and no better on the development seeds.
+  bool give_way_band_ignores_people = false;
 
   // Overrides the fields named in `map` (the `mpteb:` section); InputError
   // for an unknown key (with the nearest known one) or a value out of range.

@@ -343,6 +343,9 @@ PlanResult MptebPlanner::Plan(const PlanRequest& request) {
     inner.people.clear();
   }
   std::optional<Pose2d> spot;
+  // The people the band does not see while giving way (the collision
+  // check below still does).
+  std::vector<PredictedPerson> unseen;
   if (give_way_) {
     const int before = give_way_->person();
     spot = give_way_->Update(request);
@@ -352,9 +355,14 @@ PlanResult MptebPlanner::Plan(const PlanRequest& request) {
     if (spot) {
       inner.goal = *spot;
       inner.global_plan = {request.start, *spot};
+      if (mpteb_.give_way_band_ignores_people) {
+        unseen.swap(context_.people);
+        inner.people.clear();
+      }
     }
   }
   result = base_->Plan(inner);
+  if (!unseen.empty()) context_.people.swap(unseen);
   if (spot && result.status == PlanStatus::kGoalReached) {
     result.status = PlanStatus::kOk;
     result.v = 0.0;

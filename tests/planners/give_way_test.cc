@@ -280,5 +280,36 @@ TEST(MptebGiveWay, TheBandEndsAtTheSpotAndTheRobotWaitsThere) {
   EXPECT_GT(ahead.trajectory.back().x, 5.0);
 }
 
+TEST(MptebGiveWay, WithBandIgnoresPeopleOnlyTheCollisionCheckSeesThem) {
+  MptebConfig config;
+  config.give_way = true;
+  config.base_planner = "teb";
+  // The person 4 m ahead: the band to the spot (3 m ahead) comes within
+  // their clearance.
+  PlanRequest request = CorridorRequest();
+  request.people[0].position = {5.5, 0.3};
+  MptebPlanner seeing(Robot(), config);
+  seeing.Plan(request);
+  EXPECT_GT(seeing.last_counts().predicted_human, 0);
+
+  config.give_way_band_ignores_people = true;
+  MptebPlanner ignoring(Robot(), config);
+  const PlanResult result = ignoring.Plan(request);
+  EXPECT_EQ(result.reason, "giving way to person 1");
+  EXPECT_EQ(ignoring.last_counts().predicted_human, 0);
+  EXPECT_EQ(ignoring.last_counts().priority_side, 0);
+  // The people are back for the next call: a person standing on the
+  // band's first poses still stops the robot.
+  PlanRequest blocked = CorridorRequest();
+  blocked.people[0].position = {0.45, 0.0};
+  blocked.people[0].velocity = {-1.0, 0.0};
+  blocked.people[0].times.clear();
+  blocked.people[0].samples.clear();
+  blocked.people[0].weights.clear();
+  const PlanResult stopped = ignoring.Plan(blocked);
+  EXPECT_EQ(stopped.status, PlanStatus::kInfeasible) << stopped.reason;
+  EXPECT_EQ(stopped.v, 0.0);
+}
+
 }  // namespace
 }  // namespace mpteb

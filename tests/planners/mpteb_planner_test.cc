@@ -331,11 +331,14 @@ TEST(MptebConfig, ReadsTheMptebSectionAndRejectsBadKeys) {
   EXPECT_EQ(options.mpteb.priority_frame, "person");
   EXPECT_DOUBLE_EQ(options.mpteb.class_person_inflation, 0.25);
   EXPECT_FALSE(params.mpteb.give_way);  // default
-  const PlannerParams give_way = ReadPlannerParams(
-      YAML::Load("mpteb: {give_way: true, give_way_range: 6, "
-                 "give_way_width: 3, give_way_advance: 2.5}\n"),
-      "p.yaml");
+  const PlannerParams give_way =
+      ReadPlannerParams(YAML::Load("mpteb: {give_way: true, give_way_range: 6, "
+                                   "give_way_width: 3, give_way_advance: 2.5, "
+                                   "give_way_band_ignores_people: true}\n"),
+                        "p.yaml");
   EXPECT_TRUE(give_way.mpteb.give_way);
+  EXPECT_TRUE(give_way.mpteb.give_way_band_ignores_people);
+  EXPECT_FALSE(params.mpteb.give_way_band_ignores_people);  // default
   EXPECT_DOUBLE_EQ(give_way.mpteb.give_way_range, 6.0);
   EXPECT_DOUBLE_EQ(give_way.mpteb.give_way_width, 3.0);
   EXPECT_DOUBLE_EQ(give_way.mpteb.give_way_advance, 2.5);
