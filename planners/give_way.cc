@@ -94,7 +94,7 @@ GiveWay::GiveWay(const GiveWayParams& params) : params_(params) {
 }
 
 void GiveWay::Reset() {
-  person_ = -1;
+  person_.reset();
   lost_ = 0;
   done_.clear();
 }
@@ -180,10 +180,10 @@ std::optional<Pose2d> GiveWay::Trigger(const PlanRequest& request) {
 }
 
 std::optional<Pose2d> GiveWay::Update(const PlanRequest& request) {
-  if (person_ >= 0) {
+  if (person_) {
     const PredictedPerson* person = nullptr;
     for (const PredictedPerson& p : request.people) {
-      if (p.id == person_) person = &p;
+      if (p.id == *person_) person = &p;
     }
     bool passed = false;
     if (person != nullptr) {
@@ -202,8 +202,8 @@ std::optional<Pose2d> GiveWay::Update(const PlanRequest& request) {
       ++lost_;
     }
     if (!passed && lost_ < params_.lost_calls) return spot_;
-    done_.insert(person_);
-    person_ = -1;
+    done_.insert(*person_);
+    person_.reset();
   }
   return Trigger(request);
 }

@@ -86,8 +86,9 @@ class GiveWay {
   // Forgets everything (a new episode).
   void Reset();
 
-  // The person given way to (their id), or -1.
-  int person() const { return person_; }
+  // The person given way to (their id; the id of an untracked person may
+  // be -1), or nothing.
+  std::optional<int> person() const { return person_; }
 
  private:
   // The global plan from the robot's position on, as a polyline (the
@@ -99,7 +100,7 @@ class GiveWay {
                 const Eigen::Vector2d& direction) const;
 
   GiveWayParams params_;
-  int person_ = -1;
+  std::optional<int> person_;
   Pose2d spot_;
   std::vector<Eigen::Vector2d> path_;  // the plan ahead when it was chosen
   int lost_ = 0;

@@ -347,7 +347,7 @@ PlanResult MptebPlanner::Plan(const PlanRequest& request) {
   // check below still does).
   std::vector<PredictedPerson> unseen;
   if (give_way_) {
-    const int before = give_way_->person();
+    const std::optional<int> before = give_way_->person();
     spot = give_way_->Update(request);
     // A new goal: the bands warm-started toward the old one would be
     // dragged across the passage.
@@ -370,7 +370,7 @@ PlanResult MptebPlanner::Plan(const PlanRequest& request) {
   }
   if (spot && result.status == PlanStatus::kOk) {
     result.reason =
-        "giving way to person " + std::to_string(give_way_->person());
+        "giving way to person " + std::to_string(*give_way_->person());
   }
 
   // The base planner did not see the people: check the start of the band

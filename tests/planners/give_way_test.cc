@@ -76,7 +76,21 @@ TEST(GiveWay, PullsOverToTheRightInANarrowCorridor) {
   EXPECT_NEAR(spot->x, 3.0, 1e-9);
   EXPECT_NEAR(spot->y, -0.4, 0.021);
   EXPECT_NEAR(spot->theta, 0.0, 1e-12);
-  EXPECT_EQ(give_way.person(), 1);
+  EXPECT_EQ(give_way.person(), std::optional<int>(1));
+}
+
+TEST(GiveWay, AnUntrackedPersonWithIdMinusOneIsHeldToo) {
+  PlanRequest request = CorridorRequest();
+  request.people[0].id = -1;
+  GiveWay give_way{GiveWayParams()};
+  const auto first = give_way.Update(request);
+  ASSERT_TRUE(first.has_value());
+  EXPECT_EQ(give_way.person(), std::optional<int>(-1));
+  // The next call keeps the spot rather than choosing it again.
+  request.start = {0.5, -0.1, 0.0};
+  const auto second = give_way.Update(request);
+  ASSERT_TRUE(second.has_value());
+  EXPECT_DOUBLE_EQ(second->x, first->x);
 }
 
 TEST(GiveWay, LeftHandTrafficPullsOverToTheLeft) {
@@ -94,7 +108,7 @@ TEST(GiveWay, NothingWhereThereIsRoomToPass) {
   wide.obstacles = Corridor(1.3);
   GiveWay give_way{GiveWayParams()};
   EXPECT_FALSE(give_way.Update(wide).has_value());
-  EXPECT_EQ(give_way.person(), -1);
+  EXPECT_FALSE(give_way.person().has_value());
   // An explicit width above it makes the same passage narrow.
   GiveWayParams params;
   params.width = 3.0;
@@ -169,7 +183,7 @@ TEST(GiveWay, KeepsItsSpotUntilThePersonHasPassed) {
   // 0.6 m behind the robot (more than passed_behind 0.5): released.
   request.people[0].position = {2.4, 0.3};
   EXPECT_FALSE(give_way.Update(request).has_value());
-  EXPECT_EQ(give_way.person(), -1);
+  EXPECT_FALSE(give_way.person().has_value());
   // The same person again ahead is not given way to twice ...
   EXPECT_FALSE(give_way.Update(CorridorRequest()).has_value());
   // ... unless the episode starts again.
