@@ -131,9 +131,7 @@ TEST(GiveWay, OnlyForOncomingPeopleInRangeAndInThePassage) {
   behind.people[0].position = {-1.5, 0.3};
   EXPECT_FALSE(give_way.Update(behind).has_value());
   PlanRequest aside = CorridorRequest();
-  aside.obstacles.clear();
   aside.people[0].position = {4.0, 3.0};  // far off the plan
-  aside.obstacles = Corridor(1.1);
   EXPECT_FALSE(give_way.Update(aside).has_value());
   // None of these used the person up: the oncoming one still triggers.
   EXPECT_TRUE(give_way.Update(CorridorRequest()).has_value());
