@@ -30,6 +30,7 @@ mpteb_add_library(planners
     mpteb_planner.cc
     planner.cc
     planner_factory.cc
+    polyline.cc
     teb_band_optimizer.cc
     teb_config.cc
     teb_planner.cc
@@ -48,6 +49,7 @@ mpteb_add_library(planners
     mpteb_planner.h
     planner.h
     planner_factory.h
+    polyline.h
     teb_band_optimizer.h
     teb_config.h
     teb_planner.h

@@ -2,7 +2,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <limits>
 
 #include "glog/logging.h"
 
@@ -29,30 +28,6 @@ double Width(const Obstacles& obstacles, const PathPoint& c, double max) {
          FreeRoom(obstacles, c.position, -n, kProbe, max) + 2.0 * kProbe;
 }
 
-// Arc length along `path` of the point closest to p, and the distance to it.
-void Project(const std::vector<Eigen::Vector2d>& path, const Eigen::Vector2d& p,
-             double* s, double* distance) {
-  double best = std::numeric_limits<double>::infinity();
-  double walked = 0.0;
-  *s = 0.0;
-  for (size_t j = 0; j + 1 < path.size(); ++j) {
-    const Eigen::Vector2d ab = path[j + 1] - path[j];
-    const double length = ab.norm();
-    const double u =
-        length > 1e-12
-            ? std::clamp((p - path[j]).dot(ab) / (length * length), 0.0, 1.0)
-            : 0.0;
-    const double d = (path[j] + u * ab - p).norm();
-    if (d < best) {
-      best = d;
-      *s = walked + u * length;
-    }
-    walked += length;
-  }
-  if (path.size() == 1) best = (path[0] - p).norm();
-  *distance = best;
-}
-
 }  // namespace
 
 double FreeRoom(const Obstacles& obstacles, const Eigen::Vector2d& from,
@@ -68,24 +43,6 @@ double FreeRoom(const Obstacles& obstacles, const Eigen::Vector2d& from,
   double s = 0.0;
   while (s + kStep <= max && clear(from + (s + kStep) * direction)) s += kStep;
   return s;
-}
-
-PathPoint PointAlong(const std::vector<Eigen::Vector2d>& path, double s,
-                     const Eigen::Vector2d& fallback) {
-  CHECK(!path.empty());
-  PathPoint point{path.front(), fallback};
-  double walked = 0.0;
-  for (size_t j = 0; j + 1 < path.size(); ++j) {
-    const Eigen::Vector2d ab = path[j + 1] - path[j];
-    const double length = ab.norm();
-    if (length <= 1e-9) continue;
-    point.direction = ab / length;
-    const double u = std::clamp((s - walked) / length, 0.0, 1.0);
-    point.position = path[j] + u * ab;
-    if (s <= walked + length) return point;
-    walked += length;
-  }
-  return point;
 }
 
 GiveWay::GiveWay(const GiveWayParams& params) : params_(params) {
@@ -105,9 +62,7 @@ std::vector<Eigen::Vector2d> GiveWay::PlanAhead(
   std::vector<Eigen::Vector2d> plan;
   for (const Pose2d& p : request.global_plan) plan.push_back(p.position());
   if (plan.size() < 2) plan = {robot, request.goal.position()};
-  double s = 0.0;
-  double distance = 0.0;
-  Project(plan, robot, &s, &distance);
+  const double s = ProjectOntoPolyline(plan, robot).s;
   // From the robot's position on: the plan beyond its closest point.
   std::vector<Eigen::Vector2d> ahead = {robot};
   double walked = 0.0;
@@ -132,10 +87,10 @@ std::optional<Pose2d> GiveWay::Trigger(const PlanRequest& request) {
             : 2.0 * (params_.robot_radius + params_.wall_clearance) +
                   params_.min_human_dist + 2.0 * person.radius;
     // In the passage ahead: near the plan, not behind the robot.
-    double s_person = 0.0;
-    double off_plan = 0.0;
-    Project(ahead, person.position, &s_person, &off_plan);
-    if (off_plan > 0.5 * needed || s_person <= 0.0) continue;
+    const PolylineProjection on_plan =
+        ProjectOntoPolyline(ahead, person.position);
+    const double s_person = on_plan.s;
+    if (on_plan.distance > 0.5 * needed || s_person <= 0.0) continue;
     const PathPoint there = PointAlong(ahead, s_person, heading);
     if (!Oncoming(person, there.direction)) continue;
     // Narrow all the way between the robot and the person: the two are in
@@ -189,11 +144,9 @@ std::optional<Pose2d> GiveWay::Update(const PlanRequest& request) {
     if (person != nullptr) {
       // Along the plan as it was when the spot was chosen (the request's
       // plan now starts at the spot).
-      double s_person = 0.0;
-      double s_robot = 0.0;
-      double off_plan = 0.0;
-      Project(path_, person->position, &s_person, &off_plan);
-      Project(path_, request.start.position(), &s_robot, &off_plan);
+      const double s_person = ProjectOntoPolyline(path_, person->position).s;
+      const double s_robot =
+          ProjectOntoPolyline(path_, request.start.position()).s;
       passed = s_person < s_robot - params_.passed_behind;
       const Eigen::Vector2d direction =
           PointAlong(path_, s_person, path_.back() - path_.front()).direction;

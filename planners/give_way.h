@@ -8,6 +8,7 @@
 #include "Eigen/Core"
 #include "framework/obstacles.h"
 #include "planners/planner.h"
+#include "planners/polyline.h"
 
 namespace mpteb {
 
@@ -62,17 +63,6 @@ struct GiveWayParams {
 // Dynamic obstacles are ignored.
 double FreeRoom(const Obstacles& obstacles, const Eigen::Vector2d& from,
                 const Eigen::Vector2d& direction, double clearance, double max);
-
-// A point of a polyline at arc length s from its start (clamped to the
-// ends), with the unit direction of its segment there.  CHECKs that the
-// polyline has at least one point; the direction of a one-point polyline
-// or of zero-length segments is `fallback`.
-struct PathPoint {
-  Eigen::Vector2d position;
-  Eigen::Vector2d direction;
-};
-PathPoint PointAlong(const std::vector<Eigen::Vector2d>& path, double s,
-                     const Eigen::Vector2d& fallback);
 
 // The state of giving way, kept across planning calls (one per robot).
 class GiveWay {

@@ -14,6 +14,7 @@
 #include "glog/logging.h"
 #include "planners/band_checks.h"
 #include "planners/homotopy_planner.h"
+#include "planners/polyline.h"
 #include "planners/teb_planner.h"
 #include "vertices/vertex_human.h"
 
@@ -76,30 +77,6 @@ std::vector<Eigen::Vector2d> PredictedPath(const PredictedPerson& r,
   return path;
 }
 
-// Closest point of `path` to p; false when it is the path's last point
-// (the pose lies beyond the prediction, which then says nothing).
-bool ProjectOnPath(const std::vector<Eigen::Vector2d>& path,
-                   const Eigen::Vector2d& p, Eigen::Vector2d* closest) {
-  double best = std::numeric_limits<double>::infinity();
-  bool at_end = false;
-  for (size_t j = 0; j + 1 < path.size(); ++j) {
-    const Eigen::Vector2d a = path[j];
-    const Eigen::Vector2d ab = path[j + 1] - a;
-    const double length2 = ab.squaredNorm();
-    const double s =
-        length2 > 1e-12 ? std::clamp((p - a).dot(ab) / length2, 0.0, 1.0)
-                        : 0.0;
-    const Eigen::Vector2d q = a + s * ab;
-    const double d = (q - p).squaredNorm();
-    if (d < best) {
-      best = d;
-      *closest = q;
-      at_end = j + 2 == path.size() && s >= 1.0;
-    }
-  }
-  return std::isfinite(best) && !at_end;
-}
-
 }  // namespace
 
 SocialEdgeCounts AddSocialEdges(const SocialContext& context,
@@ -157,9 +134,15 @@ SocialEdgeCounts AddSocialEdges(const SocialContext& context,
     VertexPose* pose = band->pose(i);
     const Eigen::Vector2d p = pose->position();
 
-    Eigen::Vector2d on_path;
-    if (!robot_path.empty() && ProjectOnPath(robot_path, p, &on_path)) {
-      VertexHuman* h = pool.Get(on_path, context.robot_prediction->id, time);
+    // Not when the closest point is the path's end: the pose lies beyond
+    // the prediction, which then says nothing.
+    const PolylineProjection on_path = robot_path.empty()
+                                           ? PolylineProjection{}
+                                           : ProjectOntoPolyline(robot_path, p);
+    if (!robot_path.empty() && !on_path.at_end &&
+        std::isfinite(on_path.distance)) {
+      VertexHuman* h =
+          pool.Get(on_path.point, context.robot_prediction->id, time);
       graph->AddEdge<EdgeHumanLike>(pose, h, human_like_params)
           ->SetWeight(c.delta_mp * c.weight_human_like);
       ++counts.human_like;

@@ -49,25 +49,6 @@ TEST(FreeRoom, IgnoresDynamicObstaclesAndCannotJumpAThinWall) {
   EXPECT_NEAR(FreeRoom(wall, {0.0, 0.0}, {0.0, -1.0}, 0.05, 2.0), 0.46, 0.021);
 }
 
-TEST(PointAlong, WalksAPolylineAndClampsToItsEnds) {
-  const std::vector<Eigen::Vector2d> path = {
-      {0.0, 0.0}, {2.0, 0.0}, {2.0, 3.0}};
-  const PathPoint in_second = PointAlong(path, 3.0, {1.0, 0.0});
-  EXPECT_NEAR(in_second.position.x(), 2.0, 1e-12);
-  EXPECT_NEAR(in_second.position.y(), 1.0, 1e-12);
-  EXPECT_NEAR(in_second.direction.y(), 1.0, 1e-12);
-  const PathPoint beyond = PointAlong(path, 10.0, {1.0, 0.0});
-  EXPECT_NEAR(beyond.position.y(), 3.0, 1e-12);
-  const PathPoint before = PointAlong(path, -1.0, {1.0, 0.0});
-  EXPECT_NEAR(before.position.norm(), 0.0, 1e-12);
-  EXPECT_NEAR(before.direction.x(), 1.0, 1e-12);
-  // One point (or zero-length segments): the fallback direction.
-  const PathPoint single =
-      PointAlong({{1.0, 1.0}, {1.0, 1.0}}, 0.5, {0.0, -1.0});
-  EXPECT_NEAR(single.position.x(), 1.0, 1e-12);
-  EXPECT_NEAR(single.direction.y(), -1.0, 1e-12);
-}
-
 TEST(GiveWay, PullsOverToTheRightInANarrowCorridor) {
   GiveWay give_way{GiveWayParams()};
   const auto spot = give_way.Update(CorridorRequest());
