@@ -5,7 +5,7 @@
 
 #include "gtest/gtest.h"
 #include "planners/mpteb_planner.h"
-#include "tests/planners/mpteb_test_people.h"
+#include "tests/planners/test_people.h"
 
 namespace mpteb {
 namespace {

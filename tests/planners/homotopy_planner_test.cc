@@ -15,6 +15,7 @@
 #include "framework/geometry.h"
 #include "gtest/gtest.h"
 #include "planners/band_checks.h"
+#include "tests/planners/test_people.h"
 #include "tests/planners/trajectory_checks.h"
 
 namespace mpteb {
@@ -228,15 +229,6 @@ double LateralAt(const std::vector<Eigen::Vector2d>& path, double x) {
   return std::isnan(y) ? -1.0 : std::abs(y);
 }
 
-// A person walking at constant velocity (no predicted samples).
-PredictedPerson Walker(Eigen::Vector2d position, Eigen::Vector2d velocity) {
-  PredictedPerson person;
-  person.id = 1;
-  person.position = position;
-  person.velocity = velocity;
-  return person;
-}
-
 // A person 9 m ahead walking at the robot (1 m/s each; the goal 16 m
 // ahead): they meet at x = 4.5.  With the people only shaping the classes
 // (MP-TEB's set-up), the classes go around the person there with meeting points
@@ -245,7 +237,7 @@ TEST(HomotopyTebPlanner, MeetingPointsMoveTheClassesToWhereTheTwoMeet) {
   PlanRequest request = Request({});
   request.goal = {16.0, 0.0, 0.0};
   request.start_v = 1.0;
-  request.people = {Walker({9.0, 0.0}, {-1.0, 0.0})};
+  request.people = {ConstantVelocityPerson(1, {9.0, 0.0}, {-1.0, 0.0})};
   TebConfig config;
   config.max_vel_x = 1.0;
   config.footprint = RobotFootprint::Circular(0.2);
@@ -277,7 +269,7 @@ TEST(HomotopyTebPlanner, MeetingPointsMoveTheClassesToWhereTheTwoMeet) {
 // passes between them and the wall.
 TEST(HomotopyTebPlanner, ClassPersonInflationOpensAClassBesideAPerson) {
   PlanRequest request = Request({Obstacle::Segment(-1.0, -1.3, 11.0, -1.3)});
-  request.people = {Walker({5.0, 0.0}, {-0.5, 0.0})};
+  request.people = {ConstantVelocityPerson(1, {5.0, 0.0}, {-0.5, 0.0})};
   TebConfig config;
   config.footprint = RobotFootprint::Circular(0.2);
   for (const double inflation : {-1.0, 0.1}) {

@@ -3,23 +3,16 @@
 #include <cmath>
 
 #include "gtest/gtest.h"
+#include "tests/planners/test_people.h"
 
 namespace mpteb {
 namespace {
-
-// A person at constant velocity, with no samples (PositionAt's fallback).
-PredictedPerson Mover(Eigen::Vector2d position, Eigen::Vector2d velocity) {
-  PredictedPerson p;
-  p.position = position;
-  p.velocity = velocity;
-  return p;
-}
 
 TEST(MeetingPoint, HeadOnMeetHalfWay) {
   // Robot at 1 m/s from the origin toward (10, 0), person at 1 m/s from
   // (10, 0) toward it: they meet at (5, 0) after 5 s.
   const MeetingPoint m =
-      FindMeetingPoint(Mover({10.0, 0.0}, {-1.0, 0.0}),
+      FindMeetingPoint(ConstantVelocityPerson(-1, {10.0, 0.0}, {-1.0, 0.0}),
                        {{0.0, 0.0}, {10.0, 0.0}}, 1.0, 1.0, 0.5, 8.0);
   EXPECT_NEAR(m.t, 5.0, 1e-9);
   EXPECT_NEAR(m.robot.x(), 5.0, 1e-9);
@@ -30,9 +23,9 @@ TEST(MeetingPoint, HeadOnMeetHalfWay) {
 TEST(MeetingPoint, FollowsTheRouteAroundACorner) {
   // Route (0,0) -> (2,0) -> (2,5) at 1 m/s; a person standing at (2, 3)
   // is reached after 2 + 3 = 5 m.
-  const MeetingPoint m = FindMeetingPoint(Mover({2.0, 3.0}, {0.0, 0.0}),
-                                          {{0.0, 0.0}, {2.0, 0.0}, {2.0, 5.0}},
-                                          1.0, 1.0, 0.5, 8.0);
+  const MeetingPoint m = FindMeetingPoint(
+      ConstantVelocityPerson(-1, {2.0, 3.0}, {0.0, 0.0}),
+      {{0.0, 0.0}, {2.0, 0.0}, {2.0, 5.0}}, 1.0, 1.0, 0.5, 8.0);
   EXPECT_NEAR(m.t, 5.0, 1e-9);
   EXPECT_NEAR(m.robot.x(), 2.0, 1e-9);
   EXPECT_NEAR(m.robot.y(), 3.0, 1e-9);
@@ -43,14 +36,14 @@ TEST(MeetingPoint, AcceleratesFromRest) {
   // From rest at 0.5 m/s^2 to 1 m/s: s = 0.25 t^2 up to t = 2 (1 m), then
   // 1 + (t - 2); a person standing at (3, 0) is reached at t = 4.
   const MeetingPoint m =
-      FindMeetingPoint(Mover({3.0, 0.0}, {0.0, 0.0}), {{0.0, 0.0}, {10.0, 0.0}},
-                       0.0, 1.0, 0.5, 8.0);
+      FindMeetingPoint(ConstantVelocityPerson(-1, {3.0, 0.0}, {0.0, 0.0}),
+                       {{0.0, 0.0}, {10.0, 0.0}}, 0.0, 1.0, 0.5, 8.0);
   EXPECT_NEAR(m.t, 4.0, 1e-9);
   EXPECT_NEAR(m.robot.x(), 3.0, 1e-9);
   // A start speed above the limit counts as the limit.
   const MeetingPoint fast =
-      FindMeetingPoint(Mover({3.0, 0.0}, {0.0, 0.0}), {{0.0, 0.0}, {10.0, 0.0}},
-                       5.0, 1.0, 0.5, 8.0);
+      FindMeetingPoint(ConstantVelocityPerson(-1, {3.0, 0.0}, {0.0, 0.0}),
+                       {{0.0, 0.0}, {10.0, 0.0}}, 5.0, 1.0, 0.5, 8.0);
   EXPECT_NEAR(fast.t, 3.0, 1e-9);
 }
 
@@ -58,13 +51,13 @@ TEST(MeetingPoint, StopsAtTheEndOfTheRouteAndWithinTheHorizon) {
   // The route ends at (2, 0); the person stands beyond it: the first time
   // the robot is at the end.
   const MeetingPoint end =
-      FindMeetingPoint(Mover({5.0, 0.0}, {0.0, 0.0}), {{0.0, 0.0}, {2.0, 0.0}},
-                       1.0, 1.0, 0.5, 8.0);
+      FindMeetingPoint(ConstantVelocityPerson(-1, {5.0, 0.0}, {0.0, 0.0}),
+                       {{0.0, 0.0}, {2.0, 0.0}}, 1.0, 1.0, 0.5, 8.0);
   EXPECT_NEAR(end.t, 2.0, 1e-9);
   EXPECT_NEAR(end.distance, 3.0, 1e-9);
   // A horizon shorter than the meeting: the closest within it (its end).
   const MeetingPoint cut =
-      FindMeetingPoint(Mover({10.0, 0.0}, {-1.0, 0.0}),
+      FindMeetingPoint(ConstantVelocityPerson(-1, {10.0, 0.0}, {-1.0, 0.0}),
                        {{0.0, 0.0}, {10.0, 0.0}}, 1.0, 1.0, 0.5, 3.0);
   EXPECT_NEAR(cut.t, 3.0, 1e-9);
   EXPECT_NEAR(cut.distance, 4.0, 1e-9);
@@ -90,7 +83,7 @@ TEST(MeetingPoint, UsesTheWeightedMeanOfTheSamples) {
 }
 
 TEST(MeetingPoint, FiniteAtDegenerateRoutes) {
-  const PredictedPerson p = Mover({1.0, 1.0}, {0.0, 0.0});
+  const PredictedPerson p = ConstantVelocityPerson(-1, {1.0, 1.0}, {0.0, 0.0});
   // One point: a robot standing there.
   const MeetingPoint one =
       FindMeetingPoint(p, {{0.0, 0.0}}, 1.0, 1.0, 0.5, 5.0);

@@ -11,7 +11,7 @@
 #include "planners/homotopy_planner.h"
 #include "planners/planner_factory.h"
 #include "planners/teb_planner.h"
-#include "tests/planners/mpteb_test_people.h"
+#include "tests/planners/test_people.h"
 #include "vertices/vertex_human.h"
 
 namespace mpteb {
