@@ -62,7 +62,7 @@ std::vector<Eigen::Vector2d> GiveWay::PlanAhead(
   std::vector<Eigen::Vector2d> plan;
   for (const Pose2d& p : request.global_plan) plan.push_back(p.position());
   if (plan.size() < 2) plan = {robot, request.goal.position()};
-  const double s = ProjectOntoPolyline(plan, robot).s;
+  const double s = ArcLength(plan, ProjectOntoPolyline(plan, robot));
   // From the robot's position on: the plan beyond its closest point.
   std::vector<Eigen::Vector2d> ahead = {robot};
   double walked = 0.0;
@@ -89,7 +89,7 @@ std::optional<Pose2d> GiveWay::Trigger(const PlanRequest& request) {
     // In the passage ahead: near the plan, not behind the robot.
     const PolylineProjection on_plan =
         ProjectOntoPolyline(ahead, person.position);
-    const double s_person = on_plan.s;
+    const double s_person = ArcLength(ahead, on_plan);
     if (on_plan.distance > 0.5 * needed || s_person <= 0.0) continue;
     const PathPoint there = PointAlong(ahead, s_person, heading);
     if (!Oncoming(person, there.direction)) continue;
@@ -144,9 +144,10 @@ std::optional<Pose2d> GiveWay::Update(const PlanRequest& request) {
     if (person != nullptr) {
       // Along the plan as it was when the spot was chosen (the request's
       // plan now starts at the spot).
-      const double s_person = ProjectOntoPolyline(path_, person->position).s;
-      const double s_robot =
-          ProjectOntoPolyline(path_, request.start.position()).s;
+      const double s_person =
+          ArcLength(path_, ProjectOntoPolyline(path_, person->position));
+      const double s_robot = ArcLength(
+          path_, ProjectOntoPolyline(path_, request.start.position()));
       passed = s_person < s_robot - params_.passed_behind;
       const Eigen::Vector2d direction =
           PointAlong(path_, s_person, path_.back() - path_.front()).direction;

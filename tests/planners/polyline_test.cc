@@ -15,21 +15,21 @@ TEST(ProjectOntoPolyline, ClosestPointArcLengthAndEnd) {
   const PolylineProjection beside = ProjectOntoPolyline(path, {2.5, 1.0});
   EXPECT_NEAR(beside.point.x(), 2.0, 1e-12);
   EXPECT_NEAR(beside.point.y(), 1.0, 1e-12);
-  EXPECT_NEAR(beside.s, 3.0, 1e-12);
+  EXPECT_NEAR(ArcLength(path, beside), 3.0, 1e-12);
   EXPECT_NEAR(beside.distance, 0.5, 1e-12);
   EXPECT_FALSE(beside.at_end);
   // Beyond the last point: the end.
   const PolylineProjection beyond = ProjectOntoPolyline(path, {2.0, 4.0});
   EXPECT_TRUE(beyond.at_end);
-  EXPECT_NEAR(beyond.s, 5.0, 1e-12);
+  EXPECT_NEAR(ArcLength(path, beyond), 5.0, 1e-12);
   EXPECT_NEAR(beyond.distance, 1.0, 1e-12);
   // Before the start: the first point, not the end.
   const PolylineProjection before = ProjectOntoPolyline(path, {-1.0, 0.0});
-  EXPECT_NEAR(before.s, 0.0, 1e-12);
+  EXPECT_NEAR(ArcLength(path, before), 0.0, 1e-12);
   EXPECT_FALSE(before.at_end);
   // Outside both segments beyond the corner: the corner, 2 m along.
   const PolylineProjection tie = ProjectOntoPolyline(path, {3.0, -1.0});
-  EXPECT_NEAR(tie.s, 2.0, 1e-12);
+  EXPECT_NEAR(ArcLength(path, tie), 2.0, 1e-12);
   EXPECT_FALSE(tie.at_end);
 }
 
@@ -37,12 +37,13 @@ TEST(ProjectOntoPolyline, DegeneratePaths) {
   const PolylineProjection one = ProjectOntoPolyline({{1.0, 1.0}}, {1.0, 2.0});
   EXPECT_TRUE(one.at_end);
   EXPECT_NEAR(one.distance, 1.0, 1e-12);
-  EXPECT_EQ(one.s, 0.0);
+  EXPECT_EQ(ArcLength({{1.0, 1.0}}, one), 0.0);
   // A zero-length segment counts as its first point.
   const PolylineProjection repeated =
       ProjectOntoPolyline({{0.0, 0.0}, {0.0, 0.0}, {1.0, 0.0}}, {0.5, 1.0});
   EXPECT_NEAR(repeated.point.x(), 0.5, 1e-12);
-  EXPECT_NEAR(repeated.s, 0.5, 1e-12);
+  EXPECT_NEAR(ArcLength({{0.0, 0.0}, {0.0, 0.0}, {1.0, 0.0}}, repeated), 0.5,
+              1e-12);
   // A non-finite query point gives a non-finite distance.
   const double nan = std::numeric_limits<double>::quiet_NaN();
   EXPECT_FALSE(std::isfinite(
