@@ -255,6 +255,19 @@ int RetimeBand(const TebConfig& config, double start_v, double start_omega,
   return changed;
 }
 
+double BackwardLength(const TimedElasticBand& band) {
+  double length = 0.0;
+  for (int i = 0; i + 1 < band.NumPoses(); ++i) {
+    const VertexPose* p = band.pose(i);
+    const VertexPose* q = band.pose(i + 1);
+    const Eigen::Vector2d d = q->position() - p->position();
+    if (d.x() * std::cos(p->theta()) + d.y() * std::sin(p->theta()) < 0.0) {
+      length += d.norm();
+    }
+  }
+  return length;
+}
+
 void FirstSegmentCommand(const TimedElasticBand& band, const TebConfig& config,
                          double* v, double* omega) {
   *v = 0.0;

@@ -52,6 +52,11 @@ std::vector<TrajectoryPoint> BandTrajectory(const TimedElasticBand& band);
 int RetimeBand(const TebConfig& config, double start_v, double start_omega,
                TimedElasticBand* band);
 
+// How far the band drives backwards: the summed lengths of the segments
+// whose displacement points against the heading of their first pose (the
+// sign RetimeBand and the velocity edge use), in m.
+double BackwardLength(const TimedElasticBand& band);
+
 // (v, omega) of the band's first segment, as teb's getVelocityCommand, then
 // saturated to the limits: always finite.
 void FirstSegmentCommand(const TimedElasticBand& band,

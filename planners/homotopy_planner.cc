@@ -252,6 +252,10 @@ void HomotopyTebPlanner::SetEdgeHook(TebBandOptimizer::EdgeHook hook) {
   edge_hook_ = std::move(hook);
 }
 
+TimedElasticBand* HomotopyTebPlanner::MutableWarmBandForTesting() {
+  return has_current_ ? Optimizer(0)->mutable_band() : nullptr;
+}
+
 const TimedElasticBand& HomotopyTebPlanner::band() const {
   if (chosen_optimizer_ < 0) return empty_band_;
   return optimizers_[chosen_optimizer_]->band();
@@ -330,12 +334,20 @@ PlanResult HomotopyTebPlanner::Plan(const PlanRequest& request) {
   // cycle's iterations give its class.
   TebBandOptimizer* warm_optimizer = nullptr;
   std::vector<Eigen::Vector2d> warm_points;
+  // A warm band that drives backwards gets a cold rival of its own class
+  // (TebConfig::detour_recovery); otherwise its class is never started
+  // again.
+  bool warm_rival = false;
+  int rival_job = -1;
   if (has_current_) {
     TebBandOptimizer* warm = Optimizer(0);
     warm->Prepare(request);
     if (!warm->band().IsEmpty()) {
       warm_points = BandPoints(warm->band());
       warm_optimizer = warm;
+      warm_rival =
+          config_.detour_recovery &&
+          BackwardLength(warm->band()) > config_.detour_recovery_length;
     }
   }
   const bool have_warm = warm_optimizer != nullptr;
@@ -400,7 +412,11 @@ PlanResult HomotopyTebPlanner::Plan(const PlanRequest& request) {
     }
     for (const ClassPath& path : paths) {
       if (static_cast<int>(jobs.size()) >= max_classes) break;
-      if (have_warm && path.signature == warm_signature) continue;
+      if (have_warm && path.signature == warm_signature) {
+        if (!warm_rival) continue;
+        rival_job = static_cast<int>(jobs.size());
+        ++detour_rivals_;
+      }
       jobs.push_back({static_cast<int>(jobs.size()), false, &path});
     }
     fallback = jobs.empty();
@@ -663,6 +679,7 @@ PlanResult HomotopyTebPlanner::Plan(const PlanRequest& request) {
   for (size_t j = 0; j < candidates_.size(); ++j) {
     candidates_[j].iterations_run = progress[j] + (failed[j] ? 1 : 0);
   }
+  if (chosen_ >= 0 && chosen_ == rival_job) ++detour_switches_;
   const CandidateBand& chosen = candidates_[chosen_];
   const TebBandOptimizer& optimizer = *optimizers_[chosen.optimizer_index];
 

@@ -157,6 +157,13 @@ class HomotopyTebPlanner : public LocalPlanner {
   }
   // How often the stall recovery dropped the warm band (TebConfig::stall_*).
   int stall_resets() const { return stall_.resets(); }
+  // How often a new band of the warm band's class competed with it, and how
+  // often it was chosen (TebConfig::detour_recovery).
+  int detour_rivals() const { return detour_rivals_; }
+  int detour_switches() const { return detour_switches_; }
+  // For tests: the band that the next cycle warm-starts, nullptr when there
+  // is none.
+  TimedElasticBand* MutableWarmBandForTesting();
 
   const TebConfig& config() const { return config_; }
   int num_threads() const { return num_threads_; }
@@ -190,6 +197,8 @@ class HomotopyTebPlanner : public LocalPlanner {
   double meeting_horizon_ = 0.0;
   double class_person_inflation_ = -1.0;
   StallDetector stall_;
+  int detour_rivals_ = 0;
+  int detour_switches_ = 0;
   // One per band; [0] holds the band chosen last cycle when has_current_.
   // Pointers, because each optimiser keeps &config_ and its edges point at
   // its own obstacles.

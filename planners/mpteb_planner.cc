@@ -260,7 +260,7 @@ MptebPlanner::MptebPlanner(const TebConfig& teb, const MptebConfig& mpteb,
     base_ = std::move(homotopy);
   } else {
     auto single = std::make_unique<TebPlanner>(teb_, edges_);
-    single->band_optimizer()->SetEdgeHook(hook);
+    single->SetEdgeHook(hook);
     base_ = std::move(single);
   }
   if (mpteb_.give_way) {

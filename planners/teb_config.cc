@@ -110,6 +110,8 @@ const std::vector<Field>& Fields() {
       {"stall_recovery", &TebConfig::stall_recovery},
       {"stall_v_eps", &TebConfig::stall_v_eps, 0, 100},
       {"stall_recovery_cycles", &TebConfig::stall_recovery_cycles, 1, 1000000},
+      {"detour_recovery", &TebConfig::detour_recovery},
+      {"detour_recovery_length", &TebConfig::detour_recovery_length, 0, 1000},
       {"segment_obstacle_edges", &TebConfig::segment_obstacle_edges},
       {"skip_zero_hinges", &TebConfig::skip_zero_hinges},
   };

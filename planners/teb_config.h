@@ -133,6 +133,18 @@ struct TebConfig {
   double stall_v_eps = 0.02;
   int stall_recovery_cycles = 10;
 
+  // Detour recovery (mpteb's own): a warm-started band can also keep a loop
+  // that it cannot undo, driving back and forth (measured: a teb band of
+  // 168 s for 4.4 m to the goal, the robot reversing for 26 s of an episode
+  // with nobody within 3 m).  When the warm band, before a cycle's
+  // optimisation, drives backwards over more than detour_recovery_length
+  // (m, summed over its segments), a band started cold competes with it in
+  // that cycle and the cheaper one (total cost) is kept; in hteb the cold
+  // band is the warm band's own class, which is otherwise never started
+  // again.
+  bool detour_recovery = true;
+  double detour_recovery_length = 0.25;
+
   // Solver (mpteb's own; not in teb).
   std::string solver = "levenberg_marquardt";  // or "dogleg"
   // "sparse_lm" (the framework's own LM loop, see framework/sparse_lm.h) or

@@ -2,6 +2,8 @@
 
 #include <chrono>
 #include <cmath>
+#include <memory>
+#include <tuple>
 #include <utility>
 #include <vector>
 
@@ -57,12 +59,21 @@ void FinishBandResult(const TimedElasticBand& band, const TebConfig& config,
 }
 
 TebPlanner::TebPlanner(const TebConfig& config, const EdgeConfig* edge_config)
-    : config_(config), optimizer_(&config_) {
-  optimizer_.SetEdgeConfig(edge_config);
+    : config_(config),
+      optimizer_(std::make_unique<TebBandOptimizer>(&config_)),
+      rival_(std::make_unique<TebBandOptimizer>(&config_)) {
+  optimizer_->SetEdgeConfig(edge_config);
+  rival_->SetEdgeConfig(edge_config);
+}
+
+void TebPlanner::SetEdgeHook(TebBandOptimizer::EdgeHook hook) {
+  optimizer_->SetEdgeHook(hook);
+  rival_->SetEdgeHook(std::move(hook));
 }
 
 void TebPlanner::Reset() {
-  optimizer_.Reset();
+  optimizer_->Reset();
+  rival_->Reset();
   oscillation_.Clear();
   recovery_calls_left_ = 0;
   recovery_direction_ = 0;
@@ -78,41 +89,78 @@ PlanResult TebPlanner::Plan(const PlanRequest& request) {
   if (config_.include_dynamic_obstacles) {
     AppendPeopleAsObstacles(request.people, &obstacles);
   }
-  std::vector<Pose2d> around;
-  if (config_.init_around_obstacles && request.global_plan.size() < 2 &&
-      optimizer_.WillInitialise(request)) {
-    // People at their current positions count, as in hteb's classes.
-    around = ShortestPathAround(
-        obstacles, request.start, request.goal,
-        config_.footprint.CircumscribedRadius() + config_.min_obstacle_dist);
-  }
-  if (around.size() > 2) {
-    // Something is in the way: the path around it as the new band's global
-    // plan (a two-point path is the straight line: teb's own start then).
-    PlanRequest init = request;
-    init.global_plan = std::move(around);
-    optimizer_.Prepare(init);
+  // A new band starts from the shortest path around what is in the way
+  // (people at their current positions count, as in hteb's classes); a
+  // two-point path is the straight line, teb's own start then.
+  auto prepare_cold = [&](TebBandOptimizer* optimizer) {
+    std::vector<Pose2d> around;
+    if (config_.init_around_obstacles && request.global_plan.size() < 2) {
+      around = ShortestPathAround(
+          obstacles, request.start, request.goal,
+          config_.footprint.CircumscribedRadius() + config_.min_obstacle_dist);
+    }
+    if (around.size() > 2) {
+      PlanRequest init = request;
+      init.global_plan = std::move(around);
+      optimizer->Prepare(init);
+    } else {
+      optimizer->Prepare(request);
+    }
+  };
+  const bool warm = !optimizer_->WillInitialise(request);
+  if (warm) {
+    optimizer_->Prepare(request);
   } else {
-    optimizer_.Prepare(request);
+    prepare_cold(optimizer_.get());
   }
-  optimizer_.SetObstacles(obstacles);
-  optimizer_.SetViaPoints(request.via_points);
-  optimizer_.SetStartVelocity(request.start_v, request.start_omega);
-  optimizer_.SetPreferredRotation(recovery_calls_left_ > 0 ? recovery_direction_
-                                                           : 0);
+  // A warm band that drives backwards may hold a loop it cannot undo: a
+  // cold band competes with it (TebConfig::detour_recovery).
+  const bool rival =
+      warm && config_.detour_recovery &&
+      BackwardLength(optimizer_->band()) > config_.detour_recovery_length;
+  if (rival) {
+    ++detour_rivals_;
+    rival_->Reset();
+    prepare_cold(rival_.get());
+  }
+  const int rotation = recovery_calls_left_ > 0 ? recovery_direction_ : 0;
   if (recovery_calls_left_ > 0) --recovery_calls_left_;
-
-  if (!optimizer_.Optimize()) {
-    result.status = PlanStatus::kFailed;
-    result.reason = "solver failed: " + optimizer_.last_result().message;
-  } else {
-    FinishBandResult(optimizer_.band(), config_, obstacles, &result);
+  auto optimize = [&](TebBandOptimizer* optimizer) {
+    optimizer->SetObstacles(obstacles);
+    optimizer->SetViaPoints(request.via_points);
+    optimizer->SetStartVelocity(request.start_v, request.start_omega);
+    optimizer->SetPreferredRotation(rotation);
+    return optimizer->Optimize();
+  };
+  bool ok = optimize(optimizer_.get());
+  if (rival) {
+    const bool rival_ok = optimize(rival_.get());
+    // As hteb selects: a band the solver finished before one it did not,
+    // one that does not collide before one that does, then the cheaper.
+    auto rank = [&](const TebBandOptimizer& o, bool solved) {
+      const bool collides =
+          !(BandCheckClearance(o.band(), config_, obstacles) > 0.0);
+      return std::make_tuple(!solved, collides, o.total_cost());
+    };
+    if (rank(*rival_, rival_ok) < rank(*optimizer_, ok)) {
+      std::swap(optimizer_, rival_);
+      ok = rival_ok;
+      ++detour_switches_;
+    }
   }
-  for (const auto& [name, cost] : optimizer_.last_result().cost_per_edge_type) {
+
+  if (!ok) {
+    result.status = PlanStatus::kFailed;
+    result.reason = "solver failed: " + optimizer_->last_result().message;
+  } else {
+    FinishBandResult(optimizer_->band(), config_, obstacles, &result);
+  }
+  for (const auto& [name, cost] :
+       optimizer_->last_result().cost_per_edge_type) {
     result.cost_per_edge_type[name] = cost.cost;
     result.edges_per_type[name] = cost.count;
   }
-  result.total_cost = optimizer_.total_cost();
+  result.total_cost = optimizer_->total_cost();
 
   if (config_.oscillation_recovery) {
     oscillation_.Add(result.v / config_.max_vel_x,
@@ -129,7 +177,7 @@ PlanResult TebPlanner::Plan(const PlanRequest& request) {
       oscillation_.Clear();
     }
   }
-  if (stall_.Update(config_, request, result.status)) optimizer_.Reset();
+  if (stall_.Update(config_, request, result.status)) optimizer_->Reset();
   result.solve_ms = std::chrono::duration<double, std::milli>(
                         std::chrono::steady_clock::now() - start_time)
                         .count();

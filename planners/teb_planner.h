@@ -1,6 +1,8 @@
 #ifndef MPTEB_PLANNERS_TEB_PLANNER_H_
 #define MPTEB_PLANNERS_TEB_PLANNER_H_
 
+#include <memory>
+
 #include "framework/edge_config.h"
 #include "planners/band_checks.h"
 #include "planners/planner.h"
@@ -22,14 +24,25 @@ class TebPlanner : public LocalPlanner {
   void Reset() override;
 
   const TebConfig& config() const { return config_; }
-  const TimedElasticBand& band() const { return optimizer_.band(); }
-  TebBandOptimizer* band_optimizer() { return &optimizer_; }
+  const TimedElasticBand& band() const { return optimizer_->band(); }
+  // The band kept between calls (a detour recovery may replace it by
+  // another optimiser: set edge hooks with SetEdgeHook, not here).
+  TebBandOptimizer* band_optimizer() { return optimizer_.get(); }
+  void SetEdgeHook(TebBandOptimizer::EdgeHook hook);
   // How often the stall recovery dropped the band (TebConfig::stall_*).
   int stall_resets() const { return stall_.resets(); }
+  // How often a cold band competed with the warm one, and how often it won
+  // (TebConfig::detour_recovery).
+  int detour_rivals() const { return detour_rivals_; }
+  int detour_switches() const { return detour_switches_; }
 
  private:
   TebConfig config_;
-  TebBandOptimizer optimizer_;
+  // The warm band, and the cold rival of a detour recovery.
+  std::unique_ptr<TebBandOptimizer> optimizer_;
+  std::unique_ptr<TebBandOptimizer> rival_;
+  int detour_rivals_ = 0;
+  int detour_switches_ = 0;
   OscillationDetector oscillation_;
   int recovery_calls_left_ = 0;
   int recovery_direction_ = 0;

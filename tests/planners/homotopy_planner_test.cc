@@ -15,6 +15,7 @@
 #include "framework/geometry.h"
 #include "gtest/gtest.h"
 #include "planners/band_checks.h"
+#include "tests/planners/band_loops.h"
 #include "tests/planners/test_people.h"
 #include "tests/planners/trajectory_checks.h"
 
@@ -401,6 +402,36 @@ TEST(HomotopyTebPlanner, WarmStartKeepsTheChosenBandAsACandidate) {
   planner.Reset();
   ASSERT_EQ(planner.Plan(next).status, PlanStatus::kOk);
   EXPECT_FALSE(planner.candidates()[0].warm_start);
+}
+
+// The warm band's class is otherwise never started again: a band of it
+// that loops meets a new band of the same class, which wins.
+TEST(HomotopyTebPlanner, DetourRecoveryReplacesAWarmBandThatLoops) {
+  TebConfig config;
+  const PlanRequest request = LoopRequest();
+  HomotopyTebPlanner planner(config);
+  planner.Plan(request);
+  ASSERT_NE(planner.MutableWarmBandForTesting(), nullptr);
+  TieLoop(planner.MutableWarmBandForTesting());
+  ASSERT_GT(BackwardLength(*planner.MutableWarmBandForTesting()), 1.5);
+  const PlanResult result = planner.Plan(request);
+  EXPECT_EQ(result.status, PlanStatus::kOk) << result.reason;
+  EXPECT_EQ(planner.detour_rivals(), 1);
+  EXPECT_EQ(planner.detour_switches(), 1);
+  ASSERT_EQ(planner.candidates().size(), 2u);  // the warm band, the rival
+  EXPECT_EQ(planner.chosen_index(), 1);
+  EXPECT_LT(BackwardLength(planner.band()), 0.05);
+  planner.Plan(request);
+  EXPECT_EQ(planner.detour_rivals(), 1);
+
+  config.detour_recovery = false;
+  HomotopyTebPlanner off(config);
+  off.Plan(request);
+  TieLoop(off.MutableWarmBandForTesting());
+  off.Plan(request);
+  EXPECT_EQ(off.detour_rivals(), 0);
+  EXPECT_EQ(off.candidates().size(), 1u);
+  EXPECT_GT(BackwardLength(off.band()), 1.0);
 }
 
 TEST(HomotopyTebPlanner, EdgeHookReachesEveryBand) {

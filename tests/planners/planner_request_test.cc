@@ -9,6 +9,7 @@
 #include "planners/planner.h"
 #include "planners/planner_factory.h"
 #include "planners/teb_planner.h"
+#include "tests/planners/band_loops.h"
 
 namespace mpteb {
 namespace {
@@ -159,6 +160,56 @@ TEST(StallDetector, DropsTheBandWhenTheRobotDoesNotMove) {
   request.start_v = 0.0;
   for (int i = 0; i < 8; ++i) off.Plan(request);
   EXPECT_EQ(off.stall_resets(), 0);
+}
+
+TEST(BackwardLength, SumsTheSegmentsDrivenBackwards) {
+  TimedElasticBand band;
+  band.InitStraight({0.0, 0.0, 0.0}, {4.0, 0.0, 0.0}, 1.0, 7, false);
+  ASSERT_EQ(band.NumPoses(), 7);  // the loop's turns fall on poses
+  EXPECT_DOUBLE_EQ(BackwardLength(band), 0.0);
+  TieLoop(&band, 0.5, 0.25);
+  // Back from 2 m to 1 m.
+  EXPECT_NEAR(BackwardLength(band), 1.0, 1e-9);
+  // Facing the other way, the same path is driven backwards except there.
+  for (int i = 0; i < band.NumPoses(); ++i) {
+    VertexPose* p = band.pose(i);
+    p->Set(p->x(), p->y(), M_PI);
+  }
+  EXPECT_NEAR(BackwardLength(band), 2.0 + 3.0, 1e-9);
+}
+
+// A warm band with a loop the solver cannot undo (the robot would drive
+// back and forth) meets a cold rival, which wins; without the recovery the
+// loop stays.
+TEST(DetourRecovery, TebReplacesABandThatLoops) {
+  TebConfig config;
+  const PlanRequest request = LoopRequest();
+  TebPlanner planner(config);
+  planner.Plan(request);
+  TieLoop(planner.band_optimizer()->mutable_band());
+  ASSERT_GT(BackwardLength(planner.band()), 1.5);
+  const PlanResult result = planner.Plan(request);
+  EXPECT_EQ(result.status, PlanStatus::kOk) << result.reason;
+  EXPECT_EQ(planner.detour_rivals(), 1);
+  EXPECT_EQ(planner.detour_switches(), 1);
+  EXPECT_LT(BackwardLength(planner.band()), 0.05);
+  EXPECT_GT(result.v, 0.0);
+  // The band kept is warm-started next time, and has nothing to recover.
+  planner.Plan(request);
+  EXPECT_EQ(planner.detour_rivals(), 1);
+
+  // Off, or below the length: no rival, and the loop stays.
+  for (const bool on : {false, true}) {
+    config.detour_recovery = on;
+    config.detour_recovery_length = on ? 3.0 : 0.25;
+    TebPlanner other(config);
+    other.Plan(request);
+    TieLoop(other.band_optimizer()->mutable_band());
+    ASSERT_LT(BackwardLength(other.band()), 3.0);
+    other.Plan(request);
+    EXPECT_EQ(other.detour_rivals(), 0);
+    EXPECT_GT(BackwardLength(other.band()), 1.0);
+  }
 }
 
 TEST(StallDetector, NotAtTheGoal) {
