@@ -182,6 +182,19 @@ std::vector<TrajectoryPoint> BandTrajectory(const TimedElasticBand& band) {
   return trajectory;
 }
 
+namespace {
+
+// |q - p|, negative when the displacement points against p's heading
+// (zero counts as forward).
+double SignedSegmentLength(const VertexPose& p, const VertexPose& q) {
+  const Eigen::Vector2d d = q.position() - p.position();
+  const double forward =
+      d.x() * std::cos(p.theta()) + d.y() * std::sin(p.theta());
+  return forward >= 0.0 ? d.norm() : -d.norm();
+}
+
+}  // namespace
+
 int RetimeBand(const TebConfig& config, double start_v, double start_omega,
                TimedElasticBand* band) {
   const int m = band->NumTimeDiffs();
@@ -191,10 +204,7 @@ int RetimeBand(const TebConfig& config, double start_v, double start_omega,
   for (int i = 0; i < m; ++i) {
     const VertexPose* p = band->pose(i);
     const VertexPose* q = band->pose(i + 1);
-    const Eigen::Vector2d d = q->position() - p->position();
-    const double forward =
-        d.x() * std::cos(p->theta()) + d.y() * std::sin(p->theta());
-    length[i] = forward >= 0.0 ? d.norm() : -d.norm();
+    length[i] = SignedSegmentLength(*p, *q);
     turn[i] = NormalizeAngle(q->theta() - p->theta());
     dt[i] = band->time_diff(i)->dt();
   }
@@ -258,14 +268,16 @@ int RetimeBand(const TebConfig& config, double start_v, double start_omega,
 double BackwardLength(const TimedElasticBand& band) {
   double length = 0.0;
   for (int i = 0; i + 1 < band.NumPoses(); ++i) {
-    const VertexPose* p = band.pose(i);
-    const VertexPose* q = band.pose(i + 1);
-    const Eigen::Vector2d d = q->position() - p->position();
-    if (d.x() * std::cos(p->theta()) + d.y() * std::sin(p->theta()) < 0.0) {
-      length += d.norm();
-    }
+    const double signed_length =
+        SignedSegmentLength(*band.pose(i), *band.pose(i + 1));
+    if (signed_length < 0.0) length -= signed_length;
   }
   return length;
+}
+
+bool DetourRecoveryDue(const TebConfig& config, const TimedElasticBand& band) {
+  return config.detour_recovery &&
+         BackwardLength(band) > config.detour_recovery_length;
 }
 
 void FirstSegmentCommand(const TimedElasticBand& band, const TebConfig& config,

@@ -57,6 +57,12 @@ int RetimeBand(const TebConfig& config, double start_v, double start_omega,
 // sign RetimeBand and the velocity edge use), in m.
 double BackwardLength(const TimedElasticBand& band);
 
+// TebConfig::detour_recovery's rule, shared by teb and hteb: true when the
+// warm band (before a cycle's optimisation) should meet a band started
+// cold, i.e. the recovery is on and the band drives backwards over more
+// than detour_recovery_length.
+bool DetourRecoveryDue(const TebConfig& config, const TimedElasticBand& band);
+
 // (v, omega) of the band's first segment, as teb's getVelocityCommand, then
 // saturated to the limits: always finite.
 void FirstSegmentCommand(const TimedElasticBand& band,

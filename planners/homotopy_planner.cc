@@ -345,9 +345,7 @@ PlanResult HomotopyTebPlanner::Plan(const PlanRequest& request) {
     if (!warm->band().IsEmpty()) {
       warm_points = BandPoints(warm->band());
       warm_optimizer = warm;
-      warm_rival =
-          config_.detour_recovery &&
-          BackwardLength(warm->band()) > config_.detour_recovery_length;
+      warm_rival = DetourRecoveryDue(config_, warm->band());
     }
   }
   const bool have_warm = warm_optimizer != nullptr;
@@ -679,7 +677,7 @@ PlanResult HomotopyTebPlanner::Plan(const PlanRequest& request) {
   for (size_t j = 0; j < candidates_.size(); ++j) {
     candidates_[j].iterations_run = progress[j] + (failed[j] ? 1 : 0);
   }
-  if (chosen_ >= 0 && chosen_ == rival_job) ++detour_switches_;
+  if (rival_job >= 0 && chosen_ == rival_job) ++detour_switches_;
   const CandidateBand& chosen = candidates_[chosen_];
   const TebBandOptimizer& optimizer = *optimizers_[chosen.optimizer_index];
 

@@ -115,9 +115,7 @@ PlanResult TebPlanner::Plan(const PlanRequest& request) {
   }
   // A warm band that drives backwards may hold a loop it cannot undo: a
   // cold band competes with it (TebConfig::detour_recovery).
-  const bool rival =
-      warm && config_.detour_recovery &&
-      BackwardLength(optimizer_->band()) > config_.detour_recovery_length;
+  const bool rival = warm && DetourRecoveryDue(config_, optimizer_->band());
   if (rival) {
     ++detour_rivals_;
     rival_->Reset();
