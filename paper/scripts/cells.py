@@ -10,9 +10,12 @@ social-terms ablation:
   python3 paper/scripts/cells.py paper/results/ablations/social_edges/summary.csv --cols variant
 
 Usage: cells.py SUMMARY.csv --cols FIELD[,FIELD] [--rows FIELD[,FIELD]]
-       [--no-time]
+       [--no-time] [--split-variant A,B]
 Fields: scenario, planner, variant, predictor, perception.  --rows always
-starts with scenario.
+starts with scenario.  --split-variant A,B splits each variant at its last
+underscore into two more fields, A before it and B after it, for grids
+whose variants name two settings (screening.yaml's `k1keep2_scripted`:
+--split-variant setting,people --rows people --cols planner,setting).
 """
 import csv
 import sys
@@ -23,7 +26,7 @@ def main(argv):
     if not args or args[0].startswith('-'):
         sys.exit(__doc__)
     path = args[0]
-    cols, rows, time = None, ['scenario'], True
+    cols, rows, time, split = None, ['scenario'], True, None
     i = 1
     while i < len(args):
         if args[i] == '--cols' and i + 1 < len(args):
@@ -35,6 +38,11 @@ def main(argv):
         elif args[i] == '--no-time':
             time = False
             i += 1
+        elif args[i] == '--split-variant' and i + 1 < len(args):
+            split = args[i + 1].split(',')
+            if len(split) != 2:
+                sys.exit('--split-variant needs two names, A,B')
+            i += 2
         else:
             sys.exit('unknown argument %r\n%s' % (args[i], __doc__))
     if cols is None:
@@ -43,17 +51,30 @@ def main(argv):
         table = list(csv.DictReader(f))
     if not table:
         sys.exit('%s: no rows' % path)
+    if split:
+        for r in table:
+            if '_' not in r['variant']:
+                sys.exit('%s: variant %r has no underscore to split at' %
+                         (path, r['variant']))
+            r[split[0]], r[split[1]] = r['variant'].rsplit('_', 1)
     for field in rows + cols:
         if field not in table[0]:
             sys.exit('%s: no column %r' % (path, field))
 
+    # Keys in nested order: by the first appearance of each field's value
+    # in the file, the first field outermost (scenarios in the file's
+    # order, and within one the second field's values in theirs).
     def ordered(fields):
-        seen = []
+        first = [{} for _ in fields]
+        keys = []
         for r in table:
             key = tuple(r[k] for k in fields)
-            if key not in seen:
-                seen.append(key)
-        return seen
+            for n, value in enumerate(key):
+                first[n].setdefault(value, len(first[n]))
+            if key not in keys:
+                keys.append(key)
+        return sorted(keys, key=lambda k: [first[n][v] for n, v in
+                                           enumerate(k)])
 
     row_keys, col_keys = ordered(rows), ordered(cols)
     cells = {}
