@@ -451,7 +451,7 @@ PlanResult HomotopyTebPlanner::Plan(const PlanRequest& request) {
 
   // Read out, drop duplicates, select.
   auto read_out = [&](const TebBandOptimizer& optimizer, CandidateBand* c) {
-    c->cost = optimizer.total_cost();
+    c->cost = optimizer.SelectionCost();
     c->trajectory = BandTrajectory(optimizer.band());
     c->clearance = BandCheckClearance(optimizer.band(), config_, obstacles);
     c->collides = !(c->clearance > 0.0);
@@ -651,7 +651,21 @@ PlanResult HomotopyTebPlanner::Plan(const PlanRequest& request) {
     // next best one, until one does not or none is left.
     for (CandidateBand& c : candidates_) c.screened_out = true;
     const size_t kept_count = keep(order);
-    finish(std::vector<int>(order.begin(), order.begin() + kept_count));
+    std::vector<int> finished(order.begin(), order.begin() + kept_count);
+    if (rival_job >= 0) {
+      // The detour rival starts cold, so after the screening iterations it
+      // is far from its optimum, and as a band of the warm band's class one
+      // of the two would be dropped there as a duplicate: the rival never
+      // won (traced in turn_right, seed 108: 128-150 against 14 for a warm
+      // band of 14 s for 5 m), or won unfinished.  Both are finished and
+      // compared on their finished costs.
+      for (const int j : {0, rival_job}) {
+        if (std::find(finished.begin(), finished.end(), j) == finished.end()) {
+          finished.push_back(j);
+        }
+      }
+    }
+    finish(finished);
     MarkDuplicateClasses(&candidates_);
     chosen_ = SelectCandidate(config_, &candidates_);
     for (size_t next = kept_count; chosen_ < 0 && next < order.size(); ++next) {

@@ -27,7 +27,8 @@ struct CandidateBand {
   // and the straight-line fallback.
   std::vector<Eigen::Vector2d> initial_path;
   std::vector<TrajectoryPoint> trajectory;
-  // TebBandOptimizer::total_cost() of the last solve.
+  // TebBandOptimizer::SelectionCost() of the last solve (its total cost,
+  // unless selection_alternative_time_cost).
   double cost = 0.0;
   // cost times the hysteresis / prefer-initial-plan factor it was compared
   // with (SelectCandidate).

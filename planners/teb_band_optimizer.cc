@@ -68,6 +68,14 @@ void TebBandOptimizer::SetStartVelocity(double v, double omega) {
   start_omega_ = omega;
 }
 
+double TebBandOptimizer::SelectionCost() const {
+  double cost = total_cost();
+  if (!config_->selection_alternative_time_cost) return cost;
+  const auto it = last_result_.cost_per_edge_type.find(EdgeTimeOptimal::kName);
+  if (it != last_result_.cost_per_edge_type.end()) cost -= it->second.cost;
+  return cost + band_.Duration();
+}
+
 bool TebBandOptimizer::Enabled(const char* name) const {
   return edge_config_ == nullptr || edge_config_->Enabled(name);
 }

@@ -69,7 +69,10 @@ class TebBandOptimizer {
   // After Optimize(): the cost of the last solve per edge type.
   const OptimizerResult& last_result() const { return last_result_; }
   double total_cost() const { return last_result_.final_cost; }
-
+  // What bands are compared on: total_cost(), or with
+  // selection_alternative_time_cost the total cost with the time-optimal
+  // terms' cost replaced by the band's duration (s).
+  double SelectionCost() const;
 
  private:
   void BuildGraph(double weight_multiplier);

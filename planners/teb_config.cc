@@ -92,6 +92,8 @@ const std::vector<Field>& Fields() {
       {"selection_obst_cost_scale", &TebConfig::selection_obst_cost_scale, 0,
        1e9},
       {"h_signature_threshold", &TebConfig::h_signature_threshold, 0, 1000},
+      {"selection_alternative_time_cost",
+       &TebConfig::selection_alternative_time_cost},
       {"selection_screening_iterations",
        &TebConfig::selection_screening_iterations, 0, 100},
       {"selection_screening_keep", &TebConfig::selection_screening_keep, 1,

@@ -78,6 +78,15 @@ struct TebConfig {
   double selection_cost_hysteresis = 1.0;
   double selection_prefer_initial_plan = 0.95;
   double selection_obst_cost_scale = 100.0;
+  // teb's selection_alternative_time_cost: the bands are compared (hteb's
+  // selection, teb's detour rival) on their total cost with the
+  // time-optimal terms' cost (sum of w dT^2) replaced by the band's duration
+  // (sum of dT, s), as teb_local_planner's computeCurrentCost does.  With
+  // auto-resize every dT stays near dt_ref, so sum dT^2 grows only as
+  // duration * dt_ref: a warm band that loops to 15 s for 4 m to the goal
+  // then costs barely 1 more than a direct band of 8 s, and wins against
+  // it on any other term.  Off, as teb's default.
+  bool selection_alternative_time_cost = false;
   double h_signature_threshold = 0.1;
   // mpteb's own: with several classes, every band first gets this many
   // outer iterations, the selection_screening_keep best bands by the

@@ -138,7 +138,7 @@ PlanResult TebPlanner::Plan(const PlanRequest& request) {
     auto rank = [&](const TebBandOptimizer& o, bool solved) {
       const bool collides =
           !(BandCheckClearance(o.band(), config_, obstacles) > 0.0);
-      return std::make_tuple(!solved, collides, o.total_cost());
+      return std::make_tuple(!solved, collides, o.SelectionCost());
     };
     if (rank(*rival_, rival_ok) < rank(*optimizer_, ok)) {
       std::swap(optimizer_, rival_);

@@ -420,6 +420,16 @@ TEST(HomotopyTebPlanner, DetourRecoveryReplacesAWarmBandThatLoops) {
   EXPECT_EQ(planner.detour_switches(), 1);
   ASSERT_EQ(planner.candidates().size(), 2u);  // the warm band, the rival
   EXPECT_EQ(planner.chosen_index(), 1);
+  // Screening is on (the default), and the rival starts cold: both bands
+  // are finished before they are compared, whichever was cheaper after the
+  // screening iterations; the warm band then loses as a duplicate.
+  ASSERT_GT(config.selection_screening_iterations, 0);
+  for (const CandidateBand& c : planner.candidates()) {
+    EXPECT_FALSE(c.screened_out);
+    EXPECT_EQ(c.outer_iterations, config.no_outer_iterations);
+    EXPECT_EQ(c.iterations_run, config.no_outer_iterations);
+  }
+  EXPECT_TRUE(planner.candidates()[0].duplicate);
   EXPECT_LT(BackwardLength(planner.band()), 0.05);
   planner.Plan(request);
   EXPECT_EQ(planner.detour_rivals(), 1);

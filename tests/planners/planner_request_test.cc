@@ -8,6 +8,7 @@
 #include "planners/band_checks.h"
 #include "planners/planner.h"
 #include "planners/planner_factory.h"
+#include "planners/teb_band_optimizer.h"
 #include "planners/teb_planner.h"
 #include "tests/planners/band_loops.h"
 
@@ -210,6 +211,25 @@ TEST(DetourRecovery, TebReplacesABandThatLoops) {
     EXPECT_EQ(other.detour_rivals(), 0);
     EXPECT_GT(BackwardLength(other.band()), 1.0);
   }
+}
+
+TEST(SelectionCost, AlternativeTimeCostReplacesTheTimeTermsByTheDuration) {
+  TebConfig config;
+  const PlanRequest request = LoopRequest();
+  TebBandOptimizer optimizer(&config);
+  optimizer.Prepare(request);
+  ASSERT_TRUE(optimizer.Optimize());
+  const double total = optimizer.total_cost();
+  const auto& costs = optimizer.last_result().cost_per_edge_type;
+  const auto time = costs.find("time_optimal");
+  ASSERT_NE(time, costs.end());
+  ASSERT_GT(time->second.cost, 0.0);
+  const double duration = optimizer.band().Duration();
+  ASSERT_GT(duration, 4.0);  // 5 m at up to 1.0 m/s (TebConfig's default)
+  EXPECT_EQ(optimizer.SelectionCost(), total);
+  config.selection_alternative_time_cost = true;
+  EXPECT_NEAR(optimizer.SelectionCost(), total - time->second.cost + duration,
+              1e-12);
 }
 
 TEST(StallDetector, NotAtTheGoal) {
