@@ -100,7 +100,9 @@ void MarkDuplicateClasses(std::vector<CandidateBand>* candidates);
 //     band's first one beside the class search of step 1;
 //     TebConfig::num_threads is Ceres' per solve): by default every band
 //     gets selection_screening_iterations outer iterations and the
-//     selection_screening_keep best the rest (0: every band in full);
+//     selection_screening_keep best the rest (0: every band in full); a
+//     detour rival (TebConfig::detour_recovery) and the warm band are
+//     always finished;
 //  4. bands that collide (BandCheckClearance) or ended in a class another
 //     band holds more cheaply are dropped; the cheapest of the rest wins
 //     (SelectCandidate: teb's hysteresis and initial-plan preference).
