@@ -30,7 +30,12 @@ struct MptebConfig {
   double weight_human_like = 0.5;
   double human_like_tolerance = 0.3;  // m, free deviation
   // No attraction to a predicted path shorter than this (m over the
-  // prediction's 4.8 s): a robot at rest is predicted to stay put.
+  // prediction's 4.8 s): a robot at rest is predicted to stay put.  Not
+  // always by Social GAN: traced in turn_right (seventeenth session), it
+  // predicts a robot that has stood at the corner for seconds walking on
+  // straight ahead, 1.7-3.6 m, where the route turns; the term then holds
+  // the band at the corner (paper/README.md, "Comparing bands on their
+  // duration").
   double human_like_min_path = 1.0;
 
   // EdgePredictedHuman: clearance from each person's predicted positions
