@@ -454,6 +454,9 @@ PlanResult HomotopyTebPlanner::Plan(const PlanRequest& request) {
     c->cost = optimizer.SelectionCost();
     c->trajectory = BandTrajectory(optimizer.band());
     c->clearance = BandCheckClearance(optimizer.band(), config_, obstacles);
+    if (band_check_) {
+      c->clearance = std::min(c->clearance, band_check_(c->trajectory));
+    }
     c->collides = !(c->clearance > 0.0);
     c->signature =
         ComputeHSignature(BandPoints(optimizer.band()), graph->charges());
@@ -701,6 +704,13 @@ PlanResult HomotopyTebPlanner::Plan(const PlanRequest& request) {
     result.trajectory = chosen.trajectory;
   } else {
     FinishBandResult(optimizer.band(), config_, obstacles, &result);
+    if (result.status == PlanStatus::kOk && chosen.collides) {
+      // Clear of the obstacles, so it is the caller's band check that fails.
+      result.status = PlanStatus::kInfeasible;
+      result.reason = band_check_reason_;
+      result.v = 0.0;
+      result.omega = 0.0;
+    }
   }
   if (fallback) {
     const std::string why =

@@ -33,7 +33,8 @@ struct CandidateBand {
   // cost times the hysteresis / prefer-initial-plan factor it was compared
   // with (SelectCandidate).
   double selection_cost = 0.0;
-  // BandCheckClearance (m); collides when not > 0.
+  // BandCheckClearance (m), and the caller's band check's (SetBandCheck)
+  // when it is smaller; collides when not > 0.
   double clearance = 0.0;
   bool solver_ok = false;
   bool collides = false;
@@ -131,6 +132,21 @@ class HomotopyTebPlanner : public LocalPlanner {
   // touch the band it is given and state that is read-only during Plan()
   // (or synchronise its own writes).
   void SetEdgeHook(TebBandOptimizer::EdgeHook hook);
+  // The caller's own collision check of a band (e.g. MP-TEB's of the band's
+  // first poses against predicted people, who are not obstacles of the
+  // bands): returns a clearance, not > 0 when the band collides.  It joins
+  // BandCheckClearance in every candidate's read-out, so a band that fails
+  // it loses the selection to the next best one, as a band that collides
+  // with an obstacle does (teb_local_planner's isTrajectoryFeasible also
+  // tries the next best band).  Called concurrently from the band threads:
+  // it must only read state that is fixed during Plan().  When every band
+  // fails it, the result follows the cheapest one as kInfeasible with
+  // `reason`.
+  using BandCheck = std::function<double(const std::vector<TrajectoryPoint>&)>;
+  void SetBandCheck(BandCheck check, std::string reason) {
+    band_check_ = std::move(check);
+    band_check_reason_ = std::move(reason);
+  }
   // true (the default): PlanRequest::people are constant-velocity dynamic
   // obstacles in every band and in the class search.  false: they only
   // shape the classes (at their current positions); a caller with its own
@@ -196,6 +212,8 @@ class HomotopyTebPlanner : public LocalPlanner {
   const EdgeConfig* edge_config_;
   int num_threads_;
   TebBandOptimizer::EdgeHook edge_hook_;
+  BandCheck band_check_;
+  std::string band_check_reason_;
   bool people_in_bands_ = true;
   double meeting_horizon_ = 0.0;
   double class_person_inflation_ = -1.0;

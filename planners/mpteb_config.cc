@@ -63,7 +63,8 @@ std::set<std::string> MptebConfig::KnownKeys() {
                                 "priority_while_reversing",
                                 "priority_frame",
                                 "give_way",
-                                "give_way_band_ignores_people"};
+                                "give_way_band_ignores_people",
+                                "select_clear_of_predictions"};
   for (const DoubleField& f : DoubleFields()) keys.insert(f.name);
   return keys;
 }
@@ -83,6 +84,8 @@ void MptebConfig::ApplyYaml(const YamlMap& map) {
   give_way = map.GetBool("give_way", give_way);
   give_way_band_ignores_people =
       map.GetBool("give_way_band_ignores_people", give_way_band_ignores_people);
+  select_clear_of_predictions =
+      map.GetBool("select_clear_of_predictions", select_clear_of_predictions);
   if (human_inflation_dist < min_human_dist) {
     map.Fail("human_inflation_dist",
              "must be >= min_human_dist (" + std::to_string(min_human_dist) +

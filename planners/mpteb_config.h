@@ -164,6 +164,25 @@ struct MptebConfig {
   // Off: found on a test seed, and no better on the development seeds.
   bool give_way_band_ignores_people = false;
 
+  // With the hteb base: hteb's selection counts a band whose first poses
+  // collide with a predicted person (the check that otherwise stops the
+  // robot, kInfeasible) as colliding, so the next best band is taken
+  // instead, as for a band that collides with an obstacle
+  // (HomotopyTebPlanner::SetBandCheck).  Off: the bands are selected on
+  // obstacles alone and the check only stops the robot.  Eighteenth
+  // session: on Table 1's seeds it removes the one collision
+  // (multi_persons seed 7, where the check stopped the robot 14 times in
+  // the crossing person's way); on the 40 development seeds of the four
+  // paper scenes it changes nothing measurable (the same successes, every
+  // paired mean within 1 cm and 0.3 s;
+  // experiments/development/select_clear.yaml), and in the crowds
+  // (select_clear_other_scenes.yaml, select_clear_crowds.yaml; 60 seeds)
+  // crowd_5 succeeds in 16 instead of 20 (a band that drives backwards to
+  // the goal for 35 s, seed 107, is clear of the predictions where the
+  // others are not).  Off: found on a test seed, and no better on the
+  // development seeds.
+  bool select_clear_of_predictions = false;
+
   // Overrides the fields named in `map` (the `mpteb:` section); InputError
   // for an unknown key (with the nearest known one) or a value out of range.
   void ApplyYaml(const YamlMap& map);

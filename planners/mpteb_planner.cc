@@ -21,6 +21,9 @@
 namespace mpteb {
 namespace {
 
+constexpr char kCollidesWithPrediction[] =
+    "the band's first poses collide with a predicted person";
+
 bool Enabled(const SocialContext& c, const char* name, double weight) {
   return weight > 0.0 && c.mpteb->delta_mp > 0.0 &&
          (c.edges == nullptr || c.edges->Enabled(name));
@@ -257,6 +260,13 @@ MptebPlanner::MptebPlanner(const TebConfig& teb, const MptebConfig& mpteb,
     homotopy->SetClassPersonInflation(mpteb_.class_person_inflation);
     homotopy->SetPeopleInBands(!PredictedHumanEnabled());
     homotopy->SetPeopleAtMeetingPoints(mpteb_.class_meeting_horizon);
+    if (mpteb_.select_clear_of_predictions && PredictedHumanEnabled()) {
+      homotopy->SetBandCheck(
+          [this](const std::vector<TrajectoryPoint>& trajectory) {
+            return PredictedClearance(trajectory, checked_people_);
+          },
+          kCollidesWithPrediction);
+    }
     base_ = std::move(homotopy);
   } else {
     auto single = std::make_unique<TebPlanner>(teb_, edges_);
@@ -299,6 +309,27 @@ bool MptebPlanner::PredictedHumanEnabled() const {
                      mpteb_.weight_predicted_human_inflation);
 }
 
+double MptebPlanner::PredictedClearance(
+    const std::vector<TrajectoryPoint>& trajectory,
+    const std::vector<PredictedPerson>& people) const {
+  const int poses = std::min<int>(std::max(teb_.feasibility_check_no_poses, 2),
+                                  trajectory.size());
+  double clearance = std::numeric_limits<double>::infinity();
+  for (int i = 0; i < poses; ++i) {
+    const TrajectoryPoint& t = trajectory[i];
+    for (const PredictedPerson& p : people) {
+      for (int k = 0; k < SamplesUsed(p, mpteb_); ++k) {
+        const Eigen::Vector2d q = p.PositionAt(t.t, k);
+        clearance = std::min(
+            clearance,
+            teb_.footprint.Distance(t.x, t.y, t.theta,
+                                    Obstacle::Circle(q.x(), q.y(), p.radius)));
+      }
+    }
+  }
+  return clearance;
+}
+
 PlanResult MptebPlanner::Plan(const PlanRequest& request) {
   const auto start_time = std::chrono::steady_clock::now();
   PlanResult result;
@@ -315,6 +346,7 @@ PlanResult MptebPlanner::Plan(const PlanRequest& request) {
     }
   }
   context_.robot_prediction = request.robot_prediction;
+  checked_people_ = context_.people;
 
   PlanRequest inner = request;
   inner.robot_prediction.reset();
@@ -359,24 +391,9 @@ PlanResult MptebPlanner::Plan(const PlanRequest& request) {
   // The base planner did not see the people: check the start of the band
   // against every predicted sample.
   if (result.status == PlanStatus::kOk && PredictedHumanEnabled()) {
-    const int poses = std::min<int>(std::max(teb_.feasibility_check_no_poses, 2),
-                                    result.trajectory.size());
-    double clearance = std::numeric_limits<double>::infinity();
-    for (int i = 0; i < poses; ++i) {
-      const TrajectoryPoint& t = result.trajectory[i];
-      for (const PredictedPerson& p : context_.people) {
-        for (int k = 0; k < SamplesUsed(p, mpteb_); ++k) {
-          const Eigen::Vector2d q = p.PositionAt(t.t, k);
-          clearance = std::min(
-              clearance, teb_.footprint.Distance(
-                             t.x, t.y, t.theta,
-                             Obstacle::Circle(q.x(), q.y(), p.radius)));
-        }
-      }
-    }
-    if (!(clearance > 0.0)) {
+    if (!(PredictedClearance(result.trajectory, checked_people_) > 0.0)) {
       result.status = PlanStatus::kInfeasible;
-      result.reason = "the band's first poses collide with a predicted person";
+      result.reason = kCollidesWithPrediction;
       result.v = 0.0;
       result.omega = 0.0;
     }

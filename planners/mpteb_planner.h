@@ -95,11 +95,19 @@ class MptebPlanner : public LocalPlanner {
 
  private:
   bool PredictedHumanEnabled() const;
+  // The least distance (m) between the footprint at the trajectory's first
+  // feasibility_check_no_poses poses and every predicted sample of
+  // `people` at the same times; not > 0 when they collide.
+  double PredictedClearance(const std::vector<TrajectoryPoint>& trajectory,
+                            const std::vector<PredictedPerson>& people) const;
 
   TebConfig teb_;
   MptebConfig mpteb_;
   const EdgeConfig* edges_;
   SocialContext context_;
+  // The people in range this cycle, for the band check (context_.people
+  // are emptied while a band to a give-way spot ignores them).
+  std::vector<PredictedPerson> checked_people_;
   std::unique_ptr<LocalPlanner> base_;
   std::unique_ptr<GiveWay> give_way_;  // null unless MptebConfig::give_way
   struct Counts;

@@ -117,6 +117,64 @@ TEST(HomotopyTebPlanner, OneObstacleOnTheLineGivesTwoClassesOfSimilarCost) {
   EXPECT_LT(y_at_obstacle(c[0]) * y_at_obstacle(c[1]), 0.0);
 }
 
+// The caller's band check joins the obstacles' in the selection: the band
+// it rejects loses to the other class, and when it rejects both the result
+// is infeasible with the caller's reason.
+TEST(HomotopyTebPlanner, BandCheckRejectedBandLosesToTheOtherClass) {
+  auto y_at_obstacle = [](const std::vector<TrajectoryPoint>& trajectory) {
+    double y = 0.0, best = 1e9;
+    for (const TrajectoryPoint& p : trajectory) {
+      if (std::abs(p.x - 5.0) < best) {
+        best = std::abs(p.x - 5.0);
+        y = p.y;
+      }
+    }
+    return y;
+  };
+  TebConfig config;
+  const PlanRequest request = Request({Obstacle::Point(5.0, 0.0)});
+  HomotopyTebPlanner plain(config);
+  const PlanResult first = plain.Plan(request);
+  ASSERT_EQ(first.status, PlanStatus::kOk) << first.reason;
+  const double side = y_at_obstacle(first.trajectory) > 0.0 ? 1.0 : -1.0;
+
+  HomotopyTebPlanner checked(config);
+  int calls = 0;
+  std::mutex mutex;
+  checked.SetBandCheck(
+      [&](const std::vector<TrajectoryPoint>& trajectory) {
+        std::lock_guard<std::mutex> lock(mutex);
+        ++calls;
+        return y_at_obstacle(trajectory) * side > 0.0 ? -0.25 : 2.0;
+      },
+      "rejected by the test");
+  const PlanResult other = checked.Plan(request);
+  ASSERT_EQ(other.status, PlanStatus::kOk) << other.reason;
+  EXPECT_GT(calls, 0);
+  EXPECT_LT(y_at_obstacle(other.trajectory) * side, 0.0);
+  const std::vector<CandidateBand>& c = checked.candidates();
+  ASSERT_GE(checked.chosen_index(), 0);
+  EXPECT_FALSE(c[checked.chosen_index()].collides);
+  // The smaller clearance is kept: the obstacle's, under the check's 2 m.
+  EXPECT_LT(c[checked.chosen_index()].clearance, 2.0);
+  for (const CandidateBand& band : c) {
+    if (y_at_obstacle(band.trajectory) * side > 0.0) {
+      EXPECT_TRUE(band.collides);
+      EXPECT_DOUBLE_EQ(band.clearance, -0.25);
+    }
+  }
+
+  HomotopyTebPlanner none(config);
+  none.SetBandCheck([](const std::vector<TrajectoryPoint>&) { return 0.0; },
+                    "rejected by the test");
+  const PlanResult rejected = none.Plan(request);
+  EXPECT_EQ(rejected.status, PlanStatus::kInfeasible);
+  EXPECT_EQ(rejected.reason, "rejected by the test");
+  EXPECT_EQ(rejected.v, 0.0);
+  EXPECT_EQ(rejected.omega, 0.0);
+  EXPECT_FALSE(rejected.trajectory.empty());
+}
+
 TEST(HomotopyTebPlanner, TwoObstaclesSideBySideGiveThreeClasses) {
   TebConfig config;
   HomotopyTebPlanner planner(config);

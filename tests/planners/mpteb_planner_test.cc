@@ -1,5 +1,6 @@
 #include "planners/mpteb_planner.h"
 
+#include <algorithm>
 #include <cmath>
 #include <random>
 #include <string>
@@ -245,6 +246,88 @@ TEST(MptebPlanner, CommandsAreFiniteAndWithinLimitsInRandomCrowds) {
   }
 }
 
+// The least distance between the footprint at the trajectory's first
+// feasibility_check_no_poses poses and every predicted sample, as MP-TEB's
+// collision check measures it.
+double FirstPosesClearance(const std::vector<TrajectoryPoint>& trajectory,
+                           const std::vector<PredictedPerson>& people,
+                           const TebConfig& teb) {
+  const int poses = std::min<int>(std::max(teb.feasibility_check_no_poses, 2),
+                                  trajectory.size());
+  double clearance = 1e9;
+  for (int i = 0; i < poses; ++i) {
+    const TrajectoryPoint& t = trajectory[i];
+    for (const PredictedPerson& p : people) {
+      for (int k = 0; k < std::max(p.NumSamples(), 1); ++k) {
+        const Eigen::Vector2d q = p.PositionAt(t.t, k);
+        clearance = std::min(clearance,
+                             (q - Eigen::Vector2d(t.x, t.y)).norm() - p.radius -
+                                 teb.footprint.CircumscribedRadius());
+      }
+    }
+  }
+  return clearance;
+}
+
+// A person with three predicted futures, as Social GAN gives them: at
+// their velocity, and turned 40 degrees to either side.
+PredictedPerson Spread(int id, Eigen::Vector2d position,
+                       Eigen::Vector2d velocity) {
+  PredictedPerson p = Walker(id, position, velocity);
+  for (const double turn : {0.7, -0.7}) {
+    const Eigen::Vector2d v(
+        std::cos(turn) * velocity.x() - std::sin(turn) * velocity.y(),
+        std::sin(turn) * velocity.x() + std::cos(turn) * velocity.y());
+    std::vector<Eigen::Vector2d> sample;
+    for (double t : p.times) sample.push_back(position + v * t);
+    p.samples.push_back(sample);
+  }
+  p.weights = {1.0 / 3, 1.0 / 3, 1.0 / 3};
+  return p;
+}
+
+// People close in front of a robot already moving, planned three cycles
+// warm: where the check of the first poses stops the robot with
+// select_clear_of_predictions off, the selection with it on finds another
+// band in some scenes, and every band it commands clears every predicted
+// sample at the first poses.
+TEST(MptebPlanner, SelectionTakesTheNextBandClearOfThePredictions) {
+  std::mt19937 rng(11);
+  std::uniform_real_distribution<double> x(0.6, 3.0), y(-2.0, 2.0);
+  std::uniform_real_distribution<double> speed(-1.2, 1.2);
+  const TebConfig robot = Robot();
+  MptebConfig off_config;
+  MptebConfig on_config;
+  on_config.select_clear_of_predictions = true;
+  int stopped = 0, rescued = 0;
+  for (int trial = 0; trial < 40; ++trial) {
+    PlanRequest request;
+    request.goal = {6.0, 0.0, 0.0};
+    request.start_v = 0.8;
+    for (int i = 0; i < 3; ++i) {
+      request.people.push_back(
+          Spread(i, {x(rng), y(rng)}, {speed(rng), speed(rng)}));
+    }
+    MptebPlanner off(robot, off_config);
+    MptebPlanner on(robot, on_config);
+    const PlanResult a = PlanCycles(&off, request, 3);
+    const PlanResult b = PlanCycles(&on, request, 3);
+    const bool a_stopped =
+        a.status == PlanStatus::kInfeasible &&
+        a.reason.find("predicted person") != std::string::npos;
+    if (a_stopped) ++stopped;
+    if (a_stopped && b.status == PlanStatus::kOk) ++rescued;
+    if (b.status == PlanStatus::kOk) {
+      EXPECT_GT(FirstPosesClearance(b.trajectory, request.people, robot), 0.0)
+          << trial;
+    }
+  }
+  // Measured: 16 of the 40 scenes stopped with it off, 3 of them moving
+  // with it on.
+  EXPECT_GT(stopped, 0);
+  EXPECT_GT(rescued, 0);
+}
+
 // The priority-side edges AddSocialEdges puts on `band` for a person 3 m
 // ahead walking at the robot, and their summed squared error.
 SocialEdgeCounts PrioritySideOn(TimedElasticBand* band,
@@ -339,6 +422,11 @@ TEST(MptebConfig, ReadsTheMptebSectionAndRejectsBadKeys) {
   EXPECT_TRUE(give_way.mpteb.give_way);
   EXPECT_TRUE(give_way.mpteb.give_way_band_ignores_people);
   EXPECT_FALSE(params.mpteb.give_way_band_ignores_people);  // default
+  EXPECT_FALSE(params.mpteb.select_clear_of_predictions);   // default
+  EXPECT_TRUE(
+      ReadPlannerParams(
+          YAML::Load("mpteb: {select_clear_of_predictions: true}\n"), "p.yaml")
+          .mpteb.select_clear_of_predictions);
   EXPECT_DOUBLE_EQ(give_way.mpteb.give_way_range, 6.0);
   EXPECT_DOUBLE_EQ(give_way.mpteb.give_way_width, 3.0);
   EXPECT_DOUBLE_EQ(give_way.mpteb.give_way_advance, 2.5);
