@@ -64,7 +64,8 @@ std::set<std::string> MptebConfig::KnownKeys() {
                                 "priority_frame",
                                 "give_way",
                                 "give_way_band_ignores_people",
-                                "select_clear_of_predictions"};
+                                "select_clear_of_predictions",
+                                "priority_margin_within_walls"};
   for (const DoubleField& f : DoubleFields()) keys.insert(f.name);
   return keys;
 }
@@ -86,6 +87,8 @@ void MptebConfig::ApplyYaml(const YamlMap& map) {
       map.GetBool("give_way_band_ignores_people", give_way_band_ignores_people);
   select_clear_of_predictions =
       map.GetBool("select_clear_of_predictions", select_clear_of_predictions);
+  priority_margin_within_walls =
+      map.GetBool("priority_margin_within_walls", priority_margin_within_walls);
   if (human_inflation_dist < min_human_dist) {
     map.Fail("human_inflation_dist",
              "must be >= min_human_dist (" + std::to_string(min_human_dist) +

@@ -98,6 +98,22 @@ struct MptebConfig {
   // 40 (the band, which moves sideways only by turning, loses the term's
   // pull on its heading), multi_persons 0.874 -> 0.850 m.  "robot".
   std::string priority_frame = "robot";
+  // The margin the priority side asks of each pose, limited to the room
+  // the walls leave beside the person: the largest lateral offset (in 0.05
+  // m steps, up to priority_margin) at which the robot, on its priority
+  // side of the person (across the person's walking direction), keeps
+  // min_obstacle_dist from every static obstacle; no term where there is
+  // less than 0.05 m.  Without it the term asks for 0.8 m where the
+  // passage leaves less, and the band can only meet it by waiting until
+  // the person is out of the passage (turn_right's tail, eighteenth
+  // session; paper/README.md).  Measured on the 40 development seeds
+  // (experiments/development/priority_walls.yaml): turn_right 0.4 s
+  // faster (paired interval [-1.2, +0.5]) and 1.5 cm closer, the open
+  // scenes the same, and the corridor 1 success of 40 instead of 22 (with
+  // giving way 40 of 40 either way, 2 cm closer): there the term, at
+  // 0.7 m or less instead of 0.8, no longer moves the robot over in time.
+  // Off.
+  bool priority_margin_within_walls = false;
 
   // EdgePersonalSpace (beyond the paper): asymmetric Gaussian proxemics.
   // Off by default, so that `mpteb` is the paper's eq. 8; measured on

@@ -82,6 +82,29 @@ std::vector<Eigen::Vector2d> PredictedPath(const PredictedPerson& r,
 
 }  // namespace
 
+double PriorityRoom(const Eigen::Vector2d& person,
+                    const Eigen::Vector2d& direction, double heading,
+                    double margin, const Obstacles& obstacles,
+                    const TebConfig& teb) {
+  constexpr double kStep = 0.05;
+  // From the full margin inwards: the widest offset the walls allow.
+  for (int k = static_cast<int>(std::floor(margin / kStep + 1e-9)); k > 0;
+       --k) {
+    const Eigen::Vector2d q = person + direction * (k * kStep);
+    bool free = true;
+    for (const Obstacle& o : obstacles) {
+      if (o.IsDynamic()) continue;
+      if (!(teb.footprint.Distance(q.x(), q.y(), heading, o) >=
+            teb.min_obstacle_dist)) {
+        free = false;
+        break;
+      }
+    }
+    if (free) return std::min(margin, k * kStep);
+  }
+  return 0.0;
+}
+
 SocialEdgeCounts AddSocialEdges(const SocialContext& context,
                                 TimedElasticBand* band,
                                 double weight_multiplier) {
@@ -155,7 +178,8 @@ SocialEdgeCounts AddSocialEdges(const SocialContext& context,
     const double dt = std::max(band->time_diff(i)->dt(), 1e-3);
     const Eigen::Vector2d robot_velocity = (next->position() - p) / dt;
 
-    for (const PredictedPerson& person : context.people) {
+    for (size_t j = 0; j < context.people.size(); ++j) {
+      const PredictedPerson& person = context.people[j];
       const int samples = SamplesUsed(person, c);
       if (predicted) {
         double total = 0.0;
@@ -202,11 +226,22 @@ SocialEdgeCounts AddSocialEdges(const SocialContext& context,
       if (!priority && !personal) continue;
       const Eigen::Vector2d mean = person.MeanPositionAt(time, samples);
       const Eigen::Vector2d velocity = MeanVelocity(person, time, samples);
-      if (priority &&
+      double margin = priority_params.margin;
+      bool room_for_it = true;
+      if (priority && !context.priority_room.empty()) {
+        const std::vector<double>& room = context.priority_room[j];
+        const size_t k = std::min<size_t>(
+            static_cast<size_t>(std::lround(time / kPriorityRoomStep)),
+            room.size() - 1);
+        margin = std::min(margin, room[k]);
+        room_for_it = margin >= 0.05;
+      }
+      if (priority && room_for_it &&
           PriorityApplies(Eigen::Vector3d(p.x(), p.y(), pose->theta()),
                           robot_velocity, mean, velocity, priority_params)) {
         VertexHuman* h = pool.Get(mean, person.id, time);
         PrioritySideParams params = priority_params;
+        params.margin = margin;
         // Gated on a walking person, so the direction is defined.
         if (person_frame) {
           params.frame_heading = std::atan2(-velocity.y(), -velocity.x());
@@ -346,6 +381,31 @@ PlanResult MptebPlanner::Plan(const PlanRequest& request) {
     }
   }
   context_.robot_prediction = request.robot_prediction;
+  context_.priority_room.clear();
+  if (mpteb_.priority_margin_within_walls) {
+    const int steps =
+        static_cast<int>(std::ceil(mpteb_.social_horizon / kPriorityRoomStep));
+    for (const PredictedPerson& p : context_.people) {
+      const int samples = SamplesUsed(p, mpteb_);
+      std::vector<double>& room = context_.priority_room.emplace_back();
+      for (int k = 0; k <= steps; ++k) {
+        const double t = k * kPriorityRoomStep;
+        const Eigen::Vector2d v = MeanVelocity(p, t, samples);
+        if (!(v.norm() > 1e-3)) {
+          room.push_back(mpteb_.priority_margin);
+          continue;
+        }
+        // An oncoming robot heads against the person's walking direction;
+        // its priority side of the person is to its right (side +1).
+        const Eigen::Vector2d heading = -v.normalized();
+        const Eigen::Vector2d right(heading.y(), -heading.x());
+        room.push_back(
+            PriorityRoom(p.MeanPositionAt(t, samples), mpteb_.Side() * right,
+                         std::atan2(heading.y(), heading.x()),
+                         mpteb_.priority_margin, request.obstacles, teb_));
+      }
+    }
+  }
   checked_people_ = context_.people;
 
   PlanRequest inner = request;

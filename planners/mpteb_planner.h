@@ -26,7 +26,24 @@ struct SocialContext {
   const EdgeConfig* edges = nullptr;  // may be null: everything enabled
   std::vector<PredictedPerson> people;
   std::optional<PredictedPerson> robot_prediction;
+  // With MptebConfig::priority_margin_within_walls: per person (as
+  // `people`), the margin the priority side may ask at times
+  // k * kPriorityRoomStep (PriorityRoom), the last one beyond; empty: the
+  // full priority_margin.
+  std::vector<std::vector<double>> priority_room;
 };
+
+// Time step (s) of SocialContext::priority_room.
+constexpr double kPriorityRoomStep = 0.1;
+
+// The largest lateral offset d (in 0.05 m steps, at most `margin`) at which
+// the footprint at person + d * direction (heading `heading`) keeps
+// min_obstacle_dist from every static obstacle of `obstacles`; 0 when no
+// step does.  `direction` is a unit vector.
+double PriorityRoom(const Eigen::Vector2d& person,
+                    const Eigen::Vector2d& direction, double heading,
+                    double margin, const Obstacles& obstacles,
+                    const TebConfig& teb);
 
 // Counts of the social edges added by one AddSocialEdges call.
 struct SocialEdgeCounts {

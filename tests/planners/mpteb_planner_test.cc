@@ -386,6 +386,58 @@ TEST(MptebPlanner, PriorityFrameOfThePersonIgnoresTheBandsHeadings) {
   EXPECT_NEAR(turned_person, person_cost, 1e-12);
 }
 
+TEST(PriorityRoom, IsTheOffsetTheWallLeavesUpToTheMargin) {
+  TebConfig teb = Robot();  // a 0.2 m disc, min_obstacle_dist 0.5
+  const Eigen::Vector2d down(0.0, -1.0);
+  const Obstacles wall = {Obstacle::Segment(-10.0, -1.1, 10.0, -1.1)};
+  // Centre at y >= -1.1 + 0.2 + 0.5 = -0.4, from a person at y = 0.32: 0.72
+  // m, in 0.05 m steps 0.7.
+  EXPECT_NEAR(PriorityRoom({0.0, 0.32}, down, 0.0, 0.8, wall, teb), 0.7, 1e-9);
+  EXPECT_NEAR(PriorityRoom({0.0, 0.32}, down, 0.0, 0.5, wall, teb), 0.5, 1e-9);
+  EXPECT_NEAR(PriorityRoom({0.0, 0.32}, down, 0.0, 0.8, {}, teb), 0.8, 1e-9);
+  // Away from the wall the room is the margin.
+  EXPECT_NEAR(PriorityRoom({0.0, 0.32}, -down, 0.0, 0.8, wall, teb), 0.8, 1e-9);
+  // A person walking along the wall leaves none.
+  EXPECT_EQ(PriorityRoom({0.0, -0.5}, down, 0.0, 0.8, wall, teb), 0.0);
+  // Moving obstacles do not count.
+  Obstacles moving = {Obstacle::Circle(0.0, -0.2, 0.3)};
+  moving[0].velocity = {1.0, 0.0};
+  EXPECT_NEAR(PriorityRoom({0.0, 0.32}, down, 0.0, 0.8, moving, teb), 0.8,
+              1e-9);
+}
+
+// In a 2.2 m corridor the priority side asks for what the wall leaves
+// beside an oncoming person, and nothing where it leaves nothing.
+TEST(MptebPlanner, PriorityMarginWithinWallsLimitsTheTerm) {
+  MptebConfig config;
+  config.priority_margin_within_walls = true;
+  MptebPlanner planner(Robot(), config);
+  PlanRequest request;
+  request.goal = {8.0, 0.0, 0.0};
+  request.obstacles = {Obstacle::Segment(-10.0, -1.1, 20.0, -1.1),
+                       Obstacle::Segment(-10.0, 1.1, 20.0, 1.1)};
+  request.people = {Walker(1, {4.0, 0.32}, {-0.8, 0.0})};
+  planner.Plan(request);
+  ASSERT_EQ(planner.context().priority_room.size(), 1u);
+  const std::vector<double>& room = planner.context().priority_room[0];
+  ASSERT_GT(room.size(), 1u);
+  EXPECT_NEAR(room[0], 0.7, 1e-9);
+  EXPECT_NEAR(room.back(), 0.7, 1e-9);  // walking along y = 0.32
+  EXPECT_GT(planner.last_counts().priority_side, 0);
+
+  // Walking along the robot's wall: no room, no term.
+  request.people = {Walker(1, {4.0, -0.5}, {-0.8, 0.0})};
+  MptebPlanner hugging(Robot(), config);
+  hugging.Plan(request);
+  EXPECT_EQ(hugging.context().priority_room[0][0], 0.0);
+  EXPECT_EQ(hugging.last_counts().priority_side, 0);
+  // Without the option the term is there.
+  MptebPlanner plain(Robot(), MptebConfig());
+  plain.Plan(request);
+  EXPECT_TRUE(plain.context().priority_room.empty());
+  EXPECT_GT(plain.last_counts().priority_side, 0);
+}
+
 TEST(MptebConfig, ReadsTheMptebSectionAndRejectsBadKeys) {
   const PlannerParams params = ReadPlannerParams(
       YAML::Load("mpteb: {delta_mp: 2.0, traffic_side: left}\n"), "p.yaml");
@@ -423,6 +475,11 @@ TEST(MptebConfig, ReadsTheMptebSectionAndRejectsBadKeys) {
   EXPECT_TRUE(give_way.mpteb.give_way_band_ignores_people);
   EXPECT_FALSE(params.mpteb.give_way_band_ignores_people);  // default
   EXPECT_FALSE(params.mpteb.select_clear_of_predictions);   // default
+  EXPECT_FALSE(params.mpteb.priority_margin_within_walls);  // default
+  EXPECT_TRUE(
+      ReadPlannerParams(
+          YAML::Load("mpteb: {priority_margin_within_walls: true}\n"), "p.yaml")
+          .mpteb.priority_margin_within_walls);
   EXPECT_TRUE(
       ReadPlannerParams(
           YAML::Load("mpteb: {select_clear_of_predictions: true}\n"), "p.yaml")
