@@ -69,7 +69,9 @@ struct SocialEdgeCounts {
 //    centres are within human_inflation_dist + both radii + 1 m at build
 //    time (rebuilt each outer iteration, as teb's obstacle association);
 //  - EdgePrioritySide for each person whose mean predicted position is
-//    ahead and oncoming at t_i (PriorityApplies);
+//    ahead and oncoming at t_i (PriorityApplies), its margin limited to
+//    SocialContext::priority_room at t_i when that is given (none under
+//    0.05 m);
 //  - EdgePersonalSpace for each person within 3 sigma_front of the pose,
 //    heading from the person's predicted velocity (towards the robot when
 //    they stand).
