@@ -94,6 +94,25 @@ void BM_MptebCycleNoHingeSkip(benchmark::State& state) {
 }
 BENCHMARK(BM_MptebCycleNoHingeSkip)->Unit(benchmark::kMillisecond);
 
+// The eighteenth session's options, both off by default, each on: hteb's
+// selection checks every band's first poses against the predictions
+// (select_clear_of_predictions), and the priority side's margin is limited
+// by the walls (priority_margin_within_walls).  BM_MptebCycle is their
+// baseline in the same run.
+void BM_MptebCycleSelectClear(benchmark::State& state) {
+  MptebConfig config;
+  config.select_clear_of_predictions = true;
+  RunWarmCycles(state, config);
+}
+BENCHMARK(BM_MptebCycleSelectClear)->Unit(benchmark::kMillisecond);
+
+void BM_MptebCyclePriorityWithinWalls(benchmark::State& state) {
+  MptebConfig config;
+  config.priority_margin_within_walls = true;
+  RunWarmCycles(state, config);
+}
+BENCHMARK(BM_MptebCyclePriorityWithinWalls)->Unit(benchmark::kMillisecond);
+
 // On one band (base_planner teb): what the social terms cost by themselves.
 void BM_MptebCycleOneBand(benchmark::State& state) {
   MptebConfig config;
