@@ -127,7 +127,8 @@ SocialEdgeCounts AddSocialEdges(const SocialContext& context,
                                 c.weight_priority_side);
   const bool personal = Enabled(context, EdgePersonalSpace::kName,
                                 c.weight_personal_space);
-  if (!human_like && context.people.empty()) return counts;
+  const size_t num_people = context.people_in_edges ? context.people.size() : 0;
+  if (!human_like && num_people == 0) return counts;
 
   HumanLikeParams human_like_params;
   human_like_params.tolerance = c.human_like_tolerance;
@@ -178,7 +179,7 @@ SocialEdgeCounts AddSocialEdges(const SocialContext& context,
     const double dt = std::max(band->time_diff(i)->dt(), 1e-3);
     const Eigen::Vector2d robot_velocity = (next->position() - p) / dt;
 
-    for (size_t j = 0; j < context.people.size(); ++j) {
+    for (size_t j = 0; j < num_people; ++j) {
       const PredictedPerson& person = context.people[j];
       const int samples = SamplesUsed(person, c);
       if (predicted) {
@@ -298,7 +299,7 @@ MptebPlanner::MptebPlanner(const TebConfig& teb, const MptebConfig& mpteb,
     if (mpteb_.select_clear_of_predictions && PredictedHumanEnabled()) {
       homotopy->SetBandCheck(
           [this](const std::vector<TrajectoryPoint>& trajectory) {
-            return PredictedClearance(trajectory, checked_people_);
+            return PredictedClearance(trajectory, context_.people);
           },
           kCollidesWithPrediction);
     }
@@ -406,7 +407,6 @@ PlanResult MptebPlanner::Plan(const PlanRequest& request) {
       }
     }
   }
-  checked_people_ = context_.people;
 
   PlanRequest inner = request;
   inner.robot_prediction.reset();
@@ -418,9 +418,7 @@ PlanResult MptebPlanner::Plan(const PlanRequest& request) {
     inner.people.clear();
   }
   std::optional<Pose2d> spot;
-  // The people the band does not see while giving way (the collision
-  // check below still does).
-  std::vector<PredictedPerson> unseen;
+  context_.people_in_edges = true;
   if (give_way_) {
     const std::optional<int> before = give_way_->person();
     spot = give_way_->Update(request);
@@ -431,13 +429,13 @@ PlanResult MptebPlanner::Plan(const PlanRequest& request) {
       inner.goal = *spot;
       inner.global_plan = {request.start, *spot};
       if (mpteb_.give_way_band_ignores_people) {
-        unseen.swap(context_.people);
+        // The band does not see them; the collision checks still do.
+        context_.people_in_edges = false;
         inner.people.clear();
       }
     }
   }
   result = base_->Plan(inner);
-  if (!unseen.empty()) context_.people.swap(unseen);
   if (spot && result.status == PlanStatus::kGoalReached) {
     result.status = PlanStatus::kOk;
     result.v = 0.0;
@@ -451,7 +449,7 @@ PlanResult MptebPlanner::Plan(const PlanRequest& request) {
   // The base planner did not see the people: check the start of the band
   // against every predicted sample.
   if (result.status == PlanStatus::kOk && PredictedHumanEnabled()) {
-    if (!(PredictedClearance(result.trajectory, checked_people_) > 0.0)) {
+    if (!(PredictedClearance(result.trajectory, context_.people) > 0.0)) {
       result.status = PlanStatus::kInfeasible;
       result.reason = kCollidesWithPrediction;
       result.v = 0.0;

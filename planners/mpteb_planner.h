@@ -25,6 +25,10 @@ struct SocialContext {
   const MptebConfig* mpteb = nullptr;
   const EdgeConfig* edges = nullptr;  // may be null: everything enabled
   std::vector<PredictedPerson> people;
+  // false: the bands get no terms for `people` (the robot's own
+  // prediction still counts), e.g. while a band to a give-way spot ignores
+  // them; `people` stay for the planner's collision checks.
+  bool people_in_edges = true;
   std::optional<PredictedPerson> robot_prediction;
   // With MptebConfig::priority_margin_within_walls: per person (as
   // `people`), the margin the priority side may ask at times
@@ -124,9 +128,6 @@ class MptebPlanner : public LocalPlanner {
   MptebConfig mpteb_;
   const EdgeConfig* edges_;
   SocialContext context_;
-  // The people in range this cycle, for the band check (context_.people
-  // are emptied while a band to a give-way spot ignores them).
-  std::vector<PredictedPerson> checked_people_;
   std::unique_ptr<LocalPlanner> base_;
   std::unique_ptr<GiveWay> give_way_;  // null unless MptebConfig::give_way
   struct Counts;
