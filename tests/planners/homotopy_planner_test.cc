@@ -88,6 +88,19 @@ TEST(HomotopyTebPlanner, StandardSceneIsOkAndCollisionFree) {
             0.4);
 }
 
+// y of the trajectory's point nearest to x = 5, where the tests below put
+// their obstacle.
+double YAtObstacle(const std::vector<TrajectoryPoint>& trajectory) {
+  double y = 0.0, best = 1e9;
+  for (const TrajectoryPoint& p : trajectory) {
+    if (std::abs(p.x - 5.0) < best) {
+      best = std::abs(p.x - 5.0);
+      y = p.y;
+    }
+  }
+  return y;
+}
+
 TEST(HomotopyTebPlanner, OneObstacleOnTheLineGivesTwoClassesOfSimilarCost) {
   TebConfig config;
   // Both bands optimised in full, so that their costs compare.
@@ -104,39 +117,19 @@ TEST(HomotopyTebPlanner, OneObstacleOnTheLineGivesTwoClassesOfSimilarCost) {
   EXPECT_FALSE(c[1].duplicate);
   EXPECT_NEAR(c[0].cost / c[1].cost, 1.0, 0.1);
   // One passes above, one below.
-  auto y_at_obstacle = [](const CandidateBand& band) {
-    double y = 0.0, best = 1e9;
-    for (const TrajectoryPoint& p : band.trajectory) {
-      if (std::abs(p.x - 5.0) < best) {
-        best = std::abs(p.x - 5.0);
-        y = p.y;
-      }
-    }
-    return y;
-  };
-  EXPECT_LT(y_at_obstacle(c[0]) * y_at_obstacle(c[1]), 0.0);
+  EXPECT_LT(YAtObstacle(c[0].trajectory) * YAtObstacle(c[1].trajectory), 0.0);
 }
 
 // The caller's band check joins the obstacles' in the selection: the band
 // it rejects loses to the other class, and when it rejects both the result
 // is infeasible with the caller's reason.
 TEST(HomotopyTebPlanner, BandCheckRejectedBandLosesToTheOtherClass) {
-  auto y_at_obstacle = [](const std::vector<TrajectoryPoint>& trajectory) {
-    double y = 0.0, best = 1e9;
-    for (const TrajectoryPoint& p : trajectory) {
-      if (std::abs(p.x - 5.0) < best) {
-        best = std::abs(p.x - 5.0);
-        y = p.y;
-      }
-    }
-    return y;
-  };
   TebConfig config;
   const PlanRequest request = Request({Obstacle::Point(5.0, 0.0)});
   HomotopyTebPlanner plain(config);
   const PlanResult first = plain.Plan(request);
   ASSERT_EQ(first.status, PlanStatus::kOk) << first.reason;
-  const double side = y_at_obstacle(first.trajectory) > 0.0 ? 1.0 : -1.0;
+  const double side = YAtObstacle(first.trajectory) > 0.0 ? 1.0 : -1.0;
 
   HomotopyTebPlanner checked(config);
   int calls = 0;
@@ -145,20 +138,20 @@ TEST(HomotopyTebPlanner, BandCheckRejectedBandLosesToTheOtherClass) {
       [&](const std::vector<TrajectoryPoint>& trajectory) {
         std::lock_guard<std::mutex> lock(mutex);
         ++calls;
-        return y_at_obstacle(trajectory) * side > 0.0 ? -0.25 : 2.0;
+        return YAtObstacle(trajectory) * side > 0.0 ? -0.25 : 2.0;
       },
       "rejected by the test");
   const PlanResult other = checked.Plan(request);
   ASSERT_EQ(other.status, PlanStatus::kOk) << other.reason;
   EXPECT_GT(calls, 0);
-  EXPECT_LT(y_at_obstacle(other.trajectory) * side, 0.0);
+  EXPECT_LT(YAtObstacle(other.trajectory) * side, 0.0);
   const std::vector<CandidateBand>& c = checked.candidates();
   ASSERT_GE(checked.chosen_index(), 0);
   EXPECT_FALSE(c[checked.chosen_index()].collides);
   // The smaller clearance is kept: the obstacle's, under the check's 2 m.
   EXPECT_LT(c[checked.chosen_index()].clearance, 2.0);
   for (const CandidateBand& band : c) {
-    if (y_at_obstacle(band.trajectory) * side > 0.0) {
+    if (YAtObstacle(band.trajectory) * side > 0.0) {
       EXPECT_TRUE(band.collides);
       EXPECT_DOUBLE_EQ(band.clearance, -0.25);
     }
