@@ -50,6 +50,8 @@ const std::vector<DoubleField>& DoubleFields() {
       {"give_way_range", &MptebConfig::give_way_range, 0.0, 1000.0},
       {"give_way_width", &MptebConfig::give_way_width, -1.0, 100.0},
       {"give_way_advance", &MptebConfig::give_way_advance, 0.0, 100.0},
+      {"weight_optimaltime_factor", &MptebConfig::weight_optimaltime_factor,
+       0.0, 1e6},
   };
   return fields;
 }

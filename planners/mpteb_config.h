@@ -46,8 +46,9 @@ struct MptebConfig {
   // (experiments/development/human_weight.yaml): 100 gives multi_persons
   // 0.93 m instead of 0.88 m but corridor 2 successes of 10 instead of 7
   // (70 and 85 already 3 and 2); 150 is worse in both.  paper/README.md,
-  // "Why" point 5.
-  double weight_predicted_human = 50.0;
+  // "Why" point 5.  Since the nineteenth session 100, with the other
+  // defaults of that session (weight_optimaltime_factor below).
+  double weight_predicted_human = 100.0;
   double weight_predicted_human_inflation = 0.5;
   double min_human_dist = 0.5;        // m, robot surface to person surface
   double human_inflation_dist = 1.0;  // m
@@ -62,8 +63,9 @@ struct MptebConfig {
   // setting (experiments/development/cv_sample.yaml): 0.25 and 0.5 moved
   // multi_persons' distance from 0.88 to 0.89-0.90 m (within the noise;
   // hteb keeps 0.97 on the table's seeds) and corridor from 7 to 6
-  // successes, so it stays off.
-  double constant_velocity_sample = 0.0;
+  // successes, so it stayed off.  Since the nineteenth session 0.5, with
+  // the other defaults of that session (weight_optimaltime_factor below).
+  double constant_velocity_sample = 0.5;
 
   // Eq. 7, EdgePrioritySide: keep oncoming people on the non-priority side.
   // The paper gives no weight or range.  Until the eighth session 2 and
@@ -112,8 +114,9 @@ struct MptebConfig {
   // scenes the same, and the corridor 1 success of 40 instead of 22 (with
   // giving way 40 of 40 either way, 2 cm closer): there the term, at
   // 0.7 m or less instead of 0.8, no longer moves the robot over in time.
-  // Off.
-  bool priority_margin_within_walls = false;
+  // Off until the eighteenth session; on since the nineteenth, with
+  // giving way (weight_optimaltime_factor below).
+  bool priority_margin_within_walls = true;
 
   // EdgePersonalSpace (beyond the paper): asymmetric Gaussian proxemics.
   // Off by default, so that `mpteb` is the paper's eq. 8; measured on
@@ -165,7 +168,9 @@ struct MptebConfig {
   // robot, still moving, cannot get 0.4 m sideways in time and backs up
   // in the middle), turn_right 0.978 -> 0.99-1.02 m and faster; the open
   // scenes unchanged, bit for bit.  The advance is 3 m, the best of these.
-  bool give_way = false;
+  // Off until the eighteenth session; on since the nineteenth
+  // (weight_optimaltime_factor below).
+  bool give_way = true;
   double give_way_range = 8.0;    // m
   double give_way_width = -1.0;   // m
   double give_way_advance = 3.0;  // m
@@ -195,9 +200,26 @@ struct MptebConfig {
   // (select_clear_other_scenes.yaml, select_clear_crowds.yaml; 60 seeds)
   // crowd_5 succeeds in 16 instead of 20 (a band that drives backwards to
   // the goal for 35 s, seed 107, is clear of the predictions where the
-  // others are not).  Off: found on a test seed, and no better on the
-  // development seeds.
-  bool select_clear_of_predictions = false;
+  // others are not).  Off until the eighteenth session (found on a test
+  // seed, and no better on the development seeds); on since the
+  // nineteenth (weight_optimaltime_factor below).
+  bool select_clear_of_predictions = true;
+
+  // MP-TEB's time weight is teb's weight_optimaltime times this.  The
+  // social terms (eq. 8) add cost that grows while the robot lingers near
+  // people and, with the predictions' spread, when it passes them; against
+  // them teb's time weight, which was set for a band of obstacle and
+  // kinematic terms alone, makes MP-TEB wait.  1: teb's weight.
+  // Nineteenth session: chosen together with give_way,
+  // select_clear_of_predictions, priority_margin_within_walls,
+  // weight_predicted_human 100 and constant_velocity_sample 0.5 (all
+  // options, each measured alone before) on the 40 development seeds in
+  // Table 1's setting (experiments/development/defaults.yaml,
+  // paper/README.md, "New defaults"): the one combination of ten that
+  // meets the goal there against teb at its defaults; against teb
+  // at weight 2 as well, MP-TEB is slower in multi_persons and
+  // turn_right.
+  double weight_optimaltime_factor = 2.0;
 
   // Overrides the fields named in `map` (the `mpteb:` section); InputError
   // for an unknown key (with the nearest known one) or a value out of range.

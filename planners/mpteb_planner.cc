@@ -211,7 +211,7 @@ SocialEdgeCounts AddSocialEdges(const SocialContext& context,
           } else {
             const double w = person.NumSamples() ? person.weights[k] : 1.0;
             params.sample_weight = total > 0.0 ? w / total : 1.0 / samples;
-            // Only when the hedge is on, so that the default's arithmetic
+            // Only when the hedge is on, so that without it the arithmetic
             // stays the paper's, bit for bit.
             if (cv_share > 0.0) params.sample_weight *= 1.0 - cv_share;
           }
@@ -277,6 +277,7 @@ struct MptebPlanner::Counts {
 MptebPlanner::MptebPlanner(const TebConfig& teb, const MptebConfig& mpteb,
                            const EdgeConfig* edges)
     : teb_(teb), mpteb_(mpteb), edges_(edges), counts_(new Counts) {
+  teb_.weight_optimaltime *= mpteb_.weight_optimaltime_factor;
   context_.teb = &teb_;
   context_.mpteb = &mpteb_;
   context_.edges = edges_;

@@ -94,11 +94,29 @@ void BM_MptebCycleNoHingeSkip(benchmark::State& state) {
 }
 BENCHMARK(BM_MptebCycleNoHingeSkip)->Unit(benchmark::kMillisecond);
 
-// The eighteenth session's options, both off by default, each on: hteb's
-// selection checks every band's first poses against the predictions
-// (select_clear_of_predictions), and the priority side's margin is limited
-// by the walls (priority_margin_within_walls).  BM_MptebCycle is their
-// baseline in the same run.
+// The eighteenth session's MP-TEB (its defaults, before the nineteenth
+// session's): no giving way, bands selected on obstacles alone, the full
+// priority margin, the predicted-human weight 50 over the predictor's
+// samples alone, teb's time weight.  The baseline for what the new
+// defaults cost, same run.
+void BM_MptebCycleBefore(benchmark::State& state) {
+  MptebConfig config;
+  config.give_way = false;
+  config.select_clear_of_predictions = false;
+  config.priority_margin_within_walls = false;
+  config.weight_predicted_human = 50.0;
+  config.constant_velocity_sample = 0.0;
+  config.weight_optimaltime_factor = 1.0;
+  RunWarmCycles(state, config);
+}
+BENCHMARK(BM_MptebCycleBefore)->Unit(benchmark::kMillisecond);
+
+// The eighteenth session's options, each on: hteb's selection checks every
+// band's first poses against the predictions (select_clear_of_predictions),
+// and the priority side's margin is limited by the walls
+// (priority_margin_within_walls).  Both are on by default since the
+// nineteenth session, so these two now run BM_MptebCycle's configuration
+// (kept under their names, which earlier reports quote).
 void BM_MptebCycleSelectClear(benchmark::State& state) {
   MptebConfig config;
   config.select_clear_of_predictions = true;

@@ -165,46 +165,56 @@ TEST(Episode, WritesMetricsTrajectoryAndPicture) {
 // The head-on check in the closed loop: MP-TEB passes the oncoming
 // person on the priority side (the person on the robot's left, right-hand
 // traffic) and keeps more distance than TEB without the social edges, on
-// the same seed, with people who do not yield (so that the robot has to).
+// the same seeds, with people who do not yield (so that the robot has to).
+// Over three seeds: one episode's closest approach moves by 0.1-0.3 m
+// with small changes of the weights (seed 1: 0.80 m with the eighteenth
+// session's defaults, 0.71 m with the nineteenth's).
 TEST(Episode, ClosedLoopHeadOnKeepsMoreDistance) {
-  auto run = [](const std::string& planner) {
-    EpisodeOptions o = Options("oncoming.yaml", planner);
+  auto run = [](const std::string& planner, uint64_t seed) {
+    EpisodeOptions o = Options("oncoming.yaml", planner, seed);
     o.scenario_overrides =
         YAML::Load("{social_force: {react_to_robot: false}}");
-    o.out_dir = ::testing::TempDir() + "/episode_test_head_on_" + planner;
+    o.out_dir = ::testing::TempDir() + "/episode_test_head_on_" + planner +
+                "_" + std::to_string(seed);
     return RunEpisode(o);
   };
-  const EpisodeResult teb = run("teb");
-  const EpisodeResult mpteb = run("mpteb");
-  // Measured 0.62 m (teb) and 0.80 m (mpteb); both time out at the
-  // fixture's 16 s, neither collides.
-  EXPECT_GT(mpteb.Metric("min_hr_center_m"),
-            teb.Metric("min_hr_center_m") + 0.1);
-  EXPECT_EQ(mpteb.Metric("collisions"), 0.0);
+  double teb_sum = 0.0;
+  double mpteb_sum = 0.0;
+  for (uint64_t seed = 1; seed <= 3; ++seed) {
+    const EpisodeResult teb = run("teb", seed);
+    const EpisodeResult mpteb = run("mpteb", seed);
+    teb_sum += teb.Metric("min_hr_center_m");
+    mpteb_sum += mpteb.Metric("min_hr_center_m");
+    EXPECT_EQ(mpteb.Metric("collisions"), 0.0) << "seed " << seed;
 
-  // The person's lateral offset in the robot's frame at the closest
-  // approach, from trajectory.csv (t,x,y,theta,v,omega,p1_x,p1_y).
-  std::ifstream csv(::testing::TempDir() +
-                    "/episode_test_head_on_mpteb/trajectory.csv");
-  std::string line;
-  std::getline(csv, line);
-  double closest = 1e9;
-  double lateral = 0.0;
-  while (std::getline(csv, line)) {
-    std::vector<double> v;
-    std::stringstream fields(line);
-    for (std::string f; std::getline(fields, f, ',');)
-      v.push_back(std::stod(f));
-    ASSERT_EQ(v.size(), 8u) << line;
-    const double dx = v[6] - v[1];
-    const double dy = v[7] - v[2];
-    if (std::hypot(dx, dy) < closest) {
-      closest = std::hypot(dx, dy);
-      lateral = std::cos(v[3]) * dy - std::sin(v[3]) * dx;
+    // The person's lateral offset in the robot's frame at the closest
+    // approach, from trajectory.csv (t,x,y,theta,v,omega,p1_x,p1_y).
+    std::ifstream csv(::testing::TempDir() + "/episode_test_head_on_mpteb_" +
+                      std::to_string(seed) + "/trajectory.csv");
+    std::string line;
+    std::getline(csv, line);
+    double closest = 1e9;
+    double lateral = 0.0;
+    while (std::getline(csv, line)) {
+      std::vector<double> v;
+      std::stringstream fields(line);
+      for (std::string f; std::getline(fields, f, ',');)
+        v.push_back(std::stod(f));
+      ASSERT_EQ(v.size(), 8u) << line;
+      const double dx = v[6] - v[1];
+      const double dy = v[7] - v[2];
+      if (std::hypot(dx, dy) < closest) {
+        closest = std::hypot(dx, dy);
+        lateral = std::cos(v[3]) * dy - std::sin(v[3]) * dx;
+      }
     }
+    EXPECT_NEAR(closest, mpteb.Metric("min_hr_center_m"), 1e-6);
+    EXPECT_GT(lateral, 0.0)
+        << "seed " << seed << ": the person passed on the robot's right";
   }
-  EXPECT_NEAR(closest, mpteb.Metric("min_hr_center_m"), 1e-6);
-  EXPECT_GT(lateral, 0.0) << "the person passed on the robot's right";
+  // Measured 0.64 m (teb) and 0.90 m (mpteb) on average; every run times
+  // out at the fixture's 16 s.
+  EXPECT_GT(mpteb_sum / 3.0, teb_sum / 3.0 + 0.1);
 }
 
 // cycles.csv has one row per planner call, matching EpisodeResult::cycles;

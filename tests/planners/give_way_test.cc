@@ -262,8 +262,9 @@ TEST(MptebGiveWay, TheBandEndsAtTheSpotAndTheRobotWaitsThere) {
   EXPECT_EQ(result.omega, 0.0);
   EXPECT_EQ(result.reason, "giving way to person 1");
 
-  // Off by default: the band goes toward the goal.
+  // Off: the band goes toward the goal.
   MptebConfig off;
+  off.give_way = false;
   off.base_planner = "teb";
   MptebPlanner plain(Robot(), off);
   PlanResult ahead;

@@ -118,7 +118,9 @@ TEST(MptebPlanner, ConstantVelocitySampleHedgesABiasedPrediction) {
   double lateral = 0.0;
   double trusting = 0.0;
   double hedged = 0.0;
-  MptebPlanner plain(Robot(), MptebConfig());
+  MptebConfig trusting_config;
+  trusting_config.constant_velocity_sample = 0.0;
+  MptebPlanner plain(Robot(), trusting_config);
   const PlanResult a = PlanCycles(&plain, request);
   ASSERT_EQ(a.status, PlanStatus::kOk) << a.reason;
   ClosestApproach(a, truth, &lateral, &trusting);
@@ -297,6 +299,7 @@ TEST(MptebPlanner, SelectionTakesTheNextBandClearOfThePredictions) {
   std::uniform_real_distribution<double> speed(-1.2, 1.2);
   const TebConfig robot = Robot();
   MptebConfig off_config;
+  off_config.select_clear_of_predictions = false;
   MptebConfig on_config;
   on_config.select_clear_of_predictions = true;
   int stopped = 0, rescued = 0;
@@ -432,10 +435,41 @@ TEST(MptebPlanner, PriorityMarginWithinWallsLimitsTheTerm) {
   EXPECT_EQ(hugging.context().priority_room[0][0], 0.0);
   EXPECT_EQ(hugging.last_counts().priority_side, 0);
   // Without the option the term is there.
-  MptebPlanner plain(Robot(), MptebConfig());
+  MptebConfig without;
+  without.priority_margin_within_walls = false;
+  MptebPlanner plain(Robot(), without);
   plain.Plan(request);
   EXPECT_TRUE(plain.context().priority_room.empty());
   EXPECT_GT(plain.last_counts().priority_side, 0);
+}
+
+// MP-TEB's time term is teb's weight_optimaltime times
+// weight_optimaltime_factor: the same band, planned cold in free space,
+// costs twice as much in time with the factor 2 as with 1.
+TEST(MptebPlanner, TimeWeightIsTebsTimesTheFactor) {
+  PlanRequest request;
+  request.goal = {5.0, 0.0, 0.0};
+  MptebConfig one;
+  one.weight_optimaltime_factor = 1.0;
+  MptebConfig two;
+  two.weight_optimaltime_factor = 2.0;
+  const TebConfig teb = Robot();
+  MptebPlanner a(teb, one);
+  MptebPlanner b(teb, two);
+  EXPECT_DOUBLE_EQ(a.context().teb->weight_optimaltime, teb.weight_optimaltime);
+  EXPECT_DOUBLE_EQ(b.context().teb->weight_optimaltime,
+                   2.0 * teb.weight_optimaltime);
+  const PlanResult ra = a.Plan(request);
+  const PlanResult rb = b.Plan(request);
+  ASSERT_EQ(ra.status, PlanStatus::kOk) << ra.reason;
+  ASSERT_EQ(rb.status, PlanStatus::kOk) << rb.reason;
+  ASSERT_GT(ra.cost_per_edge_type.count("time_optimal"), 0u);
+  ASSERT_GT(rb.cost_per_edge_type.count("time_optimal"), 0u);
+  // Nothing but time and kinematics in free space: the band hardly moves
+  // with the weight, the cost doubles.
+  const double ratio = rb.cost_per_edge_type.at("time_optimal") /
+                       ra.cost_per_edge_type.at("time_optimal");
+  EXPECT_NEAR(ratio, 2.0, 0.2);
 }
 
 TEST(MptebConfig, ReadsTheMptebSectionAndRejectsBadKeys) {
@@ -444,7 +478,14 @@ TEST(MptebConfig, ReadsTheMptebSectionAndRejectsBadKeys) {
   EXPECT_DOUBLE_EQ(params.mpteb.delta_mp, 2.0);
   EXPECT_EQ(params.mpteb.Side(), -1);
   EXPECT_DOUBLE_EQ(params.mpteb.class_meeting_horizon, 0.0);  // default
-  EXPECT_DOUBLE_EQ(params.mpteb.constant_velocity_sample, 0.0);  // default
+  EXPECT_DOUBLE_EQ(params.mpteb.constant_velocity_sample, 0.5);   // default
+  EXPECT_DOUBLE_EQ(params.mpteb.weight_predicted_human, 100.0);   // default
+  EXPECT_DOUBLE_EQ(params.mpteb.weight_optimaltime_factor, 2.0);  // default
+  EXPECT_DOUBLE_EQ(
+      ReadPlannerParams(YAML::Load("mpteb: {weight_optimaltime_factor: 1}\n"),
+                        "p.yaml")
+          .mpteb.weight_optimaltime_factor,
+      1.0);
   EXPECT_DOUBLE_EQ(
       ReadPlannerParams(YAML::Load("mpteb: {constant_velocity_sample: 0.3}\n"),
                         "p.yaml")
@@ -465,7 +506,7 @@ TEST(MptebConfig, ReadsTheMptebSectionAndRejectsBadKeys) {
   EXPECT_TRUE(options.mpteb.priority_while_reversing);
   EXPECT_EQ(options.mpteb.priority_frame, "person");
   EXPECT_DOUBLE_EQ(options.mpteb.class_person_inflation, 0.25);
-  EXPECT_FALSE(params.mpteb.give_way);  // default
+  EXPECT_TRUE(params.mpteb.give_way);  // default
   const PlannerParams give_way =
       ReadPlannerParams(YAML::Load("mpteb: {give_way: true, give_way_range: 6, "
                                    "give_way_width: 3, give_way_advance: 2.5, "
@@ -474,15 +515,15 @@ TEST(MptebConfig, ReadsTheMptebSectionAndRejectsBadKeys) {
   EXPECT_TRUE(give_way.mpteb.give_way);
   EXPECT_TRUE(give_way.mpteb.give_way_band_ignores_people);
   EXPECT_FALSE(params.mpteb.give_way_band_ignores_people);  // default
-  EXPECT_FALSE(params.mpteb.select_clear_of_predictions);   // default
-  EXPECT_FALSE(params.mpteb.priority_margin_within_walls);  // default
-  EXPECT_TRUE(
+  EXPECT_TRUE(params.mpteb.select_clear_of_predictions);    // default
+  EXPECT_TRUE(params.mpteb.priority_margin_within_walls);   // default
+  EXPECT_FALSE(ReadPlannerParams(
+                   YAML::Load("mpteb: {priority_margin_within_walls: false}\n"),
+                   "p.yaml")
+                   .mpteb.priority_margin_within_walls);
+  EXPECT_FALSE(
       ReadPlannerParams(
-          YAML::Load("mpteb: {priority_margin_within_walls: true}\n"), "p.yaml")
-          .mpteb.priority_margin_within_walls);
-  EXPECT_TRUE(
-      ReadPlannerParams(
-          YAML::Load("mpteb: {select_clear_of_predictions: true}\n"), "p.yaml")
+          YAML::Load("mpteb: {select_clear_of_predictions: false}\n"), "p.yaml")
           .mpteb.select_clear_of_predictions);
   EXPECT_DOUBLE_EQ(give_way.mpteb.give_way_range, 6.0);
   EXPECT_DOUBLE_EQ(give_way.mpteb.give_way_width, 3.0);
@@ -520,6 +561,10 @@ TEST(MptebConfig, ReadsTheMptebSectionAndRejectsBadKeys) {
   const std::string advance = message("mpteb: {give_way_advance: -1}\n");
   EXPECT_NE(advance.find("mpteb.give_way_advance"), std::string::npos)
       << advance;
+  const std::string factor =
+      message("mpteb: {weight_optimaltime_factor: -1}\n");
+  EXPECT_NE(factor.find("mpteb.weight_optimaltime_factor"), std::string::npos)
+      << factor;
   const std::string maybe = message("mpteb: {give_way: maybe}\n");
   EXPECT_NE(maybe.find("give_way"), std::string::npos) << maybe;
   const std::string side = message("mpteb: {traffic_side: up}\n");
