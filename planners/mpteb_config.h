@@ -215,10 +215,11 @@ struct MptebConfig {
   // weight_predicted_human 100 and constant_velocity_sample 0.5 (all
   // options, each measured alone before) on the 40 development seeds in
   // Table 1's setting (experiments/development/defaults.yaml,
-  // paper/README.md, "New defaults"): the one combination of ten that
-  // meets the goal there against teb at its defaults; against teb
-  // at weight 2 as well, MP-TEB is slower in multi_persons and
-  // turn_right.
+  // paper/README.md, "New defaults"): one of the two combinations of ten
+  // that meet the goal there against teb at its defaults (the
+  // other, with the factor 3, keeps less distance than hteb in
+  // turn_right); against teb at weight 2 as well, MP-TEB is 0.3-0.4 s
+  // slower in multi_persons and turn_right.
   double weight_optimaltime_factor = 2.0;
 
   // Overrides the fields named in `map` (the `mpteb:` section); InputError

@@ -1,0 +1,44 @@
+# Nineteenth session: how MP-TEB's defaults were chosen.  The options of
+# the fifteenth to eighteenth sessions (give_way, select_clear_of_predictions,
+# priority_margin_within_walls, weight_predicted_human 100,
+# constant_velocity_sample 0.5), each measured alone before and none
+# adopted, and a time weight for MP-TEB (weight_optimaltime_factor: its
+# time weight is teb's times this), in combination, on the 40 development
+# seeds in Table 1's setting.  The criterion was the issue's goal, against
+# the planners of the same seeds' seeds40.yaml (teb, DWA at their
+# defaults): the largest minimum distance in all four scenes, every run a
+# success, no slower than teb in three.  The variants are written against
+# the nineteenth session's defaults (the last but one is them); `before` is
+# the eighteenth session's defaults.  paper/README.md, "New defaults".
+# The control at one time weight for every planner is defaults_control.yaml.
+# Run: mpteb experiment experiments/development/defaults.yaml --out out/dev_defaults --jobs 2
+name: defaults
+scenarios: [reverse_direction, multi_persons, corridor, turn_right]
+planners: [mpteb]
+seeds: {first: 101, count: 40}
+predictors: [sgan]
+perceptions: [sim]
+params: ../table1_params.yaml
+variants:
+  - name: before
+    params: {mpteb: {give_way: false, select_clear_of_predictions: false, priority_margin_within_walls: false, weight_predicted_human: 50, constant_velocity_sample: 0, weight_optimaltime_factor: 1}}
+  - name: gs
+    params: {mpteb: {priority_margin_within_walls: false, weight_predicted_human: 50, constant_velocity_sample: 0, weight_optimaltime_factor: 1}}
+  - name: gs_walls
+    params: {mpteb: {weight_predicted_human: 50, constant_velocity_sample: 0, weight_optimaltime_factor: 1}}
+  - name: gs_walls_m12
+    params: {mpteb: {priority_margin: 1.2, weight_predicted_human: 50, constant_velocity_sample: 0, weight_optimaltime_factor: 1}}
+  - name: gs_walls_m12_w100
+    params: {mpteb: {priority_margin: 1.2, constant_velocity_sample: 0, weight_optimaltime_factor: 1}}
+  - name: gs_walls_ot2
+    params: {mpteb: {weight_predicted_human: 50, constant_velocity_sample: 0}}
+  - name: gs_ot2
+    params: {mpteb: {priority_margin_within_walls: false, weight_predicted_human: 50, constant_velocity_sample: 0}}
+  - name: gs_walls_ot2_w100
+    params: {mpteb: {constant_velocity_sample: 0}}
+  - name: gs_walls_ot2_cv05
+    params: {mpteb: {weight_predicted_human: 50}}
+  - name: gs_walls_ot2_w100_cv05
+    params: {}
+  - name: gs_walls_ot3_w100_cv05
+    params: {mpteb: {weight_optimaltime_factor: 3}}
