@@ -86,8 +86,8 @@ double PriorityRoom(const Eigen::Vector2d& person,
                     const Eigen::Vector2d& direction, double heading,
                     double margin, const Obstacles& obstacles,
                     const TebConfig& teb) {
-  constexpr double kStep = 0.05;
   // From the full margin inwards: the widest offset the walls allow.
+  constexpr double kStep = kPriorityRoomResolution;
   for (int k = static_cast<int>(std::floor(margin / kStep + 1e-9)); k > 0;
        --k) {
     const Eigen::Vector2d q = person + direction * (k * kStep);
@@ -235,7 +235,7 @@ SocialEdgeCounts AddSocialEdges(const SocialContext& context,
             static_cast<size_t>(std::lround(time / kPriorityRoomStep)),
             room.size() - 1);
         margin = std::min(margin, room[k]);
-        room_for_it = margin >= 0.05;
+        room_for_it = margin >= kPriorityRoomResolution;
       }
       if (priority && room_for_it &&
           PriorityApplies(Eigen::Vector3d(p.x(), p.y(), pose->theta()),
@@ -384,7 +384,9 @@ PlanResult MptebPlanner::Plan(const PlanRequest& request) {
   }
   context_.robot_prediction = request.robot_prediction;
   context_.priority_room.clear();
-  if (mpteb_.priority_margin_within_walls) {
+  // Only read by the priority-side terms.
+  if (mpteb_.priority_margin_within_walls &&
+      Enabled(context_, EdgePrioritySide::kName, mpteb_.weight_priority_side)) {
     const int steps =
         static_cast<int>(std::ceil(mpteb_.social_horizon / kPriorityRoomStep));
     for (const PredictedPerson& p : context_.people) {

@@ -39,11 +39,13 @@ struct SocialContext {
 
 // Time step (s) of SocialContext::priority_room.
 constexpr double kPriorityRoomStep = 0.1;
+// The lateral steps (m) PriorityRoom tries; no priority term asks less.
+constexpr double kPriorityRoomResolution = 0.05;
 
-// The largest lateral offset d (in 0.05 m steps, at most `margin`) at which
-// the footprint at person + d * direction (heading `heading`) keeps
-// min_obstacle_dist from every static obstacle of `obstacles`; 0 when no
-// step does.  `direction` is a unit vector.
+// The largest lateral offset d (in kPriorityRoomResolution steps, at most
+// `margin`) at which the footprint at person + d * direction (heading
+// `heading`) keeps min_obstacle_dist from every static obstacle of
+// `obstacles`; 0 when no step does.  `direction` is a unit vector.
 double PriorityRoom(const Eigen::Vector2d& person,
                     const Eigen::Vector2d& direction, double heading,
                     double margin, const Obstacles& obstacles,
