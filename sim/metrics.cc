@@ -22,6 +22,14 @@ std::string FaultName(Collision::Fault fault) {
   return "?";
 }
 
+Collision::Fault ClassifyPersonContact(double robot_approach_speed,
+                                       double person_approach_speed) {
+  return robot_approach_speed > kStillSpeed &&
+                 robot_approach_speed >= person_approach_speed
+             ? Collision::Fault::kRobotOnPerson
+             : Collision::Fault::kPersonOnRobot;
+}
+
 std::string EpisodeMetrics::ToString() const {
   std::ostringstream out;
   out << "success " << success << ", reached goal " << reached_goal

@@ -32,6 +32,20 @@ struct Collision {
 
 std::string FaultName(Collision::Fault fault);
 
+// Who moved into whom, from the speeds toward each other along the line of
+// centres just before the contact (m/s): the robot is at fault only when it
+// was moving toward the person (faster than kStillSpeed) at least as fast
+// as the person toward it, so a robot standing still (or turning on the
+// spot) is never at fault.
+constexpr double kStillSpeed = 0.01;  // m/s
+Collision::Fault ClassifyPersonContact(double robot_approach_speed,
+                                       double person_approach_speed);
+
+// A contact with the same person that starts within this time of the end of
+// the previous one continues it: bodies that touch bounce a little (the body
+// force is elastic), and a push is one collision, not one per bounce.
+constexpr double kContactMergeTime = 1.0;  // s
+
 // One row per integration step, the initial state first.
 struct EpisodeLog {
   std::vector<int> person_ids;

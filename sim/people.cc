@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <map>
 
 #include "glog/logging.h"
@@ -230,6 +231,7 @@ Eigen::Vector2d Crowd::Interaction(const Person& self,
 void Crowd::Step(double t, double dt, const RobotAgent* robot) {
   CHECK_GT(dt, 0.0);
   const int n = static_cast<int>(people_.size());
+  const bool slow = params_.slow_for_bodies;
   for (int i = 0; i < n; ++i) {
     Person& p = people_[i];
     const PersonSpec& spec = specs_[i];
@@ -237,7 +239,10 @@ void Crowd::Step(double t, double dt, const RobotAgent* robot) {
     if (!p.arrived && t >= spec.start_time) {
       desired = DesiredDirection(i) * p.desired_speed;
     }
-    Eigen::Vector2d f = (desired - p.velocity) / params_.tau;
+    // Slowing for bodies needs the interactions apart from the relaxation;
+    // without it the sum keeps its old order, so old results reproduce.
+    Eigen::Vector2d f = slow ? Eigen::Vector2d::Zero()
+                             : Eigen::Vector2d((desired - p.velocity) / params_.tau);
     const double speed = p.velocity.norm();
     const Eigen::Vector2d heading =
         speed > 0.1 ? Eigen::Vector2d(p.velocity / speed)
@@ -281,6 +286,12 @@ void Crowd::Step(double t, double dt, const RobotAgent* robot) {
         f += params_.group_strength * to_centre.normalized();
       }
     }
+    if (slow) {
+      // The relaxation toward desired + tau * interactions is the same
+      // force as above; the velocity it relaxes to is what gets slowed.
+      const Eigen::Vector2d wanted = desired + params_.tau * f;
+      f = (SlowForBodies(i, wanted, robot) - p.velocity) / params_.tau;
+    }
     if (params_.noise_std > 0.0) {
       const double nx = unit_normal_(behaviour_rng_);
       const double ny = unit_normal_(behaviour_rng_);
@@ -288,14 +299,206 @@ void Crowd::Step(double t, double dt, const RobotAgent* robot) {
     }
     forces_[i] = f;
   }
-  for (int i = 0; i < n; ++i) {
-    Person& p = people_[i];
-    p.velocity += forces_[i] * dt;
-    const double cap = params_.max_speed_factor * p.desired_speed;
-    const double speed = p.velocity.norm();
-    if (speed > cap) p.velocity *= cap / speed;
-    p.position += p.velocity * dt;
+  Integrate(dt, robot);
+}
+
+Eigen::Vector2d Crowd::SlowForBodies(int i, const Eigen::Vector2d& wanted,
+                                     const RobotAgent* robot) const {
+  const Person& p = people_[i];
+  const double range2 = params_.interaction_range * params_.interaction_range;
+  const double tau = params_.collision_time;
+  Eigen::Vector2d w = wanted;
+  // The body touched first is handled, then the next one the slowed
+  // velocity would touch; three cover a walker wedged between bodies.
+  constexpr int kPasses = 3;
+  for (int pass = 0; pass < kPasses; ++pass) {
+    const double speed = w.norm();
+    if (speed < 1e-9) break;
+    const Eigen::Vector2d u = w / speed;
+    double free = std::numeric_limits<double>::infinity();
+    Eigen::Vector2d normal = Eigen::Vector2d::Zero();
+    auto consider = [&](const Eigen::Vector2d& position,
+                        const Eigen::Vector2d& velocity, double radius) {
+      Eigen::Vector2d n;
+      const double d = DistanceToContact(p.position, u, speed, p.radius,
+                                         position, velocity, radius, &n);
+      if (d < free) {
+        free = d;
+        normal = n;
+      }
+    };
+    for (size_t j = 0; j < people_.size(); ++j) {
+      if (static_cast<int>(j) == i) continue;
+      const Person& q = people_[j];
+      if ((q.position - p.position).squaredNorm() > range2) continue;
+      consider(q.position, q.velocity, q.radius);
+    }
+    if (robot != nullptr && p.react_to_robot) {
+      consider(robot->position, robot->velocity, robot->radius);
+    }
+    // Moussaid et al. 2011: the time to contact stays at least tau, i.e.
+    // the speed toward the body at most free / tau.  Only the part of the
+    // velocity along the line of contact is slowed, so a walker slides past
+    // a body it would graze instead of stopping; head-on it is their rule
+    // exactly.  Their walker also turns to the nearest free direction; here
+    // the social force has chosen the direction, and turning it as well
+    // holds walkers at a door whose exit a robot partly blocks
+    // (sim/README.md).
+    const double factor = free / (tau * speed);
+    if (factor >= 1.0) break;
+    const double approach = w.dot(normal);
+    if (approach <= 0.0) break;
+    w -= (1.0 - factor) * approach * normal;
   }
+  return w;
+}
+
+void Crowd::Integrate(double dt, const RobotAgent* robot) {
+  const int n = static_cast<int>(people_.size());
+  contact_pairs_.clear();
+  near_walls_.clear();
+  near_robot_.clear();
+  if (params_.bodies) {
+    // Who can touch whom within the step: centres closer than the radii plus
+    // what both can cover in dt (speed now plus what the force adds).
+    auto reach = [&](int i) {
+      return (people_[i].velocity.norm() + forces_[i].norm() * dt) * dt;
+    };
+    constexpr double kSlack = 0.01;  // m
+    for (int i = 0; i < n; ++i) {
+      const Person& p = people_[i];
+      const double ri = reach(i);
+      for (int j = i + 1; j < n; ++j) {
+        const Person& q = people_[j];
+        const double limit = p.radius + q.radius + ri + reach(j) + kSlack;
+        if ((p.position - q.position).squaredNorm() < limit * limit) {
+          contact_pairs_.emplace_back(i, j);
+        }
+      }
+      if (world_->Distance(p.position) < p.radius + ri + kSlack) {
+        near_walls_.push_back(i);
+      }
+      if (robot != nullptr) {
+        const double limit =
+            p.radius + robot->radius + ri + robot->velocity.norm() * dt + kSlack;
+        if ((p.position - robot->position).squaredNorm() < limit * limit) {
+          near_robot_.push_back(i);
+        }
+      }
+    }
+  }
+  if (contact_pairs_.empty() && near_walls_.empty() && near_robot_.empty()) {
+    for (int i = 0; i < n; ++i) {
+      Person& p = people_[i];
+      p.velocity += forces_[i] * dt;
+      const double cap = params_.max_speed_factor * p.desired_speed;
+      const double speed = p.velocity.norm();
+      if (speed > cap) p.velocity *= cap / speed;
+      p.position += p.velocity * dt;
+    }
+    return;
+  }
+  // Bodies are stiff (k / m = 1500 s^-2, omega = 39 rad/s with the published
+  // constants): sub-steps of at most 5 ms, and omega h <= 0.5 for stiffer
+  // settings, keep the explicit integration of the contacts stable and their
+  // overlap accurate.
+  const double omega = std::sqrt(params_.body_stiffness / params_.mass);
+  const double max_substep = std::min(0.005, 0.5 / std::max(omega, 1e-9));
+  const int substeps = std::max(1, static_cast<int>(std::ceil(dt / max_substep)));
+  const double h = dt / substeps;
+  accelerations_.resize(n);
+  for (int s = 0; s < substeps; ++s) {
+    for (int i = 0; i < n; ++i) accelerations_[i] = forces_[i];
+    AddBodyForces(robot, s * h, h);
+    for (int i = 0; i < n; ++i) {
+      Person& p = people_[i];
+      p.velocity += accelerations_[i] * h;
+      const double cap = params_.max_speed_factor * p.desired_speed;
+      const double speed = p.velocity.norm();
+      if (speed > cap) p.velocity *= cap / speed;
+      p.position += p.velocity * h;
+    }
+  }
+}
+
+void Crowd::AddBodyForces(const RobotAgent* robot, double robot_shift,
+                          double substep) {
+  const double k = params_.body_stiffness / params_.mass;
+  const double kappa = params_.body_friction / params_.mass;
+  // Friction drives the tangential velocities together; the coefficient
+  // kappa g / m grows with the overlap, so it is capped at what equalises
+  // them within one sub-step (half each for two people), which keeps it
+  // stable at any overlap.
+  auto contact = [&](const Eigen::Vector2d& normal, double overlap,
+                     const Eigen::Vector2d& relative_velocity, double cap) {
+    const Eigen::Vector2d tangent(-normal.y(), normal.x());
+    const double friction = std::min(kappa * overlap, cap / substep);
+    return Eigen::Vector2d(k * overlap * normal +
+                           friction * relative_velocity.dot(tangent) * tangent);
+  };
+  for (const auto& [i, j] : contact_pairs_) {
+    const Person& p = people_[i];
+    const Person& q = people_[j];
+    const Eigen::Vector2d diff = p.position - q.position;
+    const double d = diff.norm();
+    const double overlap = p.radius + q.radius - d;
+    if (overlap <= 0.0 || d < 1e-9) continue;
+    const Eigen::Vector2d a = contact(diff / d, overlap, q.velocity - p.velocity, 0.5);
+    accelerations_[i] += a;
+    accelerations_[j] -= a;
+  }
+  if (robot != nullptr) {
+    const Eigen::Vector2d rp = robot->position + robot->velocity * robot_shift;
+    for (int i : near_robot_) {
+      const Person& p = people_[i];
+      const Eigen::Vector2d diff = p.position - rp;
+      const double d = diff.norm();
+      const double overlap = p.radius + robot->radius - d;
+      if (overlap <= 0.0 || d < 1e-9) continue;
+      accelerations_[i] += contact(diff / d, overlap, robot->velocity - p.velocity, 1.0);
+    }
+  }
+  for (int i : near_walls_) {
+    const Person& p = people_[i];
+    world_->ClosestPoints(p.position, p.radius, &closest_);
+    for (const Eigen::Vector2d& c : closest_) {
+      const Eigen::Vector2d diff = p.position - c;
+      const double d = diff.norm();
+      // A centre inside an obstacle has no direction out; the route and the
+      // wall force keep people from getting there.
+      if (d < 1e-9) continue;
+      accelerations_[i] += contact(diff / d, p.radius - d, -p.velocity, 1.0);
+    }
+  }
+}
+
+double DistanceToContact(const Eigen::Vector2d& position,
+                         const Eigen::Vector2d& direction, double speed,
+                         double radius, const Eigen::Vector2d& other_position,
+                         const Eigen::Vector2d& other_velocity,
+                         double other_radius, Eigen::Vector2d* normal) {
+  // |q - c t| = R with q the other's offset and c the closing velocity:
+  // |c|^2 t^2 - 2 (q . c) t + |q|^2 - R^2 = 0, the first root t >= 0.
+  constexpr double kNever = std::numeric_limits<double>::infinity();
+  const Eigen::Vector2d q = other_position - position;
+  const Eigen::Vector2d c = speed * direction - other_velocity;
+  const double closing = q.dot(c);
+  if (closing <= 0.0) return kNever;
+  const double r = radius + other_radius;
+  const double gap = q.squaredNorm() - r * r;
+  double t = 0.0;
+  if (gap > 0.0) {
+    const double cc = c.squaredNorm();
+    const double discriminant = closing * closing - cc * gap;
+    if (discriminant < 0.0) return kNever;
+    t = gap / (closing + std::sqrt(discriminant));
+  }
+  if (normal != nullptr) {
+    const Eigen::Vector2d at_contact = q - c * t;
+    const double n = at_contact.norm();
+    *normal = n > 1e-12 ? Eigen::Vector2d(at_contact / n) : direction;
+  }
+  return speed * t;
 }
 
 }  // namespace sim

@@ -9,6 +9,7 @@
 #include <cstdint>
 #include <memory>
 #include <random>
+#include <utility>
 #include <vector>
 
 #include "Eigen/Core"
@@ -84,6 +85,22 @@ struct SocialForceParams {
   // Scales the robot's interaction force for people who react to it.
   double robot_factor = 1.0;
   double goal_tolerance = 0.3;  // m, a waypoint counts as reached
+  // Bodies (Helbing, Farkas & Vicsek 2000): where two bodies overlap by
+  // g = r_i + r_j - d_ij > 0, a body force k g n_ij and a sliding friction
+  // kappa g (dv_ji . t_ij) t_ij, between people, people and walls, and
+  // people and the robot (which is not pushed).  The published constants.
+  bool bodies = true;
+  double body_stiffness = 1.2e5;  // k, kg/s^2
+  double body_friction = 2.4e5;   // kappa, kg/(m s)
+  double mass = 80.0;             // kg
+  // Slowing for bodies ahead (Moussaid, Helbing & Theraulaz 2011): when a
+  // body (a person, or the robot for those who see it) would be touched
+  // sooner than collision_time at the velocity the forces ask for (the body
+  // keeping its velocity), the approach to it is slowed to d_h /
+  // collision_time, d_h the distance walked before touching it; the
+  // velocity along its side is kept, so the walker slides past.
+  bool slow_for_bodies = true;
+  double collision_time = 0.5;  // s, their tau
   // Route planning around static obstacles (see RoutePlanner).
   bool plan_routes = true;
   double route_resolution = 0.1;  // m per cell
@@ -140,6 +157,16 @@ class Crowd {
                               const Eigen::Vector2d& other_position,
                               const Eigen::Vector2d& other_velocity,
                               double other_radius) const;
+  // The target velocity `wanted` of person i with its approach to the bodies
+  // ahead slowed to leave collision_time before touching them.
+  Eigen::Vector2d SlowForBodies(int i, const Eigen::Vector2d& wanted,
+                                const RobotAgent* robot) const;
+  // Moves everyone by dt under forces_ (plus the body forces where bodies
+  // touch), the robot moving at its velocity.
+  void Integrate(double dt, const RobotAgent* robot);
+  // Adds the body forces at the current positions to accelerations_.
+  void AddBodyForces(const RobotAgent* robot, double robot_shift,
+                     double substep);
 
   const World* world_;
   std::vector<PersonSpec> specs_;
@@ -152,7 +179,26 @@ class Crowd {
   // Per-step scratch, kept to avoid allocations.
   std::vector<Eigen::Vector2d> forces_;
   std::vector<Eigen::Vector2d> closest_;
+  std::vector<Eigen::Vector2d> accelerations_;
+  // Pairs (and people near walls or the robot) that may touch within the
+  // step, found at its start.
+  std::vector<std::pair<int, int>> contact_pairs_;
+  std::vector<int> near_walls_;
+  std::vector<int> near_robot_;
 };
+
+// Distance a body of radius `radius` at `position` walks along the unit
+// `direction` at `speed` before it touches a body of `other_radius` at
+// `other_position` that keeps `other_velocity`: the free distance of
+// Moussaid et al. 2011.  +infinity when they never touch; 0 when they
+// overlap already and are closing.  `normal` (optional) receives the unit
+// vector from the one to the other at the contact.
+double DistanceToContact(const Eigen::Vector2d& position,
+                         const Eigen::Vector2d& direction, double speed,
+                         double radius, const Eigen::Vector2d& other_position,
+                         const Eigen::Vector2d& other_velocity,
+                         double other_radius,
+                         Eigen::Vector2d* normal = nullptr);
 
 // Force on a person at `position` with velocity `velocity` from another at
 // distance `distance` along e (unit, from self to other), relative velocity

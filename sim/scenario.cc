@@ -84,7 +84,8 @@ void ParseSocialForce(const YamlMap& map, SocialForceParams* p) {
                  "desired_speed_min", "desired_speed_max", "noise_std",
                  "group_strength", "react_to_robot", "robot_factor",
                  "goal_tolerance", "plan_routes", "route_resolution",
-                 "route_clearance"});
+                 "route_clearance", "bodies", "body_stiffness", "body_friction",
+                 "mass", "slow_for_bodies", "collision_time"});
   p->tau = map.GetDouble("tau", p->tau, 1e-3, 100.0);
   p->strength = map.GetDouble("strength", p->strength, 0.0, 1e3);
   p->lambda = map.GetDouble("lambda", p->lambda, 0.0, 100.0);
@@ -115,6 +116,12 @@ void ParseSocialForce(const YamlMap& map, SocialForceParams* p) {
   p->plan_routes = map.GetBool("plan_routes", p->plan_routes);
   p->route_resolution = map.GetDouble("route_resolution", p->route_resolution, 0.01, 1.0);
   p->route_clearance = map.GetDouble("route_clearance", p->route_clearance, 0.0, 5.0);
+  p->bodies = map.GetBool("bodies", p->bodies);
+  p->body_stiffness = map.GetDouble("body_stiffness", p->body_stiffness, 0.0, 1e7);
+  p->body_friction = map.GetDouble("body_friction", p->body_friction, 0.0, 1e7);
+  p->mass = map.GetDouble("mass", p->mass, 1.0, 1e3);
+  p->slow_for_bodies = map.GetBool("slow_for_bodies", p->slow_for_bodies);
+  p->collision_time = map.GetDouble("collision_time", p->collision_time, 1e-3, 10.0);
 }
 
 PersonSpec ParsePerson(const YamlMap& map, int index) {
@@ -409,7 +416,8 @@ Scenario ParseScenario(const YAML::Node& root, const std::string& source,
                        const std::string& base_dir) {
   const YamlMap map(root, source);
   map.CheckKeys({"simulation", "world", "world_file", "robot", "social_force",
-                 "people", "crowd", "lidar", "camera", "perception"});
+                 "robot_visible_to_people", "people", "crowd", "lidar",
+                 "camera", "perception"});
   Scenario s;
   s.source = source;
   if (map.Has("simulation")) ParseSimulation(map.GetMap("simulation"), &s.simulation);
@@ -423,6 +431,17 @@ Scenario ParseScenario(const YAML::Node& root, const std::string& source,
   if (map.Has("robot")) ParseRobot(map.GetMap("robot"), &s);
   s.robot.dt = s.simulation.dt;
   if (map.Has("social_force")) ParseSocialForce(map.GetMap("social_force"), &s.social_force);
+  // The default for people without their own react_to_robot, in every
+  // people model; social_force.react_to_robot is the older name of it.
+  if (map.Has("robot_visible_to_people")) {
+    const bool visible = map.GetBool("robot_visible_to_people");
+    if (map.Has("social_force") && map.GetMap("social_force").Has("react_to_robot") &&
+        s.social_force.react_to_robot != visible) {
+      map.Fail("robot_visible_to_people",
+               "disagrees with social_force.react_to_robot, its other name; give one");
+    }
+    s.social_force.react_to_robot = visible;
+  }
   if (map.Has("people")) {
     const std::vector<YamlMap> people = map.GetMapSequence("people");
     for (size_t i = 0; i < people.size(); ++i) {

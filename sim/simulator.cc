@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <limits>
 
 #include "glog/logging.h"
 #include "pcl/point_cloud.h"
@@ -55,6 +56,8 @@ Simulator::Simulator(Scenario scenario)
 
   const std::vector<Person>& people = crowd_->people();
   in_contact_.assign(people.size(), 0);
+  contact_end_.assign(people.size(), -std::numeric_limits<double>::infinity());
+  SaveVelocities();
   for (const Person& p : people) {
     log_.person_ids.push_back(p.id);
     log_.person_radii.push_back(p.radius);
@@ -189,6 +192,15 @@ void Simulator::Record() {
   }
 }
 
+void Simulator::SaveVelocities() {
+  const std::vector<Person>& people = crowd_->people();
+  pre_step_velocities_.resize(people.size());
+  for (size_t i = 0; i < people.size(); ++i) {
+    pre_step_velocities_[i] = people[i].velocity;
+  }
+  pre_step_robot_velocity_ = robot_.state().velocity();
+}
+
 void Simulator::CheckCollisions() {
   const RobotState& r = robot_.state();
   const Eigen::Vector2d rp = r.position();
@@ -200,20 +212,22 @@ void Simulator::CheckCollisions() {
     const Eigen::Vector2d diff = p.position - rp;
     const double d = diff.norm();
     const bool contact = d < rr + p.radius;
-    if (contact && !in_contact_[i]) {
+    if (contact && !in_contact_[i] &&
+        time_ - contact_end_[i] > kContactMergeTime) {
       Collision c;
       c.time = time_;
       c.person_id = p.id;
       const Eigen::Vector2d n =
           d > 1e-9 ? Eigen::Vector2d(diff / d) : Eigen::Vector2d(1.0, 0.0);
-      // Who moved into whom: the faster approach along the line of centres.
-      c.robot_approach_speed = rv.dot(n);
-      c.person_approach_speed = -p.velocity.dot(n);
-      c.fault = c.robot_approach_speed >= c.person_approach_speed
-                    ? Collision::Fault::kRobotOnPerson
-                    : Collision::Fault::kPersonOnRobot;
+      // The velocities from before the step: the body force of the contact
+      // itself has already pushed the person within it.
+      c.robot_approach_speed = pre_step_robot_velocity_.dot(n);
+      c.person_approach_speed = -pre_step_velocities_[i].dot(n);
+      c.fault = ClassifyPersonContact(c.robot_approach_speed,
+                                      c.person_approach_speed);
       log_.collisions.push_back(c);
     }
+    if (!contact && in_contact_[i]) contact_end_[i] = time_;
     in_contact_[i] = contact;
   }
   double d = 0.0;
@@ -241,6 +255,7 @@ void Simulator::Step(double cmd_v, double cmd_omega) {
     agent.position = r.position();
     agent.velocity = r.velocity();
     agent.radius = scenario_.robot.radius;
+    SaveVelocities();
     auto start = Clock::now();
     crowd_->Step(time_, sim.dt, &agent);
     timings_.people += Seconds(start);

@@ -87,6 +87,7 @@ class Simulator {
   void Record();
   void CheckCollisions();
   void UpdateBodies();
+  void SaveVelocities();
 
   Scenario scenario_;
   Robot robot_;
@@ -109,6 +110,9 @@ class Simulator {
   std::vector<Body> bodies_;
   std::vector<TruthPerson> truth_;
   std::vector<char> in_contact_;  // per person
+  std::vector<double> contact_end_;  // per person, s; -inf: never touched
+  std::vector<Eigen::Vector2d> pre_step_velocities_;
+  Eigen::Vector2d pre_step_robot_velocity_ = Eigen::Vector2d::Zero();
   bool world_contact_ = false;
   EpisodeLog log_;
   SimulatorTimings timings_;

@@ -160,6 +160,8 @@ double LateralDeviation(bool react) {
   World world;
   SocialForceParams params;
   params.noise_std = 0.0;
+  // Steering alone: a body that ignores the robot is still pushed off it.
+  params.bodies = false;
   PersonSpec p = Walker(1, {-4, 0}, {4, 0});
   p.react_to_robot = react ? 1 : 0;
   Crowd crowd(&world, {p}, params, 1, 2);
@@ -237,6 +239,146 @@ TEST(SocialForceTest, WallRepulsionKeepsPeopleOffAWallAlongTheirPath) {
   }
   EXPECT_GT(closest, 0.3);  // the radius
   EXPECT_TRUE(crowd.people()[0].arrived);
+}
+
+}  // namespace
+}  // namespace sim
+}  // namespace mpteb
+
+namespace mpteb {
+namespace sim {
+namespace {
+
+// A walker overtaking a person who stands in the middle of a 2 m corridor
+// (walls at y = +-1, no robot): the closest centre distance, and whether
+// the walker got past within 30 s.
+double Overtake(const SocialForceParams& params, uint64_t behaviour_seed,
+                bool* passed, double width = 2.0) {
+  World world;
+  world.AddObstacle(Obstacle::Segment(-12, -0.5 * width, 12, -0.5 * width));
+  world.AddObstacle(Obstacle::Segment(-12, 0.5 * width, 12, 0.5 * width));
+  PersonSpec standing;
+  standing.id = 1;
+  standing.start = Eigen::Vector2d(0.0, 0.0);
+  Crowd crowd(&world, {standing, Walker(2, {-6.0, 0.0}, {8.0, 0.0}, 1.3)},
+              params, 1, behaviour_seed);
+  double closest = std::numeric_limits<double>::infinity();
+  *passed = false;
+  for (int k = 0; k < 600; ++k) {
+    crowd.Step(k * 0.05, 0.05, nullptr);
+    const std::vector<Person>& p = crowd.people();
+    closest = std::min(closest, (p[0].position - p[1].position).norm());
+    if (p[1].position.x() > p[0].position.x() + 1.0) *passed = true;
+  }
+  return closest;
+}
+
+TEST(BodiesTest, OvertakingAStandingPersonInANarrowCorridorKeepsBodiesApart) {
+  const double touch = 0.3 + 0.3;
+  for (uint64_t seed = 1; seed <= 5; ++seed) {
+    SCOPED_TRACE(seed);
+    // 2 m leaves 0.7 m beside the standing person for a 0.6 m body: the
+    // walker waits behind instead of walking into it.
+    bool passed = false;
+    EXPECT_GE(Overtake(SocialForceParams(), seed, &passed), touch - 0.05);
+    // The model without bodies, kept for old results, walks through.
+    SocialForceParams plain;
+    plain.bodies = false;
+    plain.slow_for_bodies = false;
+    EXPECT_LT(Overtake(plain, seed, &passed), touch - 0.05);
+    // With room to pass, the walker gets by without touching.
+    EXPECT_GE(Overtake(SocialForceParams(), seed, &passed, 3.0), touch);
+    EXPECT_TRUE(passed);
+  }
+}
+
+}  // namespace
+}  // namespace sim
+}  // namespace mpteb
+
+namespace mpteb {
+namespace sim {
+namespace {
+
+TEST(BodiesTest, DistanceToContactIsTheWalkBeforeTouching) {
+  const Eigen::Vector2d origin(0.0, 0.0);
+  const Eigen::Vector2d x(1.0, 0.0);
+  const Eigen::Vector2d still(0.0, 0.0);
+  // A standing body 2 m ahead: touch after 2 - 0.6 m.
+  EXPECT_NEAR(DistanceToContact(origin, x, 1.0, 0.3, {2.0, 0.0}, still, 0.3),
+              1.4, 1e-12);
+  // Coming toward at 1 m/s: closing at 2 m/s, 0.7 s, 0.7 m walked.
+  EXPECT_NEAR(DistanceToContact(origin, x, 1.0, 0.3, {2.0, 0.0}, {-1.0, 0.0}, 0.3),
+              0.7, 1e-12);
+  // Off to the side by 0.4 m: touch where the lateral gap is 0.6 m,
+  // sqrt(0.6^2 - 0.4^2) short of its centre.
+  EXPECT_NEAR(DistanceToContact(origin, x, 1.0, 0.3, {2.0, 0.4}, still, 0.3),
+              2.0 - std::sqrt(0.36 - 0.16), 1e-12);
+  // Passing 0.7 m to the side, walking away, or faster ahead: never.
+  EXPECT_TRUE(std::isinf(DistanceToContact(origin, x, 1.0, 0.3, {2.0, 0.7}, still, 0.3)));
+  EXPECT_TRUE(std::isinf(DistanceToContact(origin, x, 1.0, 0.3, {-2.0, 0.0}, still, 0.3)));
+  EXPECT_TRUE(std::isinf(DistanceToContact(origin, x, 1.0, 0.3, {2.0, 0.0}, {1.5, 0.0}, 0.3)));
+  // Overlapping: 0 when closing, never when parting.
+  EXPECT_EQ(DistanceToContact(origin, x, 1.0, 0.3, {0.5, 0.0}, still, 0.3), 0.0);
+  EXPECT_TRUE(std::isinf(DistanceToContact(origin, -x, 1.0, 0.3, {0.5, 0.0}, still, 0.3)));
+  // Degenerate: no speed, same place.
+  EXPECT_TRUE(std::isinf(DistanceToContact(origin, x, 0.0, 0.3, {2.0, 0.0}, still, 0.3)));
+  EXPECT_FALSE(std::isnan(DistanceToContact(origin, x, 1.0, 0.3, origin, still, 0.3)));
+}
+
+TEST(BodiesTest, OverlappingPeoplePushApartEquallyAndOpposite) {
+  World world;
+  SocialForceParams params;
+  params.noise_std = 0.0;
+  params.strength = 0.0;  // the body force alone
+  PersonSpec a;
+  a.id = 1;
+  a.start = Eigen::Vector2d(0.0, 0.0);
+  a.desired_speed = 1.3;  // the same speed cap for both
+  PersonSpec b = a;
+  b.id = 2;
+  b.start = Eigen::Vector2d(0.5, 0.0);  // 0.1 m overlap
+  Crowd crowd(&world, {a, b}, params, 1, 2);
+  crowd.Step(0.0, 0.05, nullptr);
+  const std::vector<Person>& p = crowd.people();
+  EXPECT_LT(p[0].velocity.x(), -0.1);
+  EXPECT_NEAR(p[0].velocity.x(), -p[1].velocity.x(), 1e-12);
+  EXPECT_NEAR(p[0].velocity.y(), 0.0, 1e-12);
+  for (int k = 1; k < 40; ++k) crowd.Step(k * 0.05, 0.05, nullptr);
+  EXPECT_GE((p[0].position - p[1].position).norm(), 0.6);
+  EXPECT_NEAR(p[0].position.x() + p[1].position.x(), 0.5, 1e-9);
+  // Without bodies nothing pushes them apart.
+  params.bodies = false;
+  Crowd plain(&world, {a, b}, params, 1, 2);
+  plain.Step(0.0, 0.05, nullptr);
+  EXPECT_EQ(plain.people()[0].velocity, Eigen::Vector2d::Zero());
+}
+
+// A person who ignores the robot walks into it standing still: the robot's
+// body stops it (the robot is not pushed: its state is not the crowd's).
+TEST(BodiesTest, APersonIgnoringTheRobotIsStoppedByItsBody) {
+  World world;
+  SocialForceParams params;
+  params.noise_std = 0.0;
+  PersonSpec p = Walker(1, {-4.0, 0.0}, {4.0, 0.0}, 1.3);
+  p.react_to_robot = 0;
+  RobotAgent robot;
+  robot.radius = 0.2;
+  for (bool bodies : {true, false}) {
+    params.bodies = bodies;
+    Crowd crowd(&world, {p}, params, 1, 2);
+    double closest = std::numeric_limits<double>::infinity();
+    for (int k = 0; k < 200; ++k) {
+      crowd.Step(k * 0.05, 0.05, &robot);
+      closest = std::min(closest, crowd.people()[0].position.norm());
+    }
+    if (bodies) {
+      EXPECT_GE(closest, 0.5 - 0.05);
+      EXPECT_LT(crowd.people()[0].position.x(), 0.0);  // held behind it
+    } else {
+      EXPECT_LT(closest, 0.1);  // straight through
+    }
+  }
 }
 
 }  // namespace

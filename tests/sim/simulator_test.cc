@@ -34,6 +34,8 @@ TEST(SimulatorTest, RobotDrivingIntoAStandingPersonIsRobotOnPerson) {
   Scenario s = Bare();
   s.people = {Standing(4, 2.0, 0.0)};
   Simulator sim(std::move(s));
+  // The robot pushes the person ahead for 4 s, the body force bouncing it
+  // off and on: one collision.
   for (int k = 0; k < 80; ++k) sim.Step(0.5, 0.0);
   ASSERT_EQ(sim.log().collisions.size(), 1u);
   const Collision& c = sim.log().collisions[0];
@@ -68,6 +70,16 @@ TEST(SimulatorTest, PersonWalkingIntoAStandingRobotIsPersonOnRobot) {
   const EpisodeMetrics m = sim.Metrics();
   EXPECT_EQ(m.collisions_person_on_robot, 1);
   EXPECT_EQ(m.collisions_robot_on_person, 0);
+}
+
+TEST(SimulatorTest, ARobotStandingStillIsNeverAtFault) {
+  using Fault = Collision::Fault;
+  EXPECT_EQ(ClassifyPersonContact(0.0, 0.0), Fault::kPersonOnRobot);
+  // Pushed into a robot that stands or turns on the spot.
+  EXPECT_EQ(ClassifyPersonContact(0.005, -0.2), Fault::kPersonOnRobot);
+  EXPECT_EQ(ClassifyPersonContact(0.5, 0.3), Fault::kRobotOnPerson);
+  EXPECT_EQ(ClassifyPersonContact(0.3, 0.5), Fault::kPersonOnRobot);
+  EXPECT_EQ(ClassifyPersonContact(0.5, 0.5), Fault::kRobotOnPerson);  // tie
 }
 
 TEST(SimulatorTest, BothMovingTheFasterIsAtFault) {
@@ -251,6 +263,54 @@ TEST(SimulatorTest, ClosingADoorMakesPeopleReplan) {
   EXPECT_GT(farthest, 5.0);
   for (int k = 0; k < 30; ++k) sim.Step(0.0, 0.0);
   EXPECT_LT(sim.people()[0].position.x(), -0.3);  // did not walk through
+}
+
+// Three people coming through a 1.0 m gap in a wall (x = 0, y in
+// [-0.5, 0.5]) past a robot standing still just beside its exit, on their
+// way to a goal the robot stands in front of: the people-robot closest
+// centre distance over the episode.  Everyone must get through.
+double GapPastStandingRobot(const SocialForceParams& people, uint64_t seed,
+                            double goal_y) {
+  Scenario s = Bare();
+  s.social_force = people;
+  s.simulation.behaviour_seed = seed;
+  s.simulation.population_seed = seed + 100;
+  s.world.AddObstacle(Obstacle::Segment(0.0, -4.0, 0.0, -0.5));
+  s.world.AddObstacle(Obstacle::Segment(0.0, 0.5, 0.0, 4.0));
+  s.robot_start.x = 0.45;
+  s.robot_start.y = -0.5;
+  s.robot.radius = 0.2;
+  const double starts[3][2] = {{-3.0, -0.3}, {-4.2, 0.2}, {-5.4, -0.1}};
+  for (int i = 0; i < 3; ++i) {
+    PersonSpec p;
+    p.id = i + 1;
+    p.start = Eigen::Vector2d(starts[i][0], starts[i][1]);
+    p.waypoints = {Eigen::Vector2d(4.0, goal_y)};
+    p.desired_speed = 1.3;
+    s.people.push_back(p);
+  }
+  s.simulation.duration = 15.0;
+  ValidateScenario(s);
+  Simulator sim(std::move(s));
+  while (!sim.done()) sim.Step(0.0, 0.0);
+  const EpisodeMetrics m = sim.Metrics();
+  EXPECT_EQ(m.collisions_robot_on_person, 0);  // it stood still
+  for (const Person& p : sim.people()) EXPECT_GT(p.position.x(), 2.0) << p.id;
+  return m.min_distance_centre;
+}
+
+TEST(SimulatorTest, PeopleThroughAGapNeverTouchARobotStandingBesideIt) {
+  SocialForceParams plain;
+  plain.bodies = false;
+  plain.slow_for_bodies = false;
+  for (const double goal_y : {-0.6, -1.2}) {
+    for (uint64_t seed = 1; seed <= 5; ++seed) {
+      SCOPED_TRACE(testing::Message() << "goal y " << goal_y << " seed " << seed);
+      EXPECT_GE(GapPastStandingRobot(SocialForceParams(), seed, goal_y), 0.3 + 0.2);
+      // The model without bodies, kept for old results, brushes it.
+      EXPECT_LT(GapPastStandingRobot(plain, seed, goal_y), 0.3 + 0.2);
+    }
+  }
 }
 
 }  // namespace
