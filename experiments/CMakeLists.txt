@@ -30,7 +30,7 @@ endif()
 
 # The tool and the benchmarks link every layer that is built.
 set(MPTEB_ALL_LIBS "")
-foreach(lib episode experiments_lib planners sim predictors edges vertices framework)
+foreach(lib episode experiments_lib planners sim predictors edges vertices agents framework)
   if(TARGET mpteb::${lib})
     list(APPEND MPTEB_ALL_LIBS mpteb::${lib})
   endif()
