@@ -337,16 +337,25 @@ TEST(OrcaVelocity, TwentyAgentsOnACircleOfTwoMetresDoNotOverlap) {
 // 5. Walls and boxes.
 
 TEST(OrcaVelocity, PassesAStandingPersonInACorridor) {
+  // 2 m wide.  Near the middle, and near a wall: the walker keeps 0.1 m
+  // from the lower wall and the person stands 0.35 m above it, so the
+  // walker's way past (the side it would take in the open) is along that
+  // wall, which must hold it while the person steps aside.
   const Obstacles walls = {Obstacle::Segment(-6.0, -1.0, 6.0, -1.0),
                            Obstacle::Segment(6.0, 1.0, -6.0, 1.0)};
-  std::vector<Walker> walkers = {
-      MakeWalker(Vector2d(-4.0, 0.0), Vector2d(4.0, 0.0)),
-      Standing(Vector2d(0.0, 0.0), /*reciprocal=*/true)};
-  const RunStats stats = Simulate(&walkers, walls, 600);
-  EXPECT_TRUE(stats.all_finite);
-  EXPECT_GE(stats.min_pair_clearance, -0.05);
-  EXPECT_GE(stats.min_wall_clearance, -0.01);
-  EXPECT_GT(stats.steps_to_arrive, 0);
+  struct Case {
+    Vector2d start, goal, person;
+  };
+  for (const Case& c : {Case{{-4.0, 0.0}, {4.0, 0.0}, {0.0, 0.1}},
+                        Case{{-4.0, -0.6}, {4.0, -0.65}, {0.0, -0.35}}}) {
+    std::vector<Walker> walkers = {MakeWalker(c.start, c.goal),
+                                   Standing(c.person, /*reciprocal=*/true)};
+    const RunStats stats = Simulate(&walkers, walls, 600);
+    EXPECT_TRUE(stats.all_finite);
+    EXPECT_GE(stats.min_pair_clearance, -0.05) << c.person.transpose();
+    EXPECT_GE(stats.min_wall_clearance, -0.01) << c.person.transpose();
+    EXPECT_GT(stats.steps_to_arrive, 0) << c.person.transpose();
+  }
 }
 
 TEST(OrcaVelocity, WalksAroundABoxCornerEitherOrientation) {
@@ -631,6 +640,33 @@ TEST(OrcaVelocity, UsesTheNearestMaxNeighbors) {
   const Vector2d two = OrcaVelocity(self, self.velocity, 1.0, {far, near}, none,
                                     params, kDt, nullptr);
   EXPECT_GT((two - only_near).norm(), 1e-3);
+}
+
+TEST(OrcaVelocity, ChecksProgrammerErrors) {
+  const OrcaObstacles none;
+  OrcaAgent self;
+  OrcaAgent bad = self;
+  bad.radius = -0.1;
+  EXPECT_DEATH(OrcaVelocity(bad, Vector2d::Zero(), 1.0, {}, none, OrcaParams(),
+                            kDt, nullptr),
+               "radius");
+  EXPECT_DEATH(OrcaVelocity(self, Vector2d::Zero(), 1.0, {bad}, none,
+                            OrcaParams(), kDt, nullptr),
+               "radius");
+  EXPECT_DEATH(OrcaVelocity(self, Vector2d::Zero(), 1.0, {}, none, OrcaParams(),
+                            0.0, nullptr),
+               "dt");
+  EXPECT_DEATH(OrcaVelocity(self, Vector2d::Zero(), -1.0, {}, none,
+                            OrcaParams(), kDt, nullptr),
+               "max_speed");
+  OrcaParams params;
+  params.time_horizon = 0.0;
+  EXPECT_DEATH(
+      OrcaVelocity(self, Vector2d::Zero(), 1.0, {}, none, params, kDt, nullptr),
+      "time_horizon");
+  EXPECT_DEATH(OrcaVelocity(self, Vector2d(NAN, 0.0), 1.0, {}, none,
+                            OrcaParams(), kDt, nullptr),
+               "preferred_velocity");
 }
 
 // 7. Determinism.
