@@ -131,7 +131,7 @@ class CrowdOracle {
     const int now_step = log.num_steps() - 1;
     std::map<int, std::vector<Eigen::Vector2d>> futures;
     if (exact_) {
-      sim::Crowd crowd(&sim_->world(), sc.people, sc.social_force,
+      sim::Crowd crowd(&sim_->world(), sc.people, sim::PeopleOptionsOf(sc),
                        sc.simulation.population_seed,
                        sc.simulation.behaviour_seed);
       auto agent_of = [&sc](const sim::RobotState& r) {

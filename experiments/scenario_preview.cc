@@ -131,8 +131,8 @@ int Run(const std::string& in, const std::string& out, double seconds) {
   const Scenario s = LoadScenario(in);
 
   // People only: the scripted routes without reactions to a robot.
-  Crowd crowd(&s.world, s.people, s.social_force, s.simulation.population_seed,
-              s.simulation.behaviour_seed);
+  Crowd crowd(&s.world, s.people, PeopleOptionsOf(s),
+              s.simulation.population_seed, s.simulation.behaviour_seed);
   const double dt = s.simulation.dt;
   const double horizon = std::min(seconds, s.simulation.duration);
   EpisodeLog log;

@@ -1,5 +1,6 @@
 # The simulator layer: world, robot, people, sensors, perception, metrics and
-# rendering.  Uses framework/ only (obstacle types, YAML helpers, geometry).
+# rendering.  Uses framework/ (obstacle types, YAML helpers, geometry) and
+# agents/ (ORCA people).
 # PCL is included by lidar.cc, lidar_detector.cc and simulator.cc only.
 mpteb_add_library(sim
   SOURCES
@@ -43,6 +44,7 @@ mpteb_add_library(sim
     yaml_helpers.h
   PUBLIC_DEPS
     mpteb::framework
+    mpteb::agents
     opencv_core
     # pcl::PointCloud<pcl::PointXYZ> is in the LiDAR's public interface.
     pcl_common

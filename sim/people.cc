@@ -15,6 +15,11 @@ double Cross(const Eigen::Vector2d& a, const Eigen::Vector2d& b) {
   return a.x() * b.y() - a.y() * b.x();
 }
 
+// ORCA people's preferred direction is turned this much to the right.
+constexpr double kKeepRight = 1e-3;  // rad
+const double kKeepRightCos = std::cos(kKeepRight);
+const double kKeepRightSin = std::sin(kKeepRight);
+
 }  // namespace
 
 // Where a person is going: the stops (start, then waypoints), the one
@@ -52,10 +57,27 @@ Eigen::Vector2d MoussaidForce(const SocialForceParams& params,
   return velocity_amount * t + angle_amount * left;
 }
 
+namespace {
+
+PeopleOptions SocialForceOnly(const SocialForceParams& params) {
+  PeopleOptions options;
+  options.social_force = params;
+  return options;
+}
+
+}  // namespace
+
 Crowd::Crowd(const World* world, std::vector<PersonSpec> specs,
              const SocialForceParams& params, uint64_t population_seed,
              uint64_t behaviour_seed)
-    : world_(world), specs_(std::move(specs)), params_(params),
+    : Crowd(world, std::move(specs), SocialForceOnly(params), population_seed,
+            behaviour_seed) {}
+
+Crowd::Crowd(const World* world, std::vector<PersonSpec> specs,
+             const PeopleOptions& options, uint64_t population_seed,
+             uint64_t behaviour_seed)
+    : world_(world), specs_(std::move(specs)), params_(options.social_force),
+      model_(options.model), orca_(options.orca),
       behaviour_rng_(behaviour_seed) {
   CHECK(world_ != nullptr);
   CHECK_GT(params_.tau, 0.0);
@@ -81,7 +103,9 @@ Crowd::Crowd(const World* world, std::vector<PersonSpec> specs,
     const double sampled = std::clamp(speed(population_rng),
                                       params_.desired_speed_min,
                                       params_.desired_speed_max);
-    p.desired_speed = s.desired_speed >= 0.0 ? s.desired_speed : sampled;
+    const double fallback =
+        model_ == PeopleModel::kOrca ? orca_.preferred_speed : sampled;
+    p.desired_speed = s.desired_speed >= 0.0 ? s.desired_speed : fallback;
     Navigation& nav = navigation_[i];
     nav.stops.push_back(s.start);
     for (const Eigen::Vector2d& w : s.waypoints) nav.stops.push_back(w);
@@ -113,6 +137,9 @@ Crowd::Crowd(const World* world, std::vector<PersonSpec> specs,
     StartLeg(static_cast<int>(i));
   }
   forces_.resize(people_.size());
+  if (model_ == PeopleModel::kOrca) {
+    orca_obstacles_ = std::make_unique<agents::OrcaObstacles>(world_->obstacles());
+  }
 }
 
 Crowd::~Crowd() = default;
@@ -131,6 +158,9 @@ void Crowd::StartLeg(int i) {
 }
 
 void Crowd::Replan() {
+  if (model_ == PeopleModel::kOrca) {
+    orca_obstacles_ = std::make_unique<agents::OrcaObstacles>(world_->obstacles());
+  }
   if (planner_ != nullptr) {
     // Doors change the grid; rebuild it over the same area.
     Bounds bounds = world_->bounds();
@@ -230,6 +260,10 @@ Eigen::Vector2d Crowd::Interaction(const Person& self,
 
 void Crowd::Step(double t, double dt, const RobotAgent* robot) {
   CHECK_GT(dt, 0.0);
+  if (model_ == PeopleModel::kOrca) {
+    StepOrca(t, dt, robot);
+    return;
+  }
   const int n = static_cast<int>(people_.size());
   const bool slow = params_.slow_for_bodies;
   for (int i = 0; i < n; ++i) {
@@ -300,6 +334,55 @@ void Crowd::Step(double t, double dt, const RobotAgent* robot) {
     forces_[i] = f;
   }
   Integrate(dt, robot);
+}
+
+void Crowd::StepOrca(double t, double dt, const RobotAgent* robot) {
+  // CrowdNav gives ORCA each radius plus 0.01 m, so that rounding in dense
+  // crowds does not let bodies overlap.
+  constexpr double kRadiusMargin = 0.01;  // m
+  const int n = static_cast<int>(people_.size());
+  orca_agents_.resize(n);
+  for (int i = 0; i < n; ++i) {
+    orca_agents_[i].position = people_[i].position;
+    orca_agents_[i].velocity = people_[i].velocity;
+    orca_agents_[i].radius = people_[i].radius + kRadiusMargin;
+    orca_agents_[i].reciprocal = true;
+  }
+  orca_velocities_.resize(n);
+  for (int i = 0; i < n; ++i) {
+    Person& p = people_[i];
+    Eigen::Vector2d preferred = Eigen::Vector2d::Zero();
+    if (!p.arrived && t >= specs_[i].start_time) {
+      // ORCA cannot choose a side for two people exactly in line (both
+      // brake and stay); a slight turn to the right settles it the way
+      // people tend to (CrowdNav jitters its starts instead).
+      const Eigen::Vector2d d = DesiredDirection(i);
+      preferred = p.desired_speed *
+                  Eigen::Vector2d(kKeepRightCos * d.x() + kKeepRightSin * d.y(),
+                                  -kKeepRightSin * d.x() + kKeepRightCos * d.y());
+    }
+    orca_neighbours_.clear();
+    for (int j = 0; j < n; ++j) {
+      if (j != i) orca_neighbours_.push_back(orca_agents_[j]);
+    }
+    // The robot does not run ORCA, so people who see it take all of the
+    // avoidance (CrowdNav's people assume it takes half).
+    if (robot != nullptr && p.react_to_robot) {
+      agents::OrcaAgent r;
+      r.position = robot->position;
+      r.velocity = robot->velocity;
+      r.radius = robot->radius;
+      r.reciprocal = false;
+      orca_neighbours_.push_back(r);
+    }
+    orca_velocities_[i] = agents::OrcaVelocity(
+        orca_agents_[i], preferred, p.desired_speed, orca_neighbours_,
+        *orca_obstacles_, orca_.orca, dt, &orca_scratch_);
+  }
+  for (int i = 0; i < n; ++i) {
+    people_[i].velocity = orca_velocities_[i];
+    people_[i].position += orca_velocities_[i] * dt;
+  }
 }
 
 Eigen::Vector2d Crowd::SlowForBodies(int i, const Eigen::Vector2d& wanted,

@@ -13,6 +13,7 @@
 #include <vector>
 
 #include "Eigen/Core"
+#include "agents/orca.h"
 #include "sim/route_planner.h"
 #include "sim/world.h"
 
@@ -107,6 +108,26 @@ struct SocialForceParams {
   double route_clearance = 0.2;   // m beyond the person's radius
 };
 
+// How people steer.  Both models walk the same routes (SocialForceParams'
+// route and goal keys) and see the robot the same way (react_to_robot).
+enum class PeopleModel {
+  kSocialForce,  // SocialForceParams, with bodies
+  kOrca,         // ORCA, CrowdNav's human policy (agents/orca.h)
+};
+
+struct OrcaPeopleParams {
+  agents::OrcaParams orca;  // CrowdNav's defaults
+  // m/s, preferred and top speed of people without their own desired_speed
+  // (CrowdNav's v_pref).
+  double preferred_speed = 1.0;
+};
+
+struct PeopleOptions {
+  PeopleModel model = PeopleModel::kSocialForce;
+  SocialForceParams social_force;
+  OrcaPeopleParams orca;
+};
+
 struct Person {
   int id = 0;
   Eigen::Vector2d position = Eigen::Vector2d::Zero();
@@ -132,6 +153,10 @@ class Crowd {
   // `world` must outlive the crowd.  Desired speeds are drawn from
   // `population_seed`, behaviour noise from `behaviour_seed`.
   Crowd(const World* world, std::vector<PersonSpec> specs,
+        const PeopleOptions& options, uint64_t population_seed,
+        uint64_t behaviour_seed);
+  // The social force model.
+  Crowd(const World* world, std::vector<PersonSpec> specs,
         const SocialForceParams& params, uint64_t population_seed,
         uint64_t behaviour_seed);
   ~Crowd();
@@ -143,6 +168,7 @@ class Crowd {
   const std::vector<Person>& people() const { return people_; }
   const std::vector<PersonSpec>& specs() const { return specs_; }
   const SocialForceParams& params() const { return params_; }
+  PeopleModel model() const { return model_; }
 
   // Re-plans every route, e.g. after a door opened or closed.
   void Replan();
@@ -161,6 +187,8 @@ class Crowd {
   // ahead slowed to leave collision_time before touching them.
   Eigen::Vector2d SlowForBodies(int i, const Eigen::Vector2d& wanted,
                                 const RobotAgent* robot) const;
+  // ORCA: every velocity from the state at t, then everyone moves.
+  void StepOrca(double t, double dt, const RobotAgent* robot);
   // Moves everyone by dt under forces_ (plus the body forces where bodies
   // touch), the robot moving at its velocity.
   void Integrate(double dt, const RobotAgent* robot);
@@ -171,6 +199,8 @@ class Crowd {
   const World* world_;
   std::vector<PersonSpec> specs_;
   SocialForceParams params_;
+  PeopleModel model_ = PeopleModel::kSocialForce;
+  OrcaPeopleParams orca_;
   std::vector<Person> people_;
   std::vector<Navigation> navigation_;
   std::unique_ptr<RoutePlanner> planner_;
@@ -185,6 +215,13 @@ class Crowd {
   std::vector<std::pair<int, int>> contact_pairs_;
   std::vector<int> near_walls_;
   std::vector<int> near_robot_;
+  // ORCA: the walls as its obstacles (rebuilt when doors change), the
+  // people as agents, each one's neighbours, and the solver's buffers.
+  std::unique_ptr<agents::OrcaObstacles> orca_obstacles_;
+  std::vector<agents::OrcaAgent> orca_agents_;
+  std::vector<agents::OrcaAgent> orca_neighbours_;
+  agents::OrcaScratch orca_scratch_;
+  std::vector<Eigen::Vector2d> orca_velocities_;
 };
 
 // Distance a body of radius `radius` at `position` walks along the unit

@@ -124,6 +124,18 @@ void ParseSocialForce(const YamlMap& map, SocialForceParams* p) {
   p->collision_time = map.GetDouble("collision_time", p->collision_time, 1e-3, 10.0);
 }
 
+void ParseOrca(const YamlMap& map, OrcaPeopleParams* p) {
+  map.CheckKeys({"neighbor_dist", "max_neighbors", "time_horizon",
+                 "time_horizon_obst", "preferred_speed"});
+  agents::OrcaParams& o = p->orca;
+  o.neighbor_dist = map.GetDouble("neighbor_dist", o.neighbor_dist, 0.0, 1e3);
+  o.max_neighbors = map.GetInt("max_neighbors", o.max_neighbors, 0, 10000);
+  o.time_horizon = map.GetDouble("time_horizon", o.time_horizon, 1e-3, 1e3);
+  o.time_horizon_obst =
+      map.GetDouble("time_horizon_obst", o.time_horizon_obst, 1e-3, 1e3);
+  p->preferred_speed = map.GetDouble("preferred_speed", p->preferred_speed, 0.0, 10.0);
+}
+
 PersonSpec ParsePerson(const YamlMap& map, int index) {
   map.CheckKeys({"id", "start", "waypoints", "goal", "at_end", "desired_speed",
                  "radius", "height", "group", "react_to_robot", "start_time"});
@@ -416,8 +428,8 @@ Scenario ParseScenario(const YAML::Node& root, const std::string& source,
                        const std::string& base_dir) {
   const YamlMap map(root, source);
   map.CheckKeys({"simulation", "world", "world_file", "robot", "social_force",
-                 "robot_visible_to_people", "people", "crowd", "lidar",
-                 "camera", "perception"});
+                 "people_model", "orca", "robot_visible_to_people", "people",
+                 "crowd", "lidar", "camera", "perception"});
   Scenario s;
   s.source = source;
   if (map.Has("simulation")) ParseSimulation(map.GetMap("simulation"), &s.simulation);
@@ -430,7 +442,13 @@ Scenario ParseScenario(const YAML::Node& root, const std::string& source,
   }
   if (map.Has("robot")) ParseRobot(map.GetMap("robot"), &s);
   s.robot.dt = s.simulation.dt;
+  if (map.Has("people_model")) {
+    s.people_model = map.GetEnum("people_model", {"social_force", "orca"}) == "orca"
+                         ? PeopleModel::kOrca
+                         : PeopleModel::kSocialForce;
+  }
   if (map.Has("social_force")) ParseSocialForce(map.GetMap("social_force"), &s.social_force);
+  if (map.Has("orca")) ParseOrca(map.GetMap("orca"), &s.orca);
   // The default for people without their own react_to_robot, in every
   // people model; social_force.react_to_robot is the older name of it.
   if (map.Has("robot_visible_to_people")) {
@@ -457,6 +475,14 @@ Scenario ParseScenario(const YAML::Node& root, const std::string& source,
   if (map.Has("perception")) ParsePerception(map.GetMap("perception"), &s.perception);
   ValidateScenario(s);
   return s;
+}
+
+PeopleOptions PeopleOptionsOf(const Scenario& scenario) {
+  PeopleOptions options;
+  options.model = scenario.people_model;
+  options.social_force = scenario.social_force;
+  options.orca = scenario.orca;
+  return options;
 }
 
 Scenario LoadScenario(const std::string& path) {

@@ -43,11 +43,16 @@ struct Scenario {
   std::optional<Eigen::Vector2d> goal;
   double goal_tolerance = 0.2;  // m
   std::vector<PersonSpec> people;
+  PeopleModel people_model = PeopleModel::kSocialForce;
   SocialForceParams social_force;
+  OrcaPeopleParams orca;
   LidarOptions lidar;
   CameraOptions camera;
   PerceptionOptions perception;
 };
+
+// The people model and its parameters, for sim::Crowd.
+PeopleOptions PeopleOptionsOf(const Scenario& scenario);
 
 // Seeds for the three generators derived from one (SplitMix64).
 uint64_t DeriveSeed(uint64_t seed, uint64_t stream);

@@ -44,8 +44,8 @@ Simulator::Simulator(Scenario scenario)
   start.omega = 0.0;
   robot_ = Robot(scenario_.robot, start);
   crowd_ = std::make_unique<Crowd>(&scenario_.world, scenario_.people,
-                                   scenario_.social_force, sim.population_seed,
-                                   sim.behaviour_seed);
+                                   PeopleOptionsOf(scenario_),
+                                   sim.population_seed, sim.behaviour_seed);
   if (scenario_.lidar.enabled) lidar_ = std::make_unique<Lidar>(scenario_.lidar);
   if (scenario_.camera.enabled) {
     camera_ = std::make_unique<RgbdCamera>(scenario_.camera,

@@ -5,6 +5,7 @@
 #include <vector>
 
 #include "benchmark/benchmark.h"
+#include "experiments/experiment.h"
 #include "pcl/point_cloud.h"
 #include "pcl/point_types.h"
 #include "sim/camera.h"
@@ -15,6 +16,7 @@
 #include "sim/scenario.h"
 #include "sim/simulator.h"
 #include "sim/tracker.h"
+#include "yaml-cpp/yaml.h"
 
 namespace mpteb {
 namespace sim {
@@ -57,8 +59,9 @@ Scenario BenchScenario() {
 constexpr double kCmdV = 0.3;
 constexpr double kCmdOmega = 0.0;
 
-void BM_SimEpisode(benchmark::State& state) {
-  const Scenario scenario = BenchScenario();
+// One 30 s episode, sensors, detection and tracking as configured, the
+// robot at a fixed command, per-part counters.
+void RunEpisodes(benchmark::State& state, const Scenario& scenario) {
   SimulatorTimings sum;
   int episodes = 0;
   size_t tracks = 0;
@@ -88,9 +91,59 @@ void BM_SimEpisode(benchmark::State& state) {
   state.counters["tracks"] = static_cast<double>(tracks);
   // Simulated seconds per wall-clock second.
   state.counters["realtime_x"] = benchmark::Counter(
-      30.0 * episodes, benchmark::Counter::kIsRate);
+      scenario.simulation.duration * episodes, benchmark::Counter::kIsRate);
+}
+
+// experiments/scenarios/crowd_20.yaml for 30 s: 20 people with bodies in a
+// 14 m x 10 m hall, LiDAR and camera with fusion and tracking.
+void BM_SimEpisode(benchmark::State& state) {
+  Scenario scenario =
+      LoadScenario(DefaultScenarioDirectory() + "/crowd_20.yaml");
+  scenario.simulation.duration = 30.0;
+  RunEpisodes(state, scenario);
 }
 BENCHMARK(BM_SimEpisode)->Unit(benchmark::kMillisecond)->UseRealTime();
+
+// The 5-people hall above (BM_SimEpisode's scene before 2026-12-22).
+void BM_SimEpisodeHall(benchmark::State& state) {
+  RunEpisodes(state, BenchScenario());
+}
+BENCHMARK(BM_SimEpisodeHall)->Unit(benchmark::kMillisecond)->UseRealTime();
+
+// One integration step (dt 0.05 s) of n people (the argument) walking loops
+// at random in the bench hall, with the robot standing in its middle, after
+// 10 s of walking so that they meet.
+void BM_SimPeopleStep(benchmark::State& state, const char* model) {
+  YAML::Node root = YAML::Load(
+      "world:\n"
+      "  walls: [{points: [[-1, -5], [13, -5], [13, 5], [-1, 5]], closed: true}]\n"
+      "  boxes: [{min: [4, 2], max: [5, 3]}]\n"
+      "  circles: [{center: [7, 2.5], radius: 0.3}]\n"
+      "robot: {start: [6, -1, 0]}\n"
+      "simulation: {seed: 7}\n"
+      "crowd: {area: [-0.5, -4.5, 12.5, 4.5], waypoints: 3}\n");
+  root["crowd"]["count"] = static_cast<int>(state.range(0));
+  root["people_model"] = model;
+  const Scenario s = ParseScenario(root, "bench", ".");
+  Crowd people(&s.world, s.people, PeopleOptionsOf(s),
+               s.simulation.population_seed, s.simulation.behaviour_seed);
+  RobotAgent robot;
+  robot.position = Eigen::Vector2d(6.0, -1.0);
+  double t = 0.0;
+  for (int k = 0; k < 200; ++k, t += 0.05) people.Step(t, 0.05, &robot);
+  for (auto _ : state) {
+    people.Step(t, 0.05, &robot);
+    t += 0.05;
+  }
+}
+BENCHMARK_CAPTURE(BM_SimPeopleStep, social_force, "social_force")
+    ->Arg(20)
+    ->Arg(50)
+    ->Unit(benchmark::kMicrosecond);
+BENCHMARK_CAPTURE(BM_SimPeopleStep, orca, "orca")
+    ->Arg(20)
+    ->Arg(50)
+    ->Unit(benchmark::kMicrosecond);
 
 // The people's bodies half-way through the bench episode.
 std::vector<Body> BenchBodies(Eigen::Vector3d* robot_pose) {

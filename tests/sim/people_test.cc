@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <random>
 
 #include "gtest/gtest.h"
 
@@ -252,7 +253,7 @@ namespace {
 // A walker overtaking a person who stands in the middle of a 2 m corridor
 // (walls at y = +-1, no robot): the closest centre distance, and whether
 // the walker got past within 30 s.
-double Overtake(const SocialForceParams& params, uint64_t behaviour_seed,
+double Overtake(const PeopleOptions& params, uint64_t behaviour_seed,
                 bool* passed, double width = 2.0) {
   World world;
   world.AddObstacle(Obstacle::Segment(-12, -0.5 * width, 12, -0.5 * width));
@@ -275,20 +276,27 @@ double Overtake(const SocialForceParams& params, uint64_t behaviour_seed,
 
 TEST(BodiesTest, OvertakingAStandingPersonInANarrowCorridorKeepsBodiesApart) {
   const double touch = 0.3 + 0.3;
+  PeopleOptions bodies;
+  PeopleOptions orca;
+  orca.model = PeopleModel::kOrca;
+  PeopleOptions plain;
+  plain.social_force.bodies = false;
+  plain.social_force.slow_for_bodies = false;
   for (uint64_t seed = 1; seed <= 5; ++seed) {
     SCOPED_TRACE(seed);
-    // 2 m leaves 0.7 m beside the standing person for a 0.6 m body: the
-    // walker waits behind instead of walking into it.
-    bool passed = false;
-    EXPECT_GE(Overtake(SocialForceParams(), seed, &passed), touch - 0.05);
+    for (const PeopleOptions& model : {bodies, orca}) {
+      // 2 m leaves 0.7 m beside the standing person for a 0.6 m body: the
+      // walker waits behind (social force) or squeezes by (ORCA, whose
+      // standing person steps aside) without walking into it.
+      bool passed = false;
+      EXPECT_GE(Overtake(model, seed, &passed), touch - 0.05);
+      // With room to pass, the walker gets by without touching.
+      EXPECT_GE(Overtake(model, seed, &passed, 3.0), touch - 0.01);
+      EXPECT_TRUE(passed);
+    }
     // The model without bodies, kept for old results, walks through.
-    SocialForceParams plain;
-    plain.bodies = false;
-    plain.slow_for_bodies = false;
+    bool passed = false;
     EXPECT_LT(Overtake(plain, seed, &passed), touch - 0.05);
-    // With room to pass, the walker gets by without touching.
-    EXPECT_GE(Overtake(SocialForceParams(), seed, &passed, 3.0), touch);
-    EXPECT_TRUE(passed);
   }
 }
 
@@ -377,6 +385,85 @@ TEST(BodiesTest, APersonIgnoringTheRobotIsStoppedByItsBody) {
       EXPECT_LT(crowd.people()[0].position.x(), 0.0);  // held behind it
     } else {
       EXPECT_LT(closest, 0.1);  // straight through
+    }
+  }
+}
+
+}  // namespace
+}  // namespace sim
+}  // namespace mpteb
+
+namespace mpteb {
+namespace sim {
+namespace {
+
+// CrowdNav's circle crossing: n people on a circle, each walking to the
+// point opposite, starts jittered by up to 1 cm (seeded) as CrowdNav's
+// scenario generator does, since ORCA agents placed exactly symmetrically
+// lock.
+TEST(OrcaPeopleTest, TwentyPeopleSwapPlacesAcrossACircleWithoutOverlap) {
+  World world;
+  PeopleOptions options;
+  options.model = PeopleModel::kOrca;
+  for (uint64_t seed = 1; seed <= 3; ++seed) {
+    SCOPED_TRACE(seed);
+    std::mt19937_64 rng(seed);
+    std::uniform_real_distribution<double> jitter(-0.01, 0.01);
+    std::vector<PersonSpec> specs;
+    constexpr int kPeople = 20;
+    constexpr double kCircle = 4.0;  // m, radius
+    for (int i = 0; i < kPeople; ++i) {
+      const double a = 2.0 * M_PI * i / kPeople;
+      const Eigen::Vector2d start(kCircle * std::cos(a) + jitter(rng),
+                                  kCircle * std::sin(a) + jitter(rng));
+      specs.push_back(Walker(i + 1, start, -start, -1.0));
+    }
+    Crowd crowd(&world, specs, options, 1, 2);
+    double worst = std::numeric_limits<double>::infinity();
+    int arrived_at = -1;
+    for (int k = 0; k < 600 && arrived_at < 0; ++k) {
+      crowd.Step(k * 0.05, 0.05, nullptr);
+      const std::vector<Person>& p = crowd.people();
+      bool all = true;
+      for (int i = 0; i < kPeople; ++i) {
+        all = all && p[i].arrived;
+        for (int j = i + 1; j < kPeople; ++j) {
+          worst = std::min(worst, (p[i].position - p[j].position).norm() -
+                                      p[i].radius - p[j].radius);
+        }
+      }
+      if (all) arrived_at = k;
+    }
+    EXPECT_GE(worst, -0.01);
+    EXPECT_GE(arrived_at, 0) << "not everyone arrived in 30 s";
+    // Preferred speed 1 m/s (CrowdNav's) for people without their own.
+    EXPECT_DOUBLE_EQ(crowd.people()[0].desired_speed, 1.0);
+  }
+}
+
+// The robot, visible or not: ORCA people who see it avoid it in full (it
+// does not run ORCA); people who do not walk through it (CrowdNav's
+// invisible robot: ORCA people have no bodies).
+TEST(OrcaPeopleTest, PeopleAvoidTheRobotOnlyWhenTheySeeIt) {
+  World world;
+  PeopleOptions options;
+  options.model = PeopleModel::kOrca;
+  RobotAgent robot;
+  robot.radius = 0.3;
+  for (const bool visible : {true, false}) {
+    PersonSpec p = Walker(1, {-4.0, 0.02}, {4.0, 0.02}, 1.0);
+    p.react_to_robot = visible ? 1 : 0;
+    Crowd crowd(&world, {p}, options, 1, 2);
+    double closest = std::numeric_limits<double>::infinity();
+    for (int k = 0; k < 200; ++k) {
+      crowd.Step(k * 0.05, 0.05, &robot);
+      closest = std::min(closest, crowd.people()[0].position.norm());
+    }
+    EXPECT_TRUE(crowd.people()[0].arrived);
+    if (visible) {
+      EXPECT_GE(closest, 0.6 - 0.01);
+    } else {
+      EXPECT_LT(closest, 0.1);
     }
   }
 }

@@ -134,6 +134,50 @@ TEST(ScenarioTest, OtherBadInput) {
   EXPECT_THAT(error, HasSubstr(path + ": YAML syntax error"));
 }
 
+TEST(ScenarioTest, PeopleModelsAndTheRobotsVisibility) {
+  ScopedTempDir dir;
+  const Scenario plain = LoadScenario(dir.Write("plain.yaml", kGood));
+  EXPECT_EQ(plain.people_model, PeopleModel::kSocialForce);
+  EXPECT_TRUE(plain.social_force.bodies);
+  EXPECT_TRUE(plain.social_force.react_to_robot);
+  const Scenario orca = LoadScenario(dir.Write(
+      "orca.yaml", std::string(kGood) +
+                       "people_model: orca\n"
+                       "orca: {neighbor_dist: 6, max_neighbors: 4, time_horizon: 2,"
+                       " time_horizon_obst: 1.5, preferred_speed: 1.2}\n"
+                       "robot_visible_to_people: false\n"));
+  EXPECT_EQ(orca.people_model, PeopleModel::kOrca);
+  EXPECT_EQ(orca.orca.orca.neighbor_dist, 6.0);
+  EXPECT_EQ(orca.orca.orca.max_neighbors, 4);
+  EXPECT_EQ(orca.orca.orca.time_horizon, 2.0);
+  EXPECT_EQ(orca.orca.orca.time_horizon_obst, 1.5);
+  EXPECT_EQ(orca.orca.preferred_speed, 1.2);
+  EXPECT_FALSE(orca.social_force.react_to_robot);
+  const Scenario bodies = LoadScenario(dir.Write(
+      "bodies.yaml", std::string(kGood) +
+                         "social_force: {bodies: false, slow_for_bodies: false,"
+                         " body_stiffness: 1e5, body_friction: 2e5, mass: 70,"
+                         " collision_time: 0.8, react_to_robot: false}\n"
+                         "robot_visible_to_people: false\n"));
+  EXPECT_FALSE(bodies.social_force.bodies);
+  EXPECT_FALSE(bodies.social_force.slow_for_bodies);
+  EXPECT_EQ(bodies.social_force.mass, 70.0);
+  EXPECT_EQ(bodies.social_force.collision_time, 0.8);
+
+  std::string path;
+  std::string error = LoadError(dir, "horizon.yaml", "orca: {time_horizon: -1}\n", &path);
+  EXPECT_THAT(error, HasSubstr(path + ": key 'orca.time_horizon': expected a number in [0.001, 1000], got -1"));
+  error = LoadError(dir, "model.yaml", "people_model: rvo\n", &path);
+  EXPECT_THAT(error, HasSubstr(path + ": key 'people_model': expected one of {social_force, orca}"));
+  error = LoadError(dir, "both.yaml",
+                    "social_force: {react_to_robot: true}\nrobot_visible_to_people: false\n",
+                    &path);
+  EXPECT_THAT(error, HasSubstr(path + ": key 'robot_visible_to_people': disagrees with "
+                                      "social_force.react_to_robot"));
+  error = LoadError(dir, "mass.yaml", "social_force: {mass: 0}\n", &path);
+  EXPECT_THAT(error, HasSubstr(path + ": key 'social_force.mass'"));
+}
+
 TEST(ScenarioTest, RandomCrowdIsSeededByThePopulationSeed) {
   ScopedTempDir dir;
   const std::string text = R"(

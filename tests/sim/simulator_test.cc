@@ -269,10 +269,12 @@ TEST(SimulatorTest, ClosingADoorMakesPeopleReplan) {
 // [-0.5, 0.5]) past a robot standing still just beside its exit, on their
 // way to a goal the robot stands in front of: the people-robot closest
 // centre distance over the episode.  Everyone must get through.
-double GapPastStandingRobot(const SocialForceParams& people, uint64_t seed,
+double GapPastStandingRobot(const PeopleOptions& people, uint64_t seed,
                             double goal_y) {
   Scenario s = Bare();
-  s.social_force = people;
+  s.people_model = people.model;
+  s.social_force = people.social_force;
+  s.orca = people.orca;
   s.simulation.behaviour_seed = seed;
   s.simulation.population_seed = seed + 100;
   s.world.AddObstacle(Obstacle::Segment(0.0, -4.0, 0.0, -0.5));
@@ -300,13 +302,16 @@ double GapPastStandingRobot(const SocialForceParams& people, uint64_t seed,
 }
 
 TEST(SimulatorTest, PeopleThroughAGapNeverTouchARobotStandingBesideIt) {
-  SocialForceParams plain;
-  plain.bodies = false;
-  plain.slow_for_bodies = false;
+  PeopleOptions plain;
+  plain.social_force.bodies = false;
+  plain.social_force.slow_for_bodies = false;
+  PeopleOptions orca;
+  orca.model = PeopleModel::kOrca;
   for (const double goal_y : {-0.6, -1.2}) {
     for (uint64_t seed = 1; seed <= 5; ++seed) {
       SCOPED_TRACE(testing::Message() << "goal y " << goal_y << " seed " << seed);
-      EXPECT_GE(GapPastStandingRobot(SocialForceParams(), seed, goal_y), 0.3 + 0.2);
+      EXPECT_GE(GapPastStandingRobot(PeopleOptions(), seed, goal_y), 0.3 + 0.2);
+      EXPECT_GE(GapPastStandingRobot(orca, seed, goal_y), 0.3 + 0.2);
       // The model without bodies, kept for old results, brushes it.
       EXPECT_LT(GapPastStandingRobot(plain, seed, goal_y), 0.3 + 0.2);
     }
