@@ -39,7 +39,6 @@ RgbdCamera::RgbdCamera(const CameraOptions& options, uint64_t noise_seed)
   std::normal_distribution<float> normal(0.0f, 1.0f);
   noise_table_.resize(kNoiseMask + 1);
   for (float& n : noise_table_) n = normal(rng);
-  row_owner_.resize(options_.height);
 }
 
 void RgbdCamera::Render(const World& world, const std::vector<Body>& bodies,
@@ -63,9 +62,12 @@ void RgbdCamera::Render(const World& world, const std::vector<Body>& bodies,
   const bool noisy = rng != nullptr && options_.depth_noise > 0.0;
   // Pixel (u, v) draws noise_table_[RowNoise(v) + u]: contiguous per row.
   const uint32_t row_span = kNoiseMask + 1 - static_cast<uint32_t>(width);
-  auto row_noise = [&](int v) {
-    return (offset + static_cast<uint32_t>(v) * 7919u) % row_span;
-  };
+  // Each row's start in the noise table, once per frame: pass 3 reads it
+  // for every pixel of every person.
+  row_noise_.resize(height);
+  for (int v = 0; v < height; ++v) {
+    row_noise_[v] = (offset + static_cast<uint32_t>(v) * 7919u) % row_span;
+  }
   const Eigen::Vector2d origin = pose.head<2>();
   const Eigen::Vector2d forward(std::cos(pose.z()), std::sin(pose.z()));
   const Eigen::Vector2d right(forward.y(), -forward.x());
@@ -133,7 +135,7 @@ void RgbdCamera::Render(const World& world, const std::vector<Body>& bodies,
   const float* __restrict wall_sigma = wall_sigma_.data();
   for (int v = 0; v < height; ++v) {
     float* __restrict row = frame->depth.ptr<float>(v);
-    const float* __restrict noise = noise_table_.data() + row_noise(v);
+    const float* __restrict noise = noise_table_.data() + row_noise_[v];
     // Branch-free bit select so that it vectorises.
     for (int u = 0; u < width; ++u) {
       const uint32_t wall = static_cast<uint32_t>(v >= first[u]) &
@@ -147,27 +149,18 @@ void RgbdCamera::Render(const World& world, const std::vector<Body>& bodies,
     }
   }
 
-  // Pass 3, the columns with people: painter's order, far to near; the row
-  // owners give what stays visible of each.
+  // Pass 3, the columns with people, nearest first: each paints only the
+  // rows no nearer one covers, so every pixel is written once and what
+  // each person paints is what stays visible of it.
   for (int u = 0; u < width; ++u) {
     const int begin = column_start_[u];
     const int end = column_start_[u + 1];
     if (begin == end) continue;
     std::sort(column_people_.begin() + begin, column_people_.begin() + end,
-              [](const Candidate& l, const Candidate& r) { return l.z > r.z; });
+              [](const Candidate& l, const Candidate& r) { return l.z < r.z; });
+    covered_.clear();
     int v0 = 0;
     int v1 = 0;
-    int lo = height;
-    int hi = -1;
-    for (int i = begin; i < end; ++i) {
-      const Candidate& c = column_people_[i];
-      if (rows(c.z, 0.0, bodies[c.body].height, &v0, &v1)) {
-        lo = std::min(lo, v0);
-        hi = std::max(hi, v1);
-      }
-    }
-    if (hi < lo) continue;
-    std::fill(row_owner_.begin() + lo, row_owner_.begin() + hi + 1, -1);
     for (int i = begin; i < end; ++i) {
       const Candidate& c = column_people_[i];
       if (!rows(c.z, 0.0, bodies[c.body].height, &v0, &v1)) continue;
@@ -176,22 +169,44 @@ void RgbdCamera::Render(const World& world, const std::vector<Body>& bodies,
       const float z = static_cast<float>(c.z);
       const float sigma =
           noisy ? static_cast<float>(options_.depth_noise * c.z * c.z) : 0.0f;
-      for (int v = v0; v <= v1; ++v) {
-        frame->depth.ptr<float>(v)[u] =
-            valid ? z + sigma * noise_table_[row_noise(v) + u] : nan;
+      Silhouette& sil = silhouettes_[c.body];
+      // The uncovered pieces of [v0, v1]: covered_ is sorted and disjoint.
+      int from = v0;
+      auto paint = [&](int a, int b) {
+        if (b < a) return;
+        for (int v = a; v <= b; ++v) {
+          frame->depth.ptr<float>(v)[u] =
+              valid ? z + sigma * noise_table_[row_noise_[v] + u] : nan;
+        }
+        if (!valid) return;
+        sil.u_min = std::min(sil.u_min, u);
+        sil.u_max = std::max(sil.u_max, u);
+        sil.v_min = std::min(sil.v_min, a);
+        sil.v_max = std::max(sil.v_max, b);
+        sil.visible += b - a + 1;
+      };
+      for (const auto& [lo, hi] : covered_) {
+        if (hi < from) continue;
+        if (lo > v1) break;
+        paint(from, std::min(v1, lo - 1));
+        from = std::max(from, hi + 1);
+        if (from > v1) break;
       }
-      std::fill(row_owner_.begin() + v0, row_owner_.begin() + v1 + 1,
-                valid ? c.body : -1);
-    }
-    for (int v = lo; v <= hi; ++v) {
-      const int k = row_owner_[v];
-      if (k < 0) continue;
-      Silhouette& s = silhouettes_[k];
-      s.u_min = std::min(s.u_min, u);
-      s.u_max = std::max(s.u_max, u);
-      s.v_min = std::min(s.v_min, v);
-      s.v_max = std::max(s.v_max, v);
-      ++s.visible;
+      paint(from, v1);
+      // Merge [v0, v1] into covered_.
+      auto it = std::lower_bound(
+          covered_.begin(), covered_.end(), v0,
+          [](const std::pair<int, int>& r, int v) { return r.second + 1 < v; });
+      int lo = v0;
+      int hi = v1;
+      auto last = it;
+      while (last != covered_.end() && last->first <= v1 + 1) {
+        lo = std::min(lo, last->first);
+        hi = std::max(hi, last->second);
+        ++last;
+      }
+      it = covered_.erase(it, last);
+      covered_.insert(it, {lo, hi});
     }
   }
 

@@ -7,6 +7,7 @@
 // detector would report them.
 
 #include <random>
+#include <utility>
 #include <vector>
 
 #include "Eigen/Core"
@@ -110,7 +111,9 @@ class RgbdCamera {
   std::vector<Candidate> column_people_;
   std::vector<int> column_start_;
   std::vector<Silhouette> silhouettes_;
-  std::vector<int> row_owner_;
+  // Pass 3: rows of the current column painted by nearer people.
+  std::vector<std::pair<int, int>> covered_;
+  std::vector<uint32_t> row_noise_;
 };
 
 }  // namespace sim
