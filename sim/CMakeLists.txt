@@ -13,6 +13,7 @@ mpteb_add_library(sim
     people.cc
     perception.cc
     perception_quality.cc
+    recording.cc
     render.cc
     robot.cc
     route_planner.cc
@@ -33,6 +34,7 @@ mpteb_add_library(sim
     people.h
     perception.h
     perception_quality.h
+    recording.h
     render.h
     robot.h
     route_planner.h
@@ -54,3 +56,7 @@ mpteb_add_library(sim
     pcl_search
     pcl_kdtree
 )
+# Where data/eth_ucy is found for replays unless MPTEB_DATA_DIR says
+# (sim/recording.h DataDirectory).
+target_compile_definitions(mpteb_sim PRIVATE
+  MPTEB_SIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
