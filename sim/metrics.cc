@@ -76,7 +76,14 @@ EpisodeMetrics ComputeMetrics(const EpisodeLog& log,
     }
     double nearest = kInf;
     bool any_inside[3] = {false, false, false};
+    bool any_present = false;
     for (int i = 0; i < people; ++i) {
+      if (!log.PersonActive(k, i)) {
+        // Absent: no distance; a return would be a new entry.
+        for (int z = 0; z < 3; ++z) inside[static_cast<size_t>(i) * 3 + z] = 0;
+        continue;
+      }
+      any_present = true;
       const double d = (log.PersonPosition(k, i) - r.position()).norm();
       nearest = std::min(nearest, d);
       m.min_distance_centre = std::min(m.min_distance_centre, d);
@@ -94,7 +101,7 @@ EpisodeMetrics ComputeMetrics(const EpisodeLog& log,
         any_inside[z] = any_inside[z] || now;
       }
     }
-    if (people > 0) {
+    if (any_present) {
       distance_sum += nearest;
       ++distance_steps;
     }
@@ -102,7 +109,15 @@ EpisodeMetrics ComputeMetrics(const EpisodeLog& log,
     if (any_inside[1]) m.personal_time += dt;
     if (any_inside[2]) m.social_time += dt;
   }
-  if (people == 0) {
+  for (int i = 0; i < people; ++i) {
+    for (int k = 0; k < steps; ++k) {
+      if (log.PersonActive(k, i)) {
+        ++m.people_present;
+        break;
+      }
+    }
+  }
+  if (distance_steps == 0) {  // nobody was ever present
     m.min_distance_centre = m.min_distance_surface = 0.0;
   }
   m.mean_distance_centre = distance_steps > 0 ? distance_sum / distance_steps : 0.0;

@@ -42,6 +42,10 @@ struct EpisodeLog {
   // times.size() x person_ids.size(), row-major.
   std::vector<Eigen::Vector2d> person_positions;
   std::vector<Eigen::Vector2d> person_velocities;
+  // Same layout: 1 while the person is present (Person::active).  An absent
+  // person's slot keeps a held position that nothing should use.  Empty (a
+  // log built by hand): everyone is always present.
+  std::vector<char> person_active;
   std::vector<Collision> collisions;
 
   int num_people() const { return static_cast<int>(person_ids.size()); }
@@ -51,6 +55,11 @@ struct EpisodeLog {
   }
   const Eigen::Vector2d& PersonVelocity(int step, int person) const {
     return person_velocities[static_cast<size_t>(step) * person_ids.size() + person];
+  }
+  bool PersonActive(int step, int person) const {
+    return person_active.empty() ||
+           person_active[static_cast<size_t>(step) * person_ids.size() +
+                         person] != 0;
   }
 };
 
@@ -62,10 +71,13 @@ struct EpisodeMetrics {
   double duration = 0.0;      // s
   double path_length = 0.0;   // m
   // Human-robot distances over the run, centre to centre and surface to
-  // surface (centre distance minus both radii).
+  // surface (centre distance minus both radii), to the people present
+  // (EpisodeLog::PersonActive); 0 when nobody ever was.
   double min_distance_centre = 0.0;
   double min_distance_surface = 0.0;
-  double mean_distance_centre = 0.0;  // mean over steps of the nearest person
+  // Mean over the steps with someone present of the nearest person.
+  double mean_distance_centre = 0.0;
+  int people_present = 0;  // people present at some step
   int collisions_robot_on_person = 0;
   int collisions_person_on_robot = 0;
   int collisions_world = 0;

@@ -81,6 +81,9 @@ Crowd::Crowd(const World* world, std::vector<PersonSpec> specs,
                                       params_.desired_speed_min,
                                       params_.desired_speed_max);
     p.desired_speed = s.desired_speed >= 0.0 ? s.desired_speed : sampled;
+    if (s.replay != nullptr) {
+      s.replay->StateAt(0.0, &p.position, &p.velocity, &p.active);
+    }
     Navigation& nav = navigation_[i];
     nav.stops.push_back(s.start);
     for (const Eigen::Vector2d& w : s.waypoints) nav.stops.push_back(w);
@@ -233,6 +236,7 @@ void Crowd::Step(double t, double dt, const RobotAgent* robot) {
   for (int i = 0; i < n; ++i) {
     Person& p = people_[i];
     const PersonSpec& spec = specs_[i];
+    if (spec.replay != nullptr) continue;  // moved by the recording below
     Eigen::Vector2d desired = Eigen::Vector2d::Zero();
     if (!p.arrived && t >= spec.start_time) {
       desired = DesiredDirection(i) * p.desired_speed;
@@ -244,7 +248,7 @@ void Crowd::Step(double t, double dt, const RobotAgent* robot) {
                     : (desired.isZero() ? Eigen::Vector2d::Zero()
                                         : Eigen::Vector2d(desired.normalized()));
     for (int j = 0; j < n; ++j) {
-      if (j == i) continue;
+      if (j == i || !people_[j].active) continue;
       f += Interaction(p, heading, people_[j].position, people_[j].velocity,
                        people_[j].radius);
     }
@@ -290,6 +294,10 @@ void Crowd::Step(double t, double dt, const RobotAgent* robot) {
   }
   for (int i = 0; i < n; ++i) {
     Person& p = people_[i];
+    if (specs_[i].replay != nullptr) {
+      specs_[i].replay->StateAt(t + dt, &p.position, &p.velocity, &p.active);
+      continue;
+    }
     p.velocity += forces_[i] * dt;
     const double cap = params_.max_speed_factor * p.desired_speed;
     const double speed = p.velocity.norm();

@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "Eigen/Core"
+#include "sim/recording.h"
 #include "sim/route_planner.h"
 #include "sim/world.h"
 
@@ -39,6 +40,10 @@ struct PersonSpec {
   // actor); 1: reacts to it.
   int react_to_robot = -1;
   double start_time = 0.0;  // s; stands still until then
+  // Set: a recorded person (sim/recording.h) whose state comes from the
+  // recording; no forces act on it, it reacts to nobody and the fields
+  // above but id, start, radius and height are unused.
+  std::shared_ptr<const ReplayTrack> replay;
 };
 
 struct SocialForceParams {
@@ -101,6 +106,10 @@ struct Person {
   bool react_to_robot = true;
   // At the end of its waypoints with EndBehaviour::kStop.
   bool arrived = false;
+  // In the scene.  Only replayed people are ever absent (before their first
+  // and after their last annotation); an absent person is invisible to
+  // everything: other people, sensors, perception, collisions, metrics.
+  bool active = true;
 };
 
 // The robot as people see it.
@@ -120,7 +129,8 @@ class Crowd {
   ~Crowd();
 
   // Advances every person by dt from time t (forces computed for all before
-  // anyone moves).  robot == nullptr: nobody sees a robot.
+  // anyone moves; replayed people are set to their recorded state at
+  // t + dt).  robot == nullptr: nobody sees a robot.
   void Step(double t, double dt, const RobotAgent* robot);
 
   const std::vector<Person>& people() const { return people_; }

@@ -142,9 +142,13 @@ Bounds EpisodeBounds(const World& world, const EpisodeLog& log) {
     b.Extend(r.position() - Eigen::Vector2d::Constant(rr));
     b.Extend(r.position() + Eigen::Vector2d::Constant(rr));
   }
-  for (const Eigen::Vector2d& p : log.person_positions) {
-    b.Extend(p - Eigen::Vector2d::Constant(0.5));
-    b.Extend(p + Eigen::Vector2d::Constant(0.5));
+  for (int k = 0; k < log.num_steps(); ++k) {
+    for (int i = 0; i < log.num_people(); ++i) {
+      if (!log.PersonActive(k, i)) continue;
+      const Eigen::Vector2d& p = log.PersonPosition(k, i);
+      b.Extend(p - Eigen::Vector2d::Constant(0.5));
+      b.Extend(p + Eigen::Vector2d::Constant(0.5));
+    }
   }
   if (b.Empty()) {
     b.Extend(Eigen::Vector2d(-1.0, -1.0));
@@ -161,12 +165,21 @@ cv::Mat RenderEpisode(const World& world, const EpisodeLog& log,
   const int steps = log.num_steps();
   std::vector<Eigen::Vector2d> path;
   for (int i = 0; i < log.num_people(); ++i) {
-    path.clear();
-    for (int k = 0; k < steps; ++k) path.push_back(log.PersonPosition(k, i));
     const cv::Scalar c = PersonColour(log.person_ids[i]);
-    canvas.Path(path, c, 1);
-    if (!path.empty()) {
-      cv::circle(canvas.image(), canvas.Px(path.back()),
+    // Drawn only while present; the circle at the last present position.
+    path.clear();
+    int last = -1;
+    for (int k = 0; k <= steps; ++k) {
+      if (k < steps && log.PersonActive(k, i)) {
+        path.push_back(log.PersonPosition(k, i));
+        last = k;
+        continue;
+      }
+      canvas.Path(path, c, 1);
+      path.clear();
+    }
+    if (last >= 0) {
+      cv::circle(canvas.image(), canvas.Px(log.PersonPosition(last, i)),
                  canvas.Len(log.person_radii[i]), c, 1, cv::LINE_AA);
     }
   }
@@ -201,6 +214,7 @@ cv::Mat RenderFrame(const World& world, const Bounds& bounds,
   Canvas canvas(bounds, options);
   canvas.Obstacles(world);
   for (int i = 0; i < log.num_people(); ++i) {
+    if (!log.PersonActive(step, i)) continue;
     const cv::Scalar c = PersonColour(log.person_ids[i]);
     cv::circle(canvas.image(), canvas.Px(log.PersonPosition(step, i)),
                canvas.Len(log.person_radii[i]), c, cv::FILLED, cv::LINE_AA);

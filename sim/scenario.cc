@@ -8,6 +8,7 @@
 
 #include "framework/input_error.h"
 #include "framework/yaml_util.h"
+#include "sim/recording.h"
 #include "sim/yaml_helpers.h"
 
 namespace mpteb {
@@ -334,6 +335,62 @@ std::string Format(double v) {
   return out.str();
 }
 
+// people: {replay: {...}}: every person of the recording window as a
+// replayed PersonSpec, in ascending id.
+void ParseReplay(const YamlMap& map, Scenario* s) {
+  map.CheckKeys({"dataset", "recording", "start_s", "duration_s", "offset",
+                 "radius", "height"});
+  ReplaySource r;
+  r.dataset = map.GetEnum("dataset", ReplayDatasets());
+  const std::vector<std::string> recordings = ReplayRecordings(r.dataset);
+  r.recording = map.GetEnum("recording", recordings, recordings.front());
+  r.file = ReplayRecordingPath(r.dataset, r.recording);
+  Recording recording;
+  try {
+    recording = LoadRecording(r.file);
+  } catch (const InputError& e) {
+    map.Fail("dataset", std::string("cannot read its recording: ") + e.what());
+  }
+  r.recording_length = recording.length;
+  const double length = recording.length;
+  const std::string span =
+      "the recording " + r.recording + " is " + Format(length) + " s long";
+  r.start_s = map.GetDouble("start_s", 0.0, -kInf, kInf);
+  if (r.start_s < 0.0 || r.start_s >= length) {
+    map.Fail("start_s", "expected a number in [0, " + Format(length) + ") (" +
+                            span + "), got " + Format(r.start_s));
+  }
+  r.duration_s = map.GetDouble("duration_s", length - r.start_s, -kInf, kInf);
+  if (!(r.duration_s > 0.0) || r.start_s + r.duration_s > length + 1e-9) {
+    map.Fail("duration_s",
+             "expected a number in (0, " + Format(length - r.start_s) +
+                 "]: the window [start_s, start_s + duration_s] must lie "
+                 "within the recording (" +
+                 span + "), got " + Format(r.duration_s));
+  }
+  if (map.Has("offset")) r.offset = GetPoint(map, "offset");
+  const double radius = map.GetDouble("radius", 0.3, 0.05, 2.0);
+  const double height = map.GetDouble("height", 1.75, 0.1, 3.0);
+  for (const RecordedPerson& person : recording.people) {
+    if (!ReplayTrack::Overlaps(person, r.start_s, r.duration_s)) continue;
+    PersonSpec p;
+    p.id = person.id;
+    p.radius = radius;
+    p.height = height;
+    p.react_to_robot = 0;
+    p.desired_speed = 0.0;
+    p.replay = std::make_shared<const ReplayTrack>(person, r.start_s,
+                                                   r.duration_s, r.offset);
+    Eigen::Vector2d velocity;
+    bool active = false;
+    p.replay->StateAt(p.replay->appear(), &p.start, &velocity, &active);
+    p.replay->ExtendBounds(&r.extent);
+    s->people.push_back(std::move(p));
+  }
+  s->world.ExtendBounds(r.extent);
+  s->replay = std::move(r);
+}
+
 }  // namespace
 
 uint64_t DeriveSeed(uint64_t seed, uint64_t stream) {
@@ -351,6 +408,21 @@ void ValidateScenario(const Scenario& s) {
     const std::string key = "people[" + std::to_string(i) + "]";
     if (!ids.insert(p.id).second) {
       FailAt(s, key + ".id", "duplicate person id " + std::to_string(p.id));
+    }
+    if (p.replay != nullptr) {
+      // A recorded person neither sees walls nor keeps clear of others (real
+      // people walk closer than two radii); only the robot must start clear
+      // of the people present at t = 0.
+      const double d = (p.start - s.robot_start.position()).norm();
+      if (p.replay->ActiveAt(0.0) && d < p.radius + s.robot.radius) {
+        FailAt(s, "robot.start",
+               "overlaps recorded person " + std::to_string(p.id) +
+                   " at t = 0 (at [" + Format(p.start.x()) + ", " +
+                   Format(p.start.y()) + "], " + Format(d) +
+                   " m from the robot, less than the radii's sum " +
+                   Format(p.radius + s.robot.radius) + " m)");
+      }
+      continue;
     }
     const double d = world.Distance(p.start);
     if (d < p.radius) {
@@ -371,7 +443,8 @@ void ValidateScenario(const Scenario& s) {
     }
     for (size_t j = 0; j < i; ++j) {
       const PersonSpec& q = s.people[j];
-      if ((p.start - q.start).norm() < p.radius + q.radius) {
+      if (q.replay == nullptr &&
+          (p.start - q.start).norm() < p.radius + q.radius) {
         FailAt(s, key + ".start",
                "overlaps person " + std::to_string(q.id) + " at the start");
       }
@@ -423,11 +496,29 @@ Scenario ParseScenario(const YAML::Node& root, const std::string& source,
   if (map.Has("robot")) ParseRobot(map.GetMap("robot"), &s);
   s.robot.dt = s.simulation.dt;
   if (map.Has("social_force")) ParseSocialForce(map.GetMap("social_force"), &s.social_force);
-  if (map.Has("people")) {
+  if (map.Has("people") && map.node()["people"].IsMap()) {
+    // people: {replay: {...}} instead of the list.
+    const YamlMap people = map.GetMap("people");
+    people.CheckKeys({"replay"});
+    ParseReplay(people.GetMap("replay"), &s);
+    const bool duration_given =
+        map.Has("simulation") && map.GetMap("simulation").Has("duration");
+    if (!duration_given) s.simulation.duration = s.replay->duration_s;
+  } else if (map.Has("people")) {
     const std::vector<YamlMap> people = map.GetMapSequence("people");
     for (size_t i = 0; i < people.size(); ++i) {
+      if (people[i].Has("replay")) {
+        people[i].Fail("replay",
+                       "a replay is not a person of the list: give either a "
+                       "list of people or people: {replay: {...}}, not both");
+      }
       s.people.push_back(ParsePerson(people[i], static_cast<int>(i)));
     }
+  }
+  if (map.Has("crowd") && s.replay.has_value()) {
+    map.Fail("crowd",
+             "cannot be combined with people.replay (a replay's people are "
+             "the recording's only)");
   }
   if (map.Has("crowd")) {
     ParseCrowd(map.GetMap("crowd"), s.world, s.simulation.population_seed,

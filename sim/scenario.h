@@ -34,6 +34,21 @@ struct SimulationOptions {
   bool stop_at_goal = true;
 };
 
+// Where a scenario's replayed people come from (`people: {replay: ...}`,
+// sim/README.md): a window of an ETH/UCY recording.
+struct ReplaySource {
+  std::string dataset;    // eth | hotel | univ | zara1 | zara2
+  std::string recording;  // the recording's name, e.g. students001
+  std::string file;       // the file read
+  double start_s = 0.0;   // window start, s on the recording's clock
+  double duration_s = 0.0;
+  Eigen::Vector2d offset = Eigen::Vector2d::Zero();  // recording -> scenario
+  double recording_length = 0.0;                     // s
+  // Every position of the window's people while present, scenario frame
+  // (also added to the world's bounds).
+  Bounds extent;
+};
+
 struct Scenario {
   std::string source = "<code>";  // file name, for messages
   SimulationOptions simulation;
@@ -43,6 +58,8 @@ struct Scenario {
   std::optional<Eigen::Vector2d> goal;
   double goal_tolerance = 0.2;  // m
   std::vector<PersonSpec> people;
+  // Set for a replay; its people are in `people` with PersonSpec::replay.
+  std::optional<ReplaySource> replay;
   SocialForceParams social_force;
   LidarOptions lidar;
   CameraOptions camera;

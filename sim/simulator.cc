@@ -66,6 +66,7 @@ Simulator::Simulator(Scenario scenario)
   log_.robot.reserve(expected_steps);
   log_.person_positions.reserve(expected_steps * people.size());
   log_.person_velocities.reserve(expected_steps * people.size());
+  log_.person_active.reserve(expected_steps * people.size());
   Record();
   CheckCollisions();
   RunSensors(true);
@@ -90,12 +91,14 @@ Obstacles Simulator::TrackObstacles(double radius) const {
 
 void Simulator::UpdateBodies() {
   const std::vector<Person>& people = crowd_->people();
-  bodies_.resize(people.size());
-  for (size_t i = 0; i < people.size(); ++i) {
-    bodies_[i].position = people[i].position;
-    bodies_[i].radius = people[i].radius;
-    bodies_[i].height = people[i].height;
-    bodies_[i].id = people[i].id;
+  bodies_.clear();
+  for (const Person& p : people) {
+    if (!p.active) continue;  // absent people are not in the scene
+    Body& b = bodies_.emplace_back();
+    b.position = p.position;
+    b.radius = p.radius;
+    b.height = p.height;
+    b.id = p.id;
   }
 }
 
@@ -138,12 +141,14 @@ void Simulator::RunPerception() {
   const bool use_lidar = lidar_ != nullptr &&
                          po.detector != PerceptionOptions::Detector::kCamera;
   const std::vector<Person>& people = crowd_->people();
-  truth_.resize(people.size());
-  for (size_t i = 0; i < people.size(); ++i) {
-    TruthPerson& t = truth_[i];
-    t.id = people[i].id;
-    t.position = people[i].position;
-    t.velocity = people[i].velocity;
+  // Absent people are no truth: no ground-truth track, no miss.
+  truth_.clear();
+  for (const Person& p : people) {
+    if (!p.active) continue;
+    TruthPerson& t = truth_.emplace_back();
+    t.id = p.id;
+    t.position = p.position;
+    t.velocity = p.velocity;
     if (po.mode == PerceptionOptions::Mode::kGroundTruth) {
       t.observable = (t.position - robot_.state().position()).norm() <=
                      po.ground_truth_range;
@@ -186,6 +191,7 @@ void Simulator::Record() {
   for (const Person& p : crowd_->people()) {
     log_.person_positions.push_back(p.position);
     log_.person_velocities.push_back(p.velocity);
+    log_.person_active.push_back(p.active ? 1 : 0);
   }
 }
 
@@ -199,7 +205,7 @@ void Simulator::CheckCollisions() {
     const Person& p = people[i];
     const Eigen::Vector2d diff = p.position - rp;
     const double d = diff.norm();
-    const bool contact = d < rr + p.radius;
+    const bool contact = p.active && d < rr + p.radius;
     if (contact && !in_contact_[i]) {
       Collision c;
       c.time = time_;

@@ -198,7 +198,17 @@ Bounds World::bounds() const {
     b.Extend(door.a);
     b.Extend(door.b);
   }
+  if (!area_.Empty()) {
+    b.Extend(area_.min);
+    b.Extend(area_.max);
+  }
   return b;
+}
+
+void World::ExtendBounds(const Bounds& area) {
+  if (area.Empty()) return;
+  area_.Extend(area.min);
+  area_.Extend(area.max);
 }
 
 World ParseWorld(const YamlMap& map, const std::string& base_dir) {

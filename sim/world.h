@@ -75,8 +75,12 @@ class World {
   // True when the segment [a, b] crosses no obstacle.
   bool LineOfSight(const Eigen::Vector2d& a, const Eigen::Vector2d& b) const;
 
-  // Bounds of all obstacles and doors (open or closed).
+  // Bounds of all obstacles and doors (open or closed) and of the area set
+  // by ExtendBounds.
   Bounds bounds() const;
+  // Makes bounds() cover `area` too: an open world has no obstacles to span
+  // it (a replay's world spans the recording window's extent).
+  void ExtendBounds(const Bounds& area);
 
   // A ray-castable edge and a circle, the primitives every obstacle is
   // reduced to; exposed for the sensors' inner loops.
@@ -101,6 +105,7 @@ class World {
   std::vector<Disc> discs_;
   // Per active obstacle: bounding circle, to skip far obstacles quickly.
   std::vector<Disc> bounding_;
+  Bounds area_;  // ExtendBounds
   double wall_height_ = 2.5;
 };
 

@@ -4,6 +4,7 @@ mpteb_add_test(sim_test
     lidar_test.cc
     occupancy_map_test.cc
     people_test.cc
+    recording_test.cc
     render_test.cc
     robot_test.cc
     scenario_test.cc
