@@ -156,15 +156,36 @@ class CrowdOracle {
       }
       if (exact_) {
         sim::RobotState r = sim_->robot();
+        // A replayed person who leaves within the horizon walks on at its
+        // last recorded velocity (the window ends its recording).
+        std::vector<Eigen::Vector2d> last_position;
+        std::vector<Eigen::Vector2d> last_velocity;
+        for (const sim::Person& p : crowd.people()) {
+          last_position.push_back(p.position);
+          last_velocity.push_back(p.velocity);
+        }
+        std::vector<double> last_time(crowd.people().size(), 0.0);
         int next_sample = 0;
         for (int k = 1; next_sample < kPredLen; ++k) {
           const sim::RobotAgent agent = agent_of(r);
           crowd.Step((now_step + k - 1) * dt, dt, &agent);
           r = sim::IntegrateArc(r, r.v, r.omega, dt);
+          for (size_t j = 0; j < crowd.people().size(); ++j) {
+            const sim::Person& p = crowd.people()[j];
+            if (!p.active) continue;
+            last_position[j] = p.position;
+            last_velocity[j] = p.velocity;
+            last_time[j] = k * dt;
+          }
           while (next_sample < kPredLen &&
                  k * dt >= (next_sample + 1) * kPredictionStep - 1e-9) {
-            for (const sim::Person& p : crowd.people()) {
-              futures[p.id].push_back(p.position);
+            for (size_t j = 0; j < crowd.people().size(); ++j) {
+              const sim::Person& p = crowd.people()[j];
+              futures[p.id].push_back(
+                  p.active ? p.position
+                           : Eigen::Vector2d(last_position[j] +
+                                             last_velocity[j] *
+                                                 (k * dt - last_time[j])));
             }
             ++next_sample;
           }
@@ -277,6 +298,12 @@ void WriteTrajectoryCsv(const sim::EpisodeLog& log, const std::string& path) {
     out << log.times[s] << "," << r.x << "," << r.y << "," << r.theta << ","
         << r.v << "," << r.omega;
     for (int i = 0; i < log.num_people(); ++i) {
+      // An absent person (a replay's, before or after its recording) has
+      // empty fields, not a held position.
+      if (!log.PersonActive(s, i)) {
+        out << ",,";
+        continue;
+      }
       const Eigen::Vector2d& p = log.PersonPosition(s, i);
       out << "," << p.x() << "," << p.y();
     }
@@ -469,6 +496,7 @@ EpisodeResult RunEpisode(const EpisodeOptions& options) {
           person = -1;
           double best = kOracleMatchDistance;
           for (const sim::Person& p : sim.people()) {
+            if (!p.active) continue;
             const double d = (p.position - t.position).norm();
             if (d < best) {
               best = d;
@@ -549,6 +577,7 @@ EpisodeResult RunEpisode(const EpisodeOptions& options) {
     if (options.render && !options.out_dir.empty()) {
       double nearest = std::numeric_limits<double>::infinity();
       for (const sim::Person& p : sim.people()) {
+        if (!p.active) continue;
         nearest = std::min(nearest, (p.position - robot.position()).norm());
       }
       if (nearest <= closest || sim.people().empty()) {
@@ -578,7 +607,9 @@ EpisodeResult RunEpisode(const EpisodeOptions& options) {
   // Metrics.
   const sim::EpisodeMetrics m = sim.Metrics();
   const sim::EpisodeLog& log = sim.log();
-  const bool people = log.num_people() > 0;
+  // People present at some step (a replay's slots include people who never
+  // appeared before the episode ended).
+  const bool people = m.people_present > 0;
   int ok = 0, goal_reached = 0, infeasible = 0, failed = 0;
   double planning_sum = 0.0, planning_max = 0.0;
   double prediction_sum = 0.0, prediction_max = 0.0;
@@ -594,7 +625,14 @@ EpisodeResult RunEpisode(const EpisodeOptions& options) {
   }
   const double cycles = static_cast<double>(result.cycles.size());
   double radius_sum = 0.0;
-  for (double r : log.person_radii) radius_sum += r;
+  for (int i = 0; i < log.num_people(); ++i) {
+    for (int k = 0; k < log.num_steps(); ++k) {
+      if (log.PersonActive(k, i)) {
+        radius_sum += log.person_radii[i];
+        break;
+      }
+    }
+  }
   result.metrics = {
       {"success", m.success ? 1.0 : 0.0},
       {"reached_goal", m.reached_goal ? 1.0 : 0.0},
@@ -624,8 +662,8 @@ EpisodeResult RunEpisode(const EpisodeOptions& options) {
       {"angular_jerk", m.mean_angular_jerk},
       {"time_not_moving_s", m.time_not_moving},
       {"robot_radius_m", log.robot_radius},
-      {"person_radius_m", people ? radius_sum / log.num_people() : kNaN},
-      {"num_people", static_cast<double>(log.num_people())},
+      {"person_radius_m", people ? radius_sum / m.people_present : kNaN},
+      {"num_people", static_cast<double>(m.people_present)},
       {"cycles", cycles},
       {"cycles_ok", static_cast<double>(ok)},
       {"cycles_goal_reached", static_cast<double>(goal_reached)},

@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <fstream>
+#include <map>
 #include <set>
 #include <sstream>
 #include <string>
@@ -12,6 +13,8 @@
 #include "gtest/gtest.h"
 #include "planners/planner_factory.h"
 #include "predictors/predictor_factory.h"
+#include "sim/recording.h"
+#include "sim/scenario.h"
 
 namespace mpteb {
 namespace {
@@ -262,6 +265,107 @@ TEST(Episode, WritesCyclesAndBands) {
   RunEpisode(plain);
   EXPECT_FALSE(std::ifstream(plain.out_dir + "/bands.csv").good());
   EXPECT_TRUE(std::ifstream(plain.out_dir + "/cycles.csv").good());
+}
+
+std::string ReplayScenario() {
+  return std::string(MPTEB_SOURCE_DIR) +
+         "/experiments/scenarios/replay/zara1_120.yaml";
+}
+
+// Splits a CSV line (no quoting) into its fields, empty ones kept.
+std::vector<std::string> Fields(const std::string& line) {
+  std::vector<std::string> fields;
+  std::stringstream in(line);
+  std::string field;
+  while (std::getline(in, field, ',')) fields.push_back(field);
+  if (!line.empty() && line.back() == ',') fields.push_back("");
+  return fields;
+}
+
+// A few seconds of a recorded crowd with teb and ground truth: it runs, the
+// metrics are finite, and absent people leave empty trajectory fields.
+TEST(Episode, TebRunsAReplayedCrowd) {
+  EpisodeOptions o;
+  o.scenario_file = ReplayScenario();
+  o.planner = "teb";
+  o.seed = 101;
+  o.scenario_overrides = YAML::Load("{simulation: {duration: 4}}");
+  o.out_dir = ::testing::TempDir() + "/episode_test_replay";
+  const EpisodeResult r = RunEpisode(o);
+  EXPECT_NEAR(r.Metric("duration_s"), 4.0, 1e-9);
+  EXPECT_GT(r.Metric("path_length_m"), 0.5);
+  for (const auto& [name, value] : r.metrics) {
+    EXPECT_TRUE(std::isfinite(value)) << name;
+  }
+  // zara1 from 120 s: 3 people at the start, more come within 4 s; the
+  // scenario's slots hold the window's 25.
+  const sim::Scenario scenario = sim::LoadScenario(ReplayScenario());
+  ASSERT_EQ(scenario.people.size(), 25u);
+  int present = 0;
+  int present_at_start = 0;
+  for (const sim::PersonSpec& p : scenario.people) {
+    present += p.replay->appear() <= 4.0 + 1e-9;
+    present_at_start += p.replay->ActiveAt(0.0);
+  }
+  EXPECT_EQ(present_at_start, 3);
+  EXPECT_GT(present, present_at_start);
+  EXPECT_EQ(r.Metric("num_people"), present);
+  EXPECT_GT(r.Metric("min_hr_center_m"), 0.0);
+  std::ifstream csv(o.out_dir + "/trajectory.csv");
+  std::string header, first;
+  ASSERT_TRUE(std::getline(csv, header));
+  ASSERT_TRUE(std::getline(csv, first));
+  const std::vector<std::string> names = Fields(header);
+  const std::vector<std::string> row = Fields(first);
+  ASSERT_EQ(names.size(), 6 + 2 * scenario.people.size());
+  ASSERT_EQ(row.size(), names.size());
+  for (size_t i = 0; i < scenario.people.size(); ++i) {
+    const sim::PersonSpec& p = scenario.people[i];
+    EXPECT_EQ(names[6 + 2 * i], "p" + std::to_string(p.id) + "_x");
+    EXPECT_EQ(row[6 + 2 * i].empty(), !p.replay->ActiveAt(0.0)) << p.id;
+    EXPECT_EQ(row[7 + 2 * i].empty(), !p.replay->ActiveAt(0.0)) << p.id;
+  }
+}
+
+// The oracle rebuilds the crowd every cycle: a replayed person's predicted
+// future is its recording.
+TEST(Episode, TheOraclesFutureOfAReplayedPersonIsTheRecording) {
+  EpisodeOptions o;
+  o.scenario_file = ReplayScenario();
+  o.planner = "teb";
+  o.seed = 101;
+  o.predictor = "oracle";
+  o.num_samples = 1;
+  o.scenario_overrides = YAML::Load("{simulation: {duration: 3}}");
+  o.out_dir = ::testing::TempDir() + "/episode_test_replay_oracle";
+  o.write_bands = true;
+  RunEpisode(o);
+  const sim::Scenario scenario = sim::LoadScenario(ReplayScenario());
+  std::map<int, const sim::ReplayTrack*> tracks;
+  for (const sim::PersonSpec& p : scenario.people) {
+    tracks[p.id] = p.replay.get();
+  }
+  std::ifstream bands(o.out_dir + "/bands.csv");
+  std::string line;
+  ASSERT_TRUE(std::getline(bands, line));
+  int compared = 0;
+  while (std::getline(bands, line)) {
+    const std::vector<std::string> f = Fields(line);
+    ASSERT_GE(f.size(), 7u);
+    if (f[1] != "person") continue;
+    const int id = std::stoi(f[2]);
+    ASSERT_EQ(tracks.count(id), 1u) << id;
+    const double t = std::stod(f[0]) + std::stod(f[4]);
+    Eigen::Vector2d expected, velocity;
+    bool active = false;
+    tracks[id]->StateAt(t, &expected, &velocity, &active);
+    if (!active) continue;
+    const Eigen::Vector2d predicted(std::stod(f[5]), std::stod(f[6]));
+    EXPECT_LT((predicted - expected).norm(), 1e-3)
+        << "person " << id << " at " << t << " s";
+    ++compared;
+  }
+  EXPECT_GT(compared, 100);
 }
 
 TEST(Episode, BadInputIsAnInputError) {
