@@ -8,14 +8,18 @@
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
+#include <fstream>
 #include <limits>
 #include <map>
+#include <regex>
 #include <set>
+#include <sstream>
 #include <string>
 #include <vector>
 
 #include "Eigen/Core"
 #include "gtest/gtest.h"
+#include "sim/recording.h"
 #include "sim/route_planner.h"
 #include "sim/scenario.h"
 #include "sim/simulator.h"
@@ -289,6 +293,120 @@ TEST(scenarios, BlindRobotMeetsThePeopleInEveryInteractionScenario) {
     std::printf("%-18s min centre distance %.2f m, reached goal %d\n", name.c_str(),
                 min_distance, reached ? 1 : 0);
     EXPECT_LT(min_distance, 1.2);
+  }
+}
+
+// The replayed crowds, experiments/scenarios/replay/*.yaml (written by
+// scripts/select_replay_windows.py, experiments/scenarios/replay/README.md).
+const std::string kReplayDir = kDir + "/replay";
+
+bool SegmentsIntersect(const Eigen::Vector2d& p, const Eigen::Vector2d& q,
+                       const Eigen::Vector2d& a, const Eigen::Vector2d& b) {
+  auto cross = [](const Eigen::Vector2d& u, const Eigen::Vector2d& v) {
+    return u.x() * v.y() - u.y() * v.x();
+  };
+  const double d1 = cross(b - a, p - a);
+  const double d2 = cross(b - a, q - a);
+  const double d3 = cross(q - p, a - p);
+  const double d4 = cross(q - p, b - p);
+  return d1 * d2 <= 0.0 && d3 * d4 <= 0.0;
+}
+
+// The figure the file's header states, e.g. "(\d+) people cross".
+int HeaderFigure(const std::string& text, const std::string& pattern) {
+  std::smatch m;
+  if (!std::regex_search(text, m, std::regex(pattern))) return -1;
+  return std::stoi(m[1].str());
+}
+
+TEST(scenarios, EveryReplayLoadsWithTheCommonSetUpAndTheRulesFigures) {
+  std::map<std::string, int> per_set;
+  for (const auto& entry : std::filesystem::directory_iterator(kReplayDir)) {
+    if (entry.path().extension() != ".yaml") continue;
+    const std::string name = entry.path().stem().string();
+    SCOPED_TRACE(name);
+    const Scenario s = LoadScenario(entry.path().string());
+    EXPECT_NO_THROW(ValidateScenario(s));
+    ASSERT_TRUE(s.replay.has_value());
+    ASSERT_TRUE(s.goal.has_value());
+    ++per_set[s.replay->dataset];
+    // <set>_<start>, or <set>_<recording>_<start> for a set's other one.
+    const std::string window = std::to_string(std::lround(s.replay->start_s));
+    const bool default_recording =
+        s.replay->recording == ReplayRecordings(s.replay->dataset).front();
+    EXPECT_EQ(name, s.replay->dataset + "_" +
+                        (default_recording ? "" : s.replay->recording + "_") +
+                        window);
+    EXPECT_DOUBLE_EQ(s.replay->duration_s, 40.0);
+    EXPECT_DOUBLE_EQ(s.simulation.duration, 40.0);
+    EXPECT_DOUBLE_EQ(s.goal_tolerance, 0.2);
+    EXPECT_DOUBLE_EQ(s.robot.radius, 0.2);
+    EXPECT_DOUBLE_EQ(s.robot.max_v, 1.0);
+    EXPECT_DOUBLE_EQ(s.robot.min_v, -0.2);
+    EXPECT_DOUBLE_EQ(s.robot.max_omega, 0.5);
+    EXPECT_DOUBLE_EQ(s.robot.max_acc, 0.5);
+    EXPECT_DOUBLE_EQ(s.robot.max_acc_omega, 0.5);
+    EXPECT_DOUBLE_EQ(s.lidar.range_max, 8.0);
+    EXPECT_NEAR(s.camera.HorizontalFovDeg(), 87.0, 1e-6);
+    EXPECT_TRUE(s.world.obstacles().empty());
+    const Eigen::Vector2d start = s.robot_start.position();
+    const Eigen::Vector2d goal = *s.goal;
+    // An 8 m line (hotel: its extent's 6.6 m) the robot starts facing.
+    const double length = (goal - start).norm();
+    EXPECT_GE(length, 6.5);
+    EXPECT_LE(length, 8.01);
+    EXPECT_NEAR(
+        std::remainder(std::atan2(goal.y() - start.y(), goal.x() - start.x()) -
+                           s.robot_start.theta,
+                       2.0 * M_PI),
+        0.0, 1e-3);
+    // The rule's clearances: 1 m from everyone present at the window's
+    // start (start) and end (goal).
+    int crossing = 0;
+    for (const PersonSpec& p : s.people) {
+      ASSERT_NE(p.replay, nullptr);
+      Eigen::Vector2d at;
+      Eigen::Vector2d velocity;
+      bool active = false;
+      p.replay->StateAt(0.0, &at, &velocity, &active);
+      if (active) {
+        EXPECT_GE((at - start).norm(), 1.0) << "person " << p.id;
+      }
+      p.replay->StateAt(40.0, &at, &velocity, &active);
+      if (active) {
+        EXPECT_GE((at - goal).norm(), 1.0) << "person " << p.id;
+      }
+      // Crossing the robot's line while present.
+      std::vector<Eigen::Vector2d> path;
+      p.replay->StateAt(p.replay->appear(), &at, &velocity, &active);
+      path.push_back(at);
+      for (size_t k = 0; k < p.replay->times().size(); ++k) {
+        const double t = p.replay->times()[k];
+        if (t > p.replay->appear() && t < p.replay->leave()) {
+          path.push_back(p.replay->positions()[k]);
+        }
+      }
+      p.replay->StateAt(p.replay->leave(), &at, &velocity, &active);
+      path.push_back(at);
+      bool crosses = false;
+      for (size_t k = 0; k + 1 < path.size() && !crosses; ++k) {
+        crosses = SegmentsIntersect(path[k], path[k + 1], start, goal);
+      }
+      crossing += crosses;
+    }
+    // The header's figures are what the simulator replays.
+    std::ifstream in(entry.path());
+    std::stringstream text;
+    text << in.rdbuf();
+    EXPECT_EQ(
+        HeaderFigure(text.str(), R"((\d+) people cross the robot's line)"),
+        crossing);
+    EXPECT_EQ(HeaderFigure(text.str(), R"((\d+) people present in it)"),
+              static_cast<int>(s.people.size()));
+    EXPECT_GE(crossing, 10);
+  }
+  for (const std::string& set : ReplayDatasets()) {
+    EXPECT_GE(per_set[set], 4) << set;
   }
 }
 
