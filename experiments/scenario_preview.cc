@@ -8,7 +8,10 @@
 // they walk over the first SECONDS (default 20, at most the scenario's
 // duration) in a people-only simulation (the sim's social force model
 // without a robot, so the routes are the scripted ones, not reactions), with
-// dots every 2 s.  Drawn with sim/render.h (RenderFrame) plus annotations.
+// dots every 2 s.  A replay (people: {replay: ...}) shows the recorded paths
+// while present over its whole window (SECONDS, when given, shortens it).
+// Axes in metres on the left and bottom, a legend below.  Drawn with
+// sim/render.h (RenderFrame) plus annotations.
 
 #include <algorithm>
 #include <cmath>
@@ -129,8 +132,12 @@ std::string Format(const char* format, double a, double b = 0.0, double c = 0.0,
 
 int Run(const std::string& in, const std::string& out, double seconds) {
   const Scenario s = LoadScenario(in);
+  const bool replay = s.replay.has_value();
+  // A replay shows its whole window unless SECONDS says otherwise.
+  if (seconds <= 0.0) seconds = replay ? s.simulation.duration : 20.0;
 
-  // People only: the scripted routes without reactions to a robot.
+  // People only: the scripted routes without reactions to a robot (a
+  // replay's people follow their recording).
   Crowd crowd(&s.world, s.people, s.social_force, s.simulation.population_seed,
               s.simulation.behaviour_seed);
   const double dt = s.simulation.dt;
@@ -147,6 +154,7 @@ int Run(const std::string& in, const std::string& out, double seconds) {
     for (const Person& p : crowd.people()) {
       log.person_positions.push_back(p.position);
       log.person_velocities.push_back(p.velocity);
+      log.person_active.push_back(p.active ? 1 : 0);
     }
   };
   double t = 0.0;
@@ -156,7 +164,7 @@ int Run(const std::string& in, const std::string& out, double seconds) {
     const bool all_arrived =
         std::all_of(crowd.people().begin(), crowd.people().end(),
                     [](const Person& p) { return p.arrived; });
-    if (all_arrived && t > 0.0) break;
+    if (all_arrived && t > 0.0 && !replay) break;
     crowd.Step(t, dt, nullptr);
     t += dt;
     record(t);
@@ -179,9 +187,16 @@ int Run(const std::string& in, const std::string& out, double seconds) {
   std::vector<PredictedPath> dashed;
   if (robot_path.size() >= 2) dashed.push_back({-1, robot_path});
   for (int i = 0; i < log.num_people(); ++i) {
+    // One dashed piece per stretch of presence.
     PredictedPath path{log.person_ids[i], {}};
-    for (int k = 0; k < log.num_steps(); ++k) path.points.push_back(log.PersonPosition(k, i));
-    dashed.push_back(std::move(path));
+    for (int k = 0; k <= log.num_steps(); ++k) {
+      if (k < log.num_steps() && log.PersonActive(k, i)) {
+        path.points.push_back(log.PersonPosition(k, i));
+        continue;
+      }
+      if (path.points.size() >= 2) dashed.push_back(path);
+      path.points.clear();
+    }
   }
   const RenderOptions options;
   cv::Mat image = RenderFrame(s.world, bounds, log, 0, {}, dashed, options);
@@ -194,6 +209,12 @@ int Run(const std::string& in, const std::string& out, double seconds) {
     return 1;
   }
   const bool few = s.people.size() <= 6;
+  // Ids on a crowded replay would hide the paths.
+  const bool label_ids = !replay || s.people.size() <= 30;
+  int present_at_start = 0;
+  for (int i = 0; i < log.num_people(); ++i) {
+    present_at_start += log.PersonActive(0, i);
+  }
   const int dot = std::max(2, static_cast<int>(std::lround(0.05 * map.scale)));
 
   // People: waypoints (squares), time dots, ids at the starts.
@@ -205,12 +226,14 @@ int Run(const std::string& in, const std::string& out, double seconds) {
     }
     const int every = static_cast<int>(std::lround(kDotPeriod / dt));
     for (int k = every; k < log.num_steps(); k += every) {
+      if (!log.PersonActive(k, static_cast<int>(i))) continue;
       const cv::Point q = map.Px(log.PersonPosition(k, static_cast<int>(i)));
       cv::circle(image, q, dot, kText, cv::FILLED, cv::LINE_AA);
       if (few && (k / every) % 2 == 0) {
         Text(&image, Format("%.0fs", log.times[k]), q + cv::Point(5, 12), c, 0.35);
       }
     }
+    if (!label_ids) continue;
     std::string label = std::to_string(p.id);
     if (p.start_time > 0.0) label += Format(" (walks at %.1f s)", p.start_time);
     if (p.group >= 0 && few) label += " g" + std::to_string(p.group);
@@ -256,22 +279,164 @@ int Run(const std::string& in, const std::string& out, double seconds) {
     line1 += Format("(%.2f, %.2f), %.2f m; ", s.goal->x(), s.goal->y(), distance);
   }
   line1 += std::to_string(s.people.size()) + " people";
-  const std::string line2 =
-      Format("people walk alone (no robot) for %.1f s, dashed; dots every 2 s; "
-             "robot dots at 0.5 m/s; squares: waypoints",
-             simulated);
-  // Wide enough for the caption.
+  std::string line2 = Format(
+      "people walk alone (no robot) for %.1f s, dashed; dots every 2 s; "
+      "robot dots at 0.5 m/s; squares: waypoints",
+      simulated);
+  if (replay) {
+    const ReplaySource& r = *s.replay;
+    line1 += Format(" (%.0f present at t = 0)", present_at_start);
+    line2 = r.dataset + "/" + r.recording +
+            Format(
+                " replayed from %.1f s for %.1f s (shown: %.1f s); recorded "
+                "paths dashed while present, dots every 2 s",
+                r.start_s, r.duration_s, simulated);
+  }
+
+  // Axes in metres along the left and bottom edges, ticks every 1, 2 or 5 m
+  // (at least 40 px apart).
+  const int left = 46;
+  const int top = 16;  // room for the y axis' label
+  const int bottom = 34;
+  double step = 50.0;
+  for (double candidate : {20.0, 10.0, 5.0, 2.0, 1.0}) {
+    if (candidate * map.scale >= 40.0) step = candidate;
+  }
+  cv::Mat plot;
+  cv::copyMakeBorder(image, plot, top, bottom, left, 0, cv::BORDER_CONSTANT,
+                     cv::Scalar(255, 255, 255));
+  const int axis_y = top + image.rows - 1;
+  cv::line(plot, cv::Point(left, top), cv::Point(left, axis_y), kText, 1);
+  cv::line(plot, cv::Point(left, axis_y), cv::Point(plot.cols - 1, axis_y),
+           kText, 1);
+  // The visible world: the bounds plus the canvas margin.
+  const double pad = map.margin / map.scale;
+  const double x_lo = bounds.min.x() - pad;
+  const double x_hi = bounds.min.x() + (image.cols - map.margin) / map.scale;
+  const double y_lo = bounds.min.y() - pad;
+  const double y_hi = bounds.min.y() + (image.rows - map.margin) / map.scale;
+  for (double x = std::ceil(x_lo / step) * step; x <= x_hi; x += step) {
+    const int u = map.Px(Eigen::Vector2d(x, bounds.min.y())).x + left;
+    cv::line(plot, cv::Point(u, axis_y), cv::Point(u, axis_y + 5), kText, 1);
+    const std::string label = Format("%g", std::abs(x) < 1e-9 ? 0.0 : x);
+    int baseline = 0;
+    const int w =
+        cv::getTextSize(label, cv::FONT_HERSHEY_SIMPLEX, 0.35, 1, &baseline)
+            .width;
+    cv::putText(plot, label, cv::Point(u - w / 2, axis_y + 17),
+                cv::FONT_HERSHEY_SIMPLEX, 0.35, kText, 1, cv::LINE_AA);
+  }
+  for (double y = std::ceil(y_lo / step) * step; y <= y_hi; y += step) {
+    const int v = top + map.Px(Eigen::Vector2d(bounds.min.x(), y)).y;
+    cv::line(plot, cv::Point(left - 5, v), cv::Point(left, v), kText, 1);
+    const std::string label = Format("%g", std::abs(y) < 1e-9 ? 0.0 : y);
+    int baseline = 0;
+    const int w =
+        cv::getTextSize(label, cv::FONT_HERSHEY_SIMPLEX, 0.35, 1, &baseline)
+            .width;
+    cv::putText(plot, label, cv::Point(left - 8 - w, v + 4),
+                cv::FONT_HERSHEY_SIMPLEX, 0.35, kText, 1, cv::LINE_AA);
+  }
+  cv::putText(plot, "x [m]", cv::Point(plot.cols - 44, axis_y + 30),
+              cv::FONT_HERSHEY_SIMPLEX, 0.4, kText, 1, cv::LINE_AA);
+  cv::putText(plot, "y [m]", cv::Point(2, 12), cv::FONT_HERSHEY_SIMPLEX, 0.4,
+              kText, 1, cv::LINE_AA);
+
+  // Legend below the axes: one sample of each mark.
+  // kind: 0 start, 1 goal, 2 robot path, 3 person path, 4 person, 5 waypoint.
+  struct Entry {
+    int kind;
+    std::string text;
+  };
+  std::vector<Entry> entries = {
+      {0, "robot start (footprint)"},
+      {1, "goal (tolerance circle)"},
+      {2, "robot nominal path, dots every 2 s at 0.5 m/s"},
+  };
+  if (replay) {
+    entries.push_back({3, "recorded path while present, dots every 2 s"});
+    entries.push_back({4, "person present at t = 0"});
+  } else {
+    entries.push_back({3, "person's route walked alone, dots every 2 s"});
+    entries.push_back({4, "person at its start"});
+  }
+  bool any_waypoint = false;
+  for (const PersonSpec& p : s.people) {
+    any_waypoint = any_waypoint || !p.waypoints.empty();
+  }
+  if (any_waypoint) entries.push_back({5, "waypoint"});
+  const int legend_row = 18;
+  const int per_row = 2;
+  const int legend_rows =
+      (static_cast<int>(entries.size()) + per_row - 1) / per_row;
+  const int legend_height = 8 + legend_rows * legend_row;
+  int column = 0;
+  for (const Entry& e : entries) {
+    int b = 0;
+    column = std::max(
+        column,
+        48 + cv::getTextSize(e.text, cv::FONT_HERSHEY_SIMPLEX, 0.38, 3, &b)
+                 .width);
+  }
+
+  // Wide enough for the caption and the legend.
   int baseline = 0;
   const int text_width =
-      16 + std::max(cv::getTextSize(line1, cv::FONT_HERSHEY_SIMPLEX, 0.45, 3, &baseline).width,
-                    cv::getTextSize(line2, cv::FONT_HERSHEY_SIMPLEX, 0.38, 3, &baseline).width);
-  const int extra = std::max(0, text_width - image.cols);
+      16 +
+      std::max(
+          {cv::getTextSize(line1, cv::FONT_HERSHEY_SIMPLEX, 0.45, 3, &baseline)
+               .width,
+           cv::getTextSize(line2, cv::FONT_HERSHEY_SIMPLEX, 0.38, 3, &baseline)
+               .width,
+           per_row * column});
+  const int extra = std::max(0, text_width - plot.cols);
   cv::Mat framed;
   const int band = 40;
-  cv::copyMakeBorder(image, framed, band, 0, extra / 2, extra - extra / 2,
-                     cv::BORDER_CONSTANT, cv::Scalar(255, 255, 255));
+  cv::copyMakeBorder(plot, framed, band, legend_height, extra / 2,
+                     extra - extra / 2, cv::BORDER_CONSTANT,
+                     cv::Scalar(255, 255, 255));
   Text(&framed, line1, cv::Point(8, 16), kText, 0.45);
   Text(&framed, line2, cv::Point(8, 33), kText, 0.38);
+  const cv::Scalar sample_person = PersonColour(1);
+  for (size_t e = 0; e < entries.size(); ++e) {
+    const int row = static_cast<int>(e) / per_row;
+    const int col = static_cast<int>(e) % per_row;
+    const cv::Point at(12 + col * column,
+                       band + plot.rows + 8 + row * legend_row + 6);
+    const cv::Point mid = at + cv::Point(14, 0);
+    switch (entries[e].kind) {
+      case 0:
+        cv::circle(framed, mid, 7, kRobotColour, 2, cv::LINE_AA);
+        cv::line(framed, mid, mid + cv::Point(7, 0), kRobotColour, 2,
+                 cv::LINE_AA);
+        break;
+      case 1:
+        cv::drawMarker(framed, mid, kGoalColour, cv::MARKER_TILTED_CROSS, 14,
+                       2);
+        cv::circle(framed, mid, 7, kGoalColour, 1, cv::LINE_AA);
+        break;
+      case 2:
+      case 3: {
+        const cv::Scalar c =
+            entries[e].kind == 2 ? kRobotColour : sample_person;
+        for (int d = 0; d < 28; d += 8) {
+          cv::line(framed, at + cv::Point(d, 0), at + cv::Point(d + 4, 0), c, 2,
+                   cv::LINE_AA);
+        }
+        cv::circle(framed, mid, entries[e].kind == 2 ? dot + 1 : dot,
+                   entries[e].kind == 2 ? kRobotColour : kText, cv::FILLED,
+                   cv::LINE_AA);
+        break;
+      }
+      case 4:
+        cv::circle(framed, mid, 6, sample_person, cv::FILLED, cv::LINE_AA);
+        break;
+      case 5:
+        cv::drawMarker(framed, mid, sample_person, cv::MARKER_SQUARE, 9, 2);
+        break;
+    }
+    Text(&framed, entries[e].text, at + cv::Point(36, 4), kText, 0.38);
+  }
   WritePng(out, framed);
   return 0;
 }
@@ -285,8 +450,9 @@ int main(int argc, char** argv) {
     std::fprintf(stderr, "usage: %s FILE.yaml OUT.png [SECONDS]\n", argv[0]);
     return 2;
   }
-  const double seconds = argc == 4 ? std::atof(argv[3]) : 20.0;
-  if (!(seconds > 0.0)) {
+  // Absent: 20 s, a replay's whole window.
+  const double seconds = argc == 4 ? std::atof(argv[3]) : 0.0;
+  if (argc == 4 && !(seconds > 0.0)) {
     std::fprintf(stderr, "%s: SECONDS must be > 0\n", argv[0]);
     return 2;
   }
