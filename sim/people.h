@@ -4,7 +4,8 @@
 // Simulated people: the social force model with the desired-velocity
 // relaxation and wall repulsion of Helbing & Molnar (1995), the
 // person-person interaction of Moussaid et al. (2009), optional group
-// cohesion, and the robot as one more agent for people who react to it.
+// cohesion, and the robot as one more agent for people who react to it;
+// beside them, people replayed from a recording (PersonSpec::replay).
 
 #include <cstdint>
 #include <memory>

@@ -35,18 +35,21 @@ struct PredictedPath {
   std::vector<Eigen::Vector2d> points;
 };
 
-// World bounds extended by everything the log visited.
+// World bounds extended by everything the log visited (people while
+// present).
 Bounds EpisodeBounds(const World& world, const EpisodeLog& log);
 
 // The whole episode: obstacles (grey; open doors thin), the robot's path
-// (solid blue, footprint at start and end), each person's path (solid,
-// own colour), predicted paths dashed, collisions as red crosses.
+// (solid blue, footprint at start and end), each person's path while
+// present (solid, own colour), predicted paths dashed, collisions as red
+// crosses.
 cv::Mat RenderEpisode(const World& world, const EpisodeLog& log,
                       const std::vector<PredictedPath>& predicted,
                       const RenderOptions& options = RenderOptions());
 
 // One instant (log row `step`): obstacles, the robot's footprint and
-// heading, the people, tracks with their histories, predicted paths dashed.
+// heading, the people present, tracks with their histories, predicted
+// paths dashed.
 cv::Mat RenderFrame(const World& world, const Bounds& bounds,
                     const EpisodeLog& log, int step,
                     const std::vector<Track>& tracks,
