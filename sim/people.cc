@@ -106,6 +106,9 @@ Crowd::Crowd(const World* world, std::vector<PersonSpec> specs,
     const double fallback =
         model_ == PeopleModel::kOrca ? orca_.preferred_speed : sampled;
     p.desired_speed = s.desired_speed >= 0.0 ? s.desired_speed : fallback;
+    if (s.replay != nullptr) {
+      s.replay->StateAt(0.0, &p.position, &p.velocity, &p.active);
+    }
     Navigation& nav = navigation_[i];
     nav.stops.push_back(s.start);
     for (const Eigen::Vector2d& w : s.waypoints) nav.stops.push_back(w);
@@ -269,6 +272,8 @@ void Crowd::Step(double t, double dt, const RobotAgent* robot) {
   for (int i = 0; i < n; ++i) {
     Person& p = people_[i];
     const PersonSpec& spec = specs_[i];
+    forces_[i].setZero();
+    if (!Moved(i)) continue;  // set from the recording after the step
     Eigen::Vector2d desired = Eigen::Vector2d::Zero();
     if (!p.arrived && t >= spec.start_time) {
       desired = DesiredDirection(i) * p.desired_speed;
@@ -283,7 +288,7 @@ void Crowd::Step(double t, double dt, const RobotAgent* robot) {
                     : (desired.isZero() ? Eigen::Vector2d::Zero()
                                         : Eigen::Vector2d(desired.normalized()));
     for (int j = 0; j < n; ++j) {
-      if (j == i) continue;
+      if (j == i || !people_[j].active) continue;
       f += Interaction(p, heading, people_[j].position, people_[j].velocity,
                        people_[j].radius);
     }
@@ -334,6 +339,7 @@ void Crowd::Step(double t, double dt, const RobotAgent* robot) {
     forces_[i] = f;
   }
   Integrate(dt, robot);
+  MoveReplayed(t + dt);
 }
 
 void Crowd::StepOrca(double t, double dt, const RobotAgent* robot) {
@@ -346,11 +352,13 @@ void Crowd::StepOrca(double t, double dt, const RobotAgent* robot) {
     orca_agents_[i].position = people_[i].position;
     orca_agents_[i].velocity = people_[i].velocity;
     orca_agents_[i].radius = people_[i].radius + kRadiusMargin;
-    orca_agents_[i].reciprocal = true;
+    // Replayed people follow their recording: they do not avoid anyone.
+    orca_agents_[i].reciprocal = Moved(i);
   }
   orca_velocities_.resize(n);
   for (int i = 0; i < n; ++i) {
     Person& p = people_[i];
+    if (specs_[i].replay != nullptr) continue;  // set from the recording
     Eigen::Vector2d preferred = Eigen::Vector2d::Zero();
     if (!p.arrived && t >= specs_[i].start_time) {
       // ORCA cannot choose a side for two people exactly in line (both
@@ -363,7 +371,7 @@ void Crowd::StepOrca(double t, double dt, const RobotAgent* robot) {
     }
     orca_neighbours_.clear();
     for (int j = 0; j < n; ++j) {
-      if (j != i) orca_neighbours_.push_back(orca_agents_[j]);
+      if (j != i && people_[j].active) orca_neighbours_.push_back(orca_agents_[j]);
     }
     // The robot does not run ORCA, so people who see it take all of the
     // avoidance (CrowdNav's people assume it takes half).
@@ -380,8 +388,19 @@ void Crowd::StepOrca(double t, double dt, const RobotAgent* robot) {
         *orca_obstacles_, orca_.orca, dt, &orca_scratch_);
   }
   for (int i = 0; i < n; ++i) {
+    if (!Moved(i)) continue;
     people_[i].velocity = orca_velocities_[i];
     people_[i].position += orca_velocities_[i] * dt;
+  }
+  MoveReplayed(t + dt);
+}
+
+void Crowd::MoveReplayed(double t) {
+  for (size_t i = 0; i < people_.size(); ++i) {
+    Person& p = people_[i];
+    if (specs_[i].replay != nullptr) {
+      specs_[i].replay->StateAt(t, &p.position, &p.velocity, &p.active);
+    }
   }
 }
 
@@ -413,7 +432,7 @@ Eigen::Vector2d Crowd::SlowForBodies(int i, const Eigen::Vector2d& wanted,
     for (size_t j = 0; j < people_.size(); ++j) {
       if (static_cast<int>(j) == i) continue;
       const Person& q = people_[j];
-      if ((q.position - p.position).squaredNorm() > range2) continue;
+      if (!q.active || (q.position - p.position).squaredNorm() > range2) continue;
       consider(q.position, q.velocity, q.radius);
     }
     if (robot != nullptr && p.react_to_robot) {
@@ -450,9 +469,11 @@ void Crowd::Integrate(double dt, const RobotAgent* robot) {
     constexpr double kSlack = 0.01;  // m
     for (int i = 0; i < n; ++i) {
       const Person& p = people_[i];
+      if (!Moved(i)) continue;
       const double ri = reach(i);
       for (int j = i + 1; j < n; ++j) {
         const Person& q = people_[j];
+        if (!Moved(j)) continue;
         const double limit = p.radius + q.radius + ri + reach(j) + kSlack;
         if ((p.position - q.position).squaredNorm() < limit * limit) {
           contact_pairs_.emplace_back(i, j);
@@ -472,6 +493,7 @@ void Crowd::Integrate(double dt, const RobotAgent* robot) {
   }
   if (contact_pairs_.empty() && near_walls_.empty() && near_robot_.empty()) {
     for (int i = 0; i < n; ++i) {
+      if (!Moved(i)) continue;
       Person& p = people_[i];
       p.velocity += forces_[i] * dt;
       const double cap = params_.max_speed_factor * p.desired_speed;
@@ -494,6 +516,7 @@ void Crowd::Integrate(double dt, const RobotAgent* robot) {
     for (int i = 0; i < n; ++i) accelerations_[i] = forces_[i];
     AddBodyForces(robot, s * h, h);
     for (int i = 0; i < n; ++i) {
+      if (!Moved(i)) continue;
       Person& p = people_[i];
       p.velocity += accelerations_[i] * h;
       const double cap = params_.max_speed_factor * p.desired_speed;

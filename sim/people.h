@@ -4,7 +4,8 @@
 // Simulated people: the social force model with the desired-velocity
 // relaxation and wall repulsion of Helbing & Molnar (1995), the
 // person-person interaction of Moussaid et al. (2009), optional group
-// cohesion, and the robot as one more agent for people who react to it.
+// cohesion, and the robot as one more agent for people who react to it;
+// beside them, people replayed from a recording (PersonSpec::replay).
 
 #include <cstdint>
 #include <memory>
@@ -14,6 +15,7 @@
 
 #include "Eigen/Core"
 #include "agents/orca.h"
+#include "sim/recording.h"
 #include "sim/route_planner.h"
 #include "sim/world.h"
 
@@ -41,6 +43,10 @@ struct PersonSpec {
   // actor); 1: reacts to it.
   int react_to_robot = -1;
   double start_time = 0.0;  // s; stands still until then
+  // Set: a recorded person (sim/recording.h) whose state comes from the
+  // recording; no forces act on it, it reacts to nobody and the fields
+  // above but id, start, radius and height are unused.
+  std::shared_ptr<const ReplayTrack> replay;
 };
 
 struct SocialForceParams {
@@ -139,6 +145,10 @@ struct Person {
   bool react_to_robot = true;
   // At the end of its waypoints with EndBehaviour::kStop.
   bool arrived = false;
+  // In the scene.  Only replayed people are ever absent (before their first
+  // and after their last annotation); an absent person is invisible to
+  // everything: other people, sensors, perception, collisions, metrics.
+  bool active = true;
 };
 
 // The robot as people see it.
@@ -162,7 +172,8 @@ class Crowd {
   ~Crowd();
 
   // Advances every person by dt from time t (forces computed for all before
-  // anyone moves).  robot == nullptr: nobody sees a robot.
+  // anyone moves; replayed people are set to their recorded state at
+  // t + dt).  robot == nullptr: nobody sees a robot.
   void Step(double t, double dt, const RobotAgent* robot);
 
   const std::vector<Person>& people() const { return people_; }
@@ -187,6 +198,12 @@ class Crowd {
   // ahead slowed to leave collision_time before touching them.
   Eigen::Vector2d SlowForBodies(int i, const Eigen::Vector2d& wanted,
                                 const RobotAgent* robot) const;
+  // Whether the model moves person i: replayed people follow their
+  // recording and have no body contact (a scenario does not mix them with
+  // simulated people yet).
+  bool Moved(int i) const { return specs_[i].replay == nullptr; }
+  // Sets the replayed people to their recorded state at t.
+  void MoveReplayed(double t);
   // ORCA: every velocity from the state at t, then everyone moves.
   void StepOrca(double t, double dt, const RobotAgent* robot);
   // Moves everyone by dt under forces_ (plus the body forces where bodies
