@@ -5,15 +5,12 @@
 #include <limits>
 #include <map>
 
+#include "agents/social_force.h"
 #include "glog/logging.h"
 
 namespace mpteb {
 namespace sim {
 namespace {
-
-double Cross(const Eigen::Vector2d& a, const Eigen::Vector2d& b) {
-  return a.x() * b.y() - a.y() * b.x();
-}
 
 // ORCA people's preferred direction is turned this much to the right.
 constexpr double kKeepRight = 1e-3;  // rad
@@ -32,30 +29,6 @@ struct Crowd::Navigation {
   size_t route_index = 1;              // next route point to reach
   std::vector<int> group_members;      // indices, without self
 };
-
-Eigen::Vector2d MoussaidForce(const SocialForceParams& params,
-                              const Eigen::Vector2d& e, double distance,
-                              const Eigen::Vector2d& relative) {
-  // D = lambda (v_i - v_j) + e_ij, t = D / |D|, B = gamma |D|, theta the
-  // signed angle from t to e_ij.
-  const Eigen::Vector2d interaction = params.lambda * relative + e;
-  const double length = interaction.norm();
-  if (length < 1e-12) return Eigen::Vector2d::Zero();
-  const Eigen::Vector2d t = interaction / length;
-  const Eigen::Vector2d left(-t.y(), t.x());
-  const double b = params.gamma * length;
-  const double theta = std::atan2(Cross(t, e), t.dot(e));
-  // Exactly head-on (theta = 0) both would brake without turning; breaking
-  // the tie toward the right makes both keep right, as people tend to.
-  const double sign = theta < -1e-9 ? -1.0 : 1.0;
-  const double base = -distance / b;
-  const double velocity_amount =
-      -params.strength *
-      std::exp(base - std::pow(params.n_prime * b * theta, 2));
-  const double angle_amount =
-      -params.strength * sign * std::exp(base - std::pow(params.n * b * theta, 2));
-  return velocity_amount * t + angle_amount * left;
-}
 
 namespace {
 
@@ -253,7 +226,7 @@ Eigen::Vector2d Crowd::Interaction(const Person& self,
   const double d = std::max(
       -0.5, centre - (self.radius + other_radius) + 2.0 * params_.reference_radius);
   Eigen::Vector2d f =
-      MoussaidForce(params_, e, d, self.velocity - other_velocity);
+      agents::MoussaidForce(params_.Moussaid(), e, d, self.velocity - other_velocity);
   if (!heading.isZero()) {
     const double cos_half_fov = std::cos(0.5 * params_.fov_deg * M_PI / 180.0);
     if (heading.dot(e) < cos_half_fov) f *= params_.behind_weight;
@@ -408,51 +381,24 @@ Eigen::Vector2d Crowd::SlowForBodies(int i, const Eigen::Vector2d& wanted,
                                      const RobotAgent* robot) const {
   const Person& p = people_[i];
   const double range2 = params_.interaction_range * params_.interaction_range;
-  const double tau = params_.collision_time;
-  Eigen::Vector2d w = wanted;
-  // The body touched first is handled, then the next one the slowed
-  // velocity would touch; three cover a walker wedged between bodies.
-  constexpr int kPasses = 3;
-  for (int pass = 0; pass < kPasses; ++pass) {
-    const double speed = w.norm();
-    if (speed < 1e-9) break;
-    const Eigen::Vector2d u = w / speed;
-    double free = std::numeric_limits<double>::infinity();
-    Eigen::Vector2d normal = Eigen::Vector2d::Zero();
-    auto consider = [&](const Eigen::Vector2d& position,
-                        const Eigen::Vector2d& velocity, double radius) {
-      Eigen::Vector2d n;
-      const double d = DistanceToContact(p.position, u, speed, p.radius,
-                                         position, velocity, radius, &n);
-      if (d < free) {
-        free = d;
-        normal = n;
-      }
-    };
-    for (size_t j = 0; j < people_.size(); ++j) {
-      if (static_cast<int>(j) == i) continue;
-      const Person& q = people_[j];
-      if (!q.active || (q.position - p.position).squaredNorm() > range2) continue;
-      consider(q.position, q.velocity, q.radius);
-    }
-    if (robot != nullptr && p.react_to_robot) {
-      consider(robot->position, robot->velocity, robot->radius);
-    }
-    // Moussaid et al. 2011: the time to contact stays at least tau, i.e.
-    // the speed toward the body at most free / tau.  Only the part of the
-    // velocity along the line of contact is slowed, so a walker slides past
-    // a body it would graze instead of stopping; head-on it is their rule
-    // exactly.  Their walker also turns to the nearest free direction; here
-    // the social force has chosen the direction, and turning it as well
-    // holds walkers at a door whose exit a robot partly blocks
-    // (sim/README.md).
-    const double factor = free / (tau * speed);
-    if (factor >= 1.0) break;
-    const double approach = w.dot(normal);
-    if (approach <= 0.0) break;
-    w -= (1.0 - factor) * approach * normal;
-  }
-  return w;
+  // Their walker also turns to the nearest free direction; here the social
+  // force has chosen the direction, and turning it as well holds walkers at
+  // a door whose exit a robot partly blocks (sim/README.md).
+  return agents::SlowForBodies(
+      p.position, p.radius, wanted, params_.collision_time,
+      [&](const auto& consider) {
+        for (size_t j = 0; j < people_.size(); ++j) {
+          if (static_cast<int>(j) == i) continue;
+          const Person& q = people_[j];
+          if (!q.active || (q.position - p.position).squaredNorm() > range2) {
+            continue;
+          }
+          consider(q.position, q.velocity, q.radius);
+        }
+        if (robot != nullptr && p.react_to_robot) {
+          consider(robot->position, robot->velocity, robot->radius);
+        }
+      });
 }
 
 void Crowd::Integrate(double dt, const RobotAgent* robot) {
@@ -576,35 +522,6 @@ void Crowd::AddBodyForces(const RobotAgent* robot, double robot_shift,
       accelerations_[i] += contact(diff / d, p.radius - d, -p.velocity, 1.0);
     }
   }
-}
-
-double DistanceToContact(const Eigen::Vector2d& position,
-                         const Eigen::Vector2d& direction, double speed,
-                         double radius, const Eigen::Vector2d& other_position,
-                         const Eigen::Vector2d& other_velocity,
-                         double other_radius, Eigen::Vector2d* normal) {
-  // |q - c t| = R with q the other's offset and c the closing velocity:
-  // |c|^2 t^2 - 2 (q . c) t + |q|^2 - R^2 = 0, the first root t >= 0.
-  constexpr double kNever = std::numeric_limits<double>::infinity();
-  const Eigen::Vector2d q = other_position - position;
-  const Eigen::Vector2d c = speed * direction - other_velocity;
-  const double closing = q.dot(c);
-  if (closing <= 0.0) return kNever;
-  const double r = radius + other_radius;
-  const double gap = q.squaredNorm() - r * r;
-  double t = 0.0;
-  if (gap > 0.0) {
-    const double cc = c.squaredNorm();
-    const double discriminant = closing * closing - cc * gap;
-    if (discriminant < 0.0) return kNever;
-    t = gap / (closing + std::sqrt(discriminant));
-  }
-  if (normal != nullptr) {
-    const Eigen::Vector2d at_contact = q - c * t;
-    const double n = at_contact.norm();
-    *normal = n > 1e-12 ? Eigen::Vector2d(at_contact / n) : direction;
-  }
-  return speed * t;
 }
 
 }  // namespace sim

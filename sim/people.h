@@ -15,6 +15,7 @@
 
 #include "Eigen/Core"
 #include "agents/orca.h"
+#include "agents/social_force.h"
 #include "sim/recording.h"
 #include "sim/route_planner.h"
 #include "sim/world.h"
@@ -108,6 +109,10 @@ struct SocialForceParams {
   // velocity along its side is kept, so the walker slides past.
   bool slow_for_bodies = true;
   double collision_time = 0.5;  // s, their tau
+
+  agents::MoussaidParams Moussaid() const {
+    return {strength, lambda, gamma, n, n_prime};
+  }
   // Route planning around static obstacles (see RoutePlanner).
   bool plan_routes = true;
   double route_resolution = 0.1;  // m per cell
@@ -240,26 +245,6 @@ class Crowd {
   agents::OrcaScratch orca_scratch_;
   std::vector<Eigen::Vector2d> orca_velocities_;
 };
-
-// Distance a body of radius `radius` at `position` walks along the unit
-// `direction` at `speed` before it touches a body of `other_radius` at
-// `other_position` that keeps `other_velocity`: the free distance of
-// Moussaid et al. 2011.  +infinity when they never touch; 0 when they
-// overlap already and are closing.  `normal` (optional) receives the unit
-// vector from the one to the other at the contact.
-double DistanceToContact(const Eigen::Vector2d& position,
-                         const Eigen::Vector2d& direction, double speed,
-                         double radius, const Eigen::Vector2d& other_position,
-                         const Eigen::Vector2d& other_velocity,
-                         double other_radius,
-                         Eigen::Vector2d* normal = nullptr);
-
-// Force on a person at `position` with velocity `velocity` from another at
-// distance `distance` along e (unit, from self to other), relative velocity
-// `relative` = v_self - v_other: Moussaid et al. 2009.
-Eigen::Vector2d MoussaidForce(const SocialForceParams& params,
-                              const Eigen::Vector2d& e, double distance,
-                              const Eigen::Vector2d& relative);
 
 }  // namespace sim
 }  // namespace mpteb

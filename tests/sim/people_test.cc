@@ -21,27 +21,6 @@ PersonSpec Walker(int id, Eigen::Vector2d start, Eigen::Vector2d goal,
   return p;
 }
 
-TEST(SocialForceTest, MoussaidForceBrakesAndTurnsRightHeadOn) {
-  SocialForceParams params;
-  // Other person straight ahead (+x), approaching: relative velocity +x.
-  const Eigen::Vector2d f = MoussaidForce(params, Eigen::Vector2d(1, 0), 2.0,
-                                          Eigen::Vector2d(2.4, 0));
-  EXPECT_LT(f.x(), 0.0);  // brakes
-  EXPECT_LT(f.y(), 0.0);  // turns right (tie broken to the right)
-  // Other slightly to the left: pushed to the right, more than straight on.
-  const Eigen::Vector2d g = MoussaidForce(
-      params, Eigen::Vector2d(1, 0.1).normalized(), 2.0, Eigen::Vector2d(2.4, 0));
-  EXPECT_LT(g.y(), 0.0);
-  // Other slightly to the right: pushed to the left.
-  const Eigen::Vector2d h = MoussaidForce(
-      params, Eigen::Vector2d(1, -0.1).normalized(), 2.0, Eigen::Vector2d(2.4, 0));
-  EXPECT_GT(h.y(), 0.0);
-  // Decays with distance.
-  const Eigen::Vector2d far = MoussaidForce(params, Eigen::Vector2d(1, 0), 6.0,
-                                            Eigen::Vector2d(2.4, 0));
-  EXPECT_LT(far.norm(), 0.5 * f.norm());
-}
-
 double RunHeadOn(double noise, uint64_t behaviour_seed, double* min_distance,
                  bool* both_arrived) {
   World world;
@@ -307,32 +286,6 @@ TEST(BodiesTest, OvertakingAStandingPersonInANarrowCorridorKeepsBodiesApart) {
 namespace mpteb {
 namespace sim {
 namespace {
-
-TEST(BodiesTest, DistanceToContactIsTheWalkBeforeTouching) {
-  const Eigen::Vector2d origin(0.0, 0.0);
-  const Eigen::Vector2d x(1.0, 0.0);
-  const Eigen::Vector2d still(0.0, 0.0);
-  // A standing body 2 m ahead: touch after 2 - 0.6 m.
-  EXPECT_NEAR(DistanceToContact(origin, x, 1.0, 0.3, {2.0, 0.0}, still, 0.3),
-              1.4, 1e-12);
-  // Coming toward at 1 m/s: closing at 2 m/s, 0.7 s, 0.7 m walked.
-  EXPECT_NEAR(DistanceToContact(origin, x, 1.0, 0.3, {2.0, 0.0}, {-1.0, 0.0}, 0.3),
-              0.7, 1e-12);
-  // Off to the side by 0.4 m: touch where the lateral gap is 0.6 m,
-  // sqrt(0.6^2 - 0.4^2) short of its centre.
-  EXPECT_NEAR(DistanceToContact(origin, x, 1.0, 0.3, {2.0, 0.4}, still, 0.3),
-              2.0 - std::sqrt(0.36 - 0.16), 1e-12);
-  // Passing 0.7 m to the side, walking away, or faster ahead: never.
-  EXPECT_TRUE(std::isinf(DistanceToContact(origin, x, 1.0, 0.3, {2.0, 0.7}, still, 0.3)));
-  EXPECT_TRUE(std::isinf(DistanceToContact(origin, x, 1.0, 0.3, {-2.0, 0.0}, still, 0.3)));
-  EXPECT_TRUE(std::isinf(DistanceToContact(origin, x, 1.0, 0.3, {2.0, 0.0}, {1.5, 0.0}, 0.3)));
-  // Overlapping: 0 when closing, never when parting.
-  EXPECT_EQ(DistanceToContact(origin, x, 1.0, 0.3, {0.5, 0.0}, still, 0.3), 0.0);
-  EXPECT_TRUE(std::isinf(DistanceToContact(origin, -x, 1.0, 0.3, {0.5, 0.0}, still, 0.3)));
-  // Degenerate: no speed, same place.
-  EXPECT_TRUE(std::isinf(DistanceToContact(origin, x, 0.0, 0.3, {2.0, 0.0}, still, 0.3)));
-  EXPECT_FALSE(std::isnan(DistanceToContact(origin, x, 1.0, 0.3, origin, still, 0.3)));
-}
 
 TEST(BodiesTest, OverlappingPeoplePushApartEquallyAndOpposite) {
   World world;
