@@ -62,6 +62,7 @@
 // among the hard lines; overlapping discs (whose 1/dt half-plane may need
 // more than max_speed) among the soft ones.
 
+#include <cmath>
 #include <utility>
 #include <vector>
 
@@ -162,6 +163,18 @@ Eigen::Vector2d OrcaVelocity(const OrcaAgent& self,
                              const OrcaObstacles& obstacles,
                              const OrcaParams& params, double dt,
                              OrcaScratch* scratch);
+
+// ORCA cannot choose a side for two agents exactly in line (both brake and
+// stay, as the tests show); turning the preferred velocity this much to the
+// right settles it the way people tend to (CrowdNav jitters its scenarios'
+// starts instead).
+constexpr double kKeepRightAngle = 1e-3;  // rad
+inline Eigen::Vector2d KeepRight(const Eigen::Vector2d& preferred) {
+  const double c = std::cos(kKeepRightAngle);
+  const double s = std::sin(kKeepRightAngle);
+  return {c * preferred.x() + s * preferred.y(),
+          -s * preferred.x() + c * preferred.y()};
+}
 
 }  // namespace agents
 }  // namespace mpteb

@@ -32,7 +32,8 @@ Eigen::Vector2d MoussaidForce(const MoussaidParams& params,
       -params.strength *
       std::exp(base - std::pow(params.n_prime * b * theta, 2));
   const double angle_amount =
-      -params.strength * sign * std::exp(base - std::pow(params.n * b * theta, 2));
+      -params.strength * sign *
+      std::exp(base - std::pow(params.n * b * theta, 2));
   return velocity_amount * t + angle_amount * left;
 }
 

@@ -77,9 +77,9 @@ Eigen::Vector2d SlowForBodies(const Eigen::Vector2d& position, double radius,
                       const Eigen::Vector2d& other_velocity,
                       double other_radius) {
       Eigen::Vector2d n;
-      const double d = DistanceToContact(position, u, speed, radius,
-                                         other_position, other_velocity,
-                                         other_radius, &n);
+      const double d =
+          DistanceToContact(position, u, speed, radius, other_position,
+                            other_velocity, other_radius, &n);
       if (d < free) {
         free = d;
         normal = n;

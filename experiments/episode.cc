@@ -422,6 +422,16 @@ EpisodeResult RunEpisode(const EpisodeOptions& options) {
   if (!(dwa_section && dwa_section.IsMap() && dwa_section["sim_period"])) {
     params.dwa.sim_period = scenario.simulation.control_period;
   }
+  // So do the crowd baselines' acceleration limits.
+  for (const char* section : {"orca", "sf"}) {
+    const YAML::Node node = options.params && options.params.IsMap()
+                                ? options.params[section]
+                                : YAML::Node();
+    if (node && node.IsMap() && node["control_period"]) continue;
+    (std::string(section) == "orca" ? params.orca.control_period
+                                    : params.sf.control_period) =
+        scenario.simulation.control_period;
+  }
   std::unique_ptr<LocalPlanner> planner =
       CreatePlanner(options.planner, params);
   OraclePredictor* oracle = nullptr;

@@ -19,6 +19,8 @@ target_link_libraries(mpteb_planners_cgal PRIVATE
 mpteb_add_library(planners
   SOURCES
     band_checks.cc
+    crowd_agent_config.cc
+    crowd_agent_planner.cc
     dwa_config.cc
     dwa_planner.cc
     give_way.cc
@@ -38,6 +40,8 @@ mpteb_add_library(planners
     $<TARGET_OBJECTS:mpteb_planners_cgal>
   HEADERS
     band_checks.h
+    crowd_agent_config.h
+    crowd_agent_planner.h
     dwa_config.h
     dwa_planner.h
     give_way.h
@@ -58,6 +62,7 @@ mpteb_add_library(planners
   PUBLIC_DEPS
     mpteb::edges
     mpteb::vertices
+    mpteb::agents
     mpteb::framework
   # hteb: TBB runs the bands in parallel; the GMP/MPFR libraries are those
   # of CGAL's number types (visibility_graph.cc, above), linked by name so

@@ -5,6 +5,7 @@
 #include "edges/builtin_edges.h"
 #include "framework/input_error.h"
 #include "framework/yaml_util.h"
+#include "planners/crowd_agent_planner.h"
 #include "planners/dwa_planner.h"
 #include "planners/homotopy_planner.h"
 #include "planners/mpteb_planner.h"
@@ -15,7 +16,8 @@ namespace {
 
 // Top-level keys that are sections, not teb keys.
 const std::set<std::string>& SectionKeys() {
-  static const std::set<std::string> keys = {"edges", "dwa", "mpteb"};
+  static const std::set<std::string> keys = {"edges", "dwa", "mpteb", "orca",
+                                              "sf"};
   return keys;
 }
 
@@ -42,6 +44,8 @@ PlannerParams ReadPlannerParams(const YAML::Node& node,
   }
   if (root.Has("dwa")) params.dwa.ApplyYaml(root.GetMap("dwa"));
   if (root.Has("mpteb")) params.mpteb.ApplyYaml(root.GetMap("mpteb"));
+  if (root.Has("orca")) params.orca.ApplyYaml(root.GetMap("orca"));
+  if (root.Has("sf")) params.sf.ApplyYaml(root.GetMap("sf"));
   return params;
 }
 
@@ -50,7 +54,9 @@ PlannerParams LoadPlannerParams(const std::string& path) {
   return ReadPlannerParams(LoadYamlFile(path), path);
 }
 
-std::vector<std::string> PlannerNames() { return {"dwa", "teb", "hteb", "mpteb"}; }
+std::vector<std::string> PlannerNames() {
+  return {"dwa", "teb", "hteb", "mpteb", "orca", "sf"};
+}
 
 std::unique_ptr<LocalPlanner> CreatePlanner(const std::string& name,
                                             const PlannerParams& params) {
@@ -62,6 +68,10 @@ std::unique_ptr<LocalPlanner> CreatePlanner(const std::string& name,
   }
   if (name == "hteb") {
     return std::make_unique<HomotopyTebPlanner>(params.teb, &params.edges);
+  }
+  if (name == "orca") return std::make_unique<OrcaPlanner>(params.teb, params.orca);
+  if (name == "sf") {
+    return std::make_unique<SocialForcePlanner>(params.teb, params.sf);
   }
   if (name == "mpteb") {
     return std::make_unique<MptebPlanner>(params.teb, params.mpteb,

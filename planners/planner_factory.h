@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "framework/edge_config.h"
+#include "planners/crowd_agent_config.h"
 #include "planners/dwa_config.h"
 #include "planners/mpteb_config.h"
 #include "planners/planner.h"
@@ -27,6 +28,8 @@ struct PlannerParams {
   EdgeConfig edges;
   DwaConfig dwa;      // the `dwa:` section
   MptebConfig mpteb;  // the `mpteb:` section
+  OrcaPlannerConfig orca;       // the `orca:` section
+  SocialForcePlannerConfig sf;  // the `sf:` section
 };
 
 // Parses a parameter map (a file's root); InputError naming `source` and the

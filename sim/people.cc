@@ -10,15 +10,6 @@
 
 namespace mpteb {
 namespace sim {
-namespace {
-
-// ORCA people's preferred direction is turned this much to the right.
-constexpr double kKeepRight = 1e-3;  // rad
-const double kKeepRightCos = std::cos(kKeepRight);
-const double kKeepRightSin = std::sin(kKeepRight);
-
-}  // namespace
-
 // Where a person is going: the stops (start, then waypoints), the one
 // targeted and the planned route to it.
 struct Crowd::Navigation {
@@ -334,13 +325,7 @@ void Crowd::StepOrca(double t, double dt, const RobotAgent* robot) {
     if (specs_[i].replay != nullptr) continue;  // set from the recording
     Eigen::Vector2d preferred = Eigen::Vector2d::Zero();
     if (!p.arrived && t >= specs_[i].start_time) {
-      // ORCA cannot choose a side for two people exactly in line (both
-      // brake and stay); a slight turn to the right settles it the way
-      // people tend to (CrowdNav jitters its starts instead).
-      const Eigen::Vector2d d = DesiredDirection(i);
-      preferred = p.desired_speed *
-                  Eigen::Vector2d(kKeepRightCos * d.x() + kKeepRightSin * d.y(),
-                                  -kKeepRightSin * d.x() + kKeepRightCos * d.y());
+      preferred = agents::KeepRight(DesiredDirection(i) * p.desired_speed);
     }
     orca_neighbours_.clear();
     for (int j = 0; j < n; ++j) {

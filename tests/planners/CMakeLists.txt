@@ -23,3 +23,6 @@ mpteb_add_test(homotopy_test
     initial_path_test.cc
     visibility_graph_test.cc
   DEPS mpteb::experiments_lib mpteb::planners)
+
+# The crowd baselines (orca, sf).
+mpteb_add_test(crowd_agent_test SOURCES crowd_agent_planner_test.cc DEPS mpteb::planners)
