@@ -31,6 +31,7 @@ mpteb_add_library(planners
     planner.cc
     planner_factory.cc
     polyline.cc
+    task_arena_pool.cc
     teb_band_optimizer.cc
     teb_config.cc
     teb_planner.cc
@@ -50,6 +51,7 @@ mpteb_add_library(planners
     planner.h
     planner_factory.h
     polyline.h
+    task_arena_pool.h
     teb_band_optimizer.h
     teb_config.h
     teb_planner.h

@@ -12,11 +12,11 @@
 
 #include "glog/logging.h"
 #include "oneapi/tbb/parallel_for.h"
-#include "oneapi/tbb/task_arena.h"
 #include "oneapi/tbb/task_group.h"
 #include "planners/band_checks.h"
 #include "planners/initial_path.h"
 #include "planners/meeting_point.h"
+#include "planners/task_arena_pool.h"
 #include "planners/teb_planner.h"
 
 namespace mpteb {
@@ -140,15 +140,16 @@ class OuterIterations {
   std::vector<char> busy_;
 };
 
-// Runs `iterations`' tasks on up to num_threads threads.
-void RunOuterIterations(OuterIterations* iterations, int num_threads) {
-  const int workers = std::min(num_threads, std::max(iterations->Queued(), 1));
+// Runs `iterations`' tasks on up to arena->concurrency() threads (one
+// when arena is null).
+void RunOuterIterations(OuterIterations* iterations, PooledTaskArena* arena) {
+  const int threads = arena == nullptr ? 1 : arena->concurrency();
+  const int workers = std::min(threads, std::max(iterations->Queued(), 1));
   if (workers <= 1) {
     iterations->Work();
     return;
   }
-  tbb::task_arena arena(workers);
-  arena.execute(
+  arena->Execute(
       [&] { tbb::parallel_for(0, workers, [&](int) { iterations->Work(); }); });
 }
 
@@ -233,6 +234,9 @@ HomotopyTebPlanner::HomotopyTebPlanner(const TebConfig& config,
                                        int num_threads)
     : config_(config), edge_config_(edge_config), num_threads_(num_threads) {
   CHECK_GE(num_threads_, 1);
+  // One arena for the planner's lifetime (task_arena_pool.h: an arena per
+  // call made every call slower and the process larger).
+  if (num_threads_ > 1) arena_ = PooledTaskArena::Acquire(num_threads_);
 }
 
 HomotopyTebPlanner::~HomotopyTebPlanner() = default;
@@ -585,8 +589,7 @@ PlanResult HomotopyTebPlanner::Plan(const PlanRequest& request) {
       count_warm(ok);
       screening->Work();
     };
-    tbb::task_arena arena(num_threads_);
-    arena.execute([&] {
+    arena_->Execute([&] {
       tbb::task_group group;
       group.run(warm_ahead);
       if (class_search_hook_) class_search_hook_();
@@ -609,7 +612,7 @@ PlanResult HomotopyTebPlanner::Plan(const PlanRequest& request) {
     });
   } else {
     set_up_jobs();
-    RunOuterIterations(make_screening(-1).get(), num_threads_);
+    RunOuterIterations(make_screening(-1).get(), arena_.get());
   }
   mark_screened(&candidates_);
   for (CandidateBand& c : candidates_) {
@@ -634,7 +637,7 @@ PlanResult HomotopyTebPlanner::Plan(const PlanRequest& request) {
           return true;
         },
         &progress, &failed);
-    RunOuterIterations(&finishing, num_threads_);
+    RunOuterIterations(&finishing, arena_.get());
     for (int b : which) {
       CandidateBand& c = candidates_[b];
       c.solver_ok = !failed[b] && progress[b] == outer;

@@ -11,6 +11,7 @@
 #include "planners/band_checks.h"
 #include "planners/h_signature.h"
 #include "planners/planner.h"
+#include "planners/task_arena_pool.h"
 #include "planners/teb_band_optimizer.h"
 #include "planners/teb_config.h"
 #include "planners/timed_elastic_band.h"
@@ -211,6 +212,8 @@ class HomotopyTebPlanner : public LocalPlanner {
   TebConfig config_;
   const EdgeConfig* edge_config_;
   int num_threads_;
+  // The threads' arena, null with one thread.
+  std::unique_ptr<PooledTaskArena> arena_;
   TebBandOptimizer::EdgeHook edge_hook_;
   BandCheck band_check_;
   std::string band_check_reason_;

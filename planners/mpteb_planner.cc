@@ -275,7 +275,7 @@ struct MptebPlanner::Counts {
 };
 
 MptebPlanner::MptebPlanner(const TebConfig& teb, const MptebConfig& mpteb,
-                           const EdgeConfig* edges)
+                           const EdgeConfig* edges, int num_threads)
     : teb_(teb), mpteb_(mpteb), edges_(edges), counts_(new Counts) {
   teb_.weight_optimaltime *= mpteb_.weight_optimaltime_factor;
   context_.teb = &teb_;
@@ -292,7 +292,8 @@ MptebPlanner::MptebPlanner(const TebConfig& teb, const MptebConfig& mpteb,
     counts_->personal_space = c.personal_space;
   };
   if (mpteb_.base_planner == "hteb") {
-    auto homotopy = std::make_unique<HomotopyTebPlanner>(teb_, edges_);
+    auto homotopy = std::make_unique<HomotopyTebPlanner>(teb_, edges_,
+                                                         num_threads);
     homotopy->SetEdgeHook(hook);
     homotopy->SetClassPersonInflation(mpteb_.class_person_inflation);
     homotopy->SetPeopleInBands(!PredictedHumanEnabled());

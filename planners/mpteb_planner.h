@@ -103,8 +103,9 @@ SocialEdgeCounts AddSocialEdges(const SocialContext& context,
 // and the command zero once the spot is reached).
 class MptebPlanner : public LocalPlanner {
  public:
+  // num_threads: the hteb base's TBB threads (HomotopyTebPlanner).
   MptebPlanner(const TebConfig& teb, const MptebConfig& mpteb,
-               const EdgeConfig* edges = nullptr);
+               const EdgeConfig* edges = nullptr, int num_threads = 2);
   ~MptebPlanner() override;
 
   const char* Name() const override { return "mpteb"; }

@@ -61,11 +61,12 @@ std::unique_ptr<LocalPlanner> CreatePlanner(const std::string& name,
     return std::make_unique<TebPlanner>(params.teb, &params.edges);
   }
   if (name == "hteb") {
-    return std::make_unique<HomotopyTebPlanner>(params.teb, &params.edges);
+    return std::make_unique<HomotopyTebPlanner>(params.teb, &params.edges,
+                                                params.threads);
   }
   if (name == "mpteb") {
     return std::make_unique<MptebPlanner>(params.teb, params.mpteb,
-                                          &params.edges);
+                                          &params.edges, params.threads);
   }
   std::string known;
   for (const std::string& n : PlannerNames()) {

@@ -27,6 +27,9 @@ struct PlannerParams {
   EdgeConfig edges;
   DwaConfig dwa;      // the `dwa:` section
   MptebConfig mpteb;  // the `mpteb:` section
+  // TBB threads of hteb (and of MP-TEB's hteb base): not a file key, the
+  // tool's --threads.
+  int threads = 2;
 };
 
 // Parses a parameter map (a file's root); InputError naming `source` and the

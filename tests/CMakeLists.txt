@@ -1,17 +1,22 @@
 include(GoogleTest)
 
-# mpteb_add_test(<name> SOURCES ... DEPS ...): one gtest executable, each of its
-# TESTs registered with ctest.
+# mpteb_add_test(<name> SOURCES ... DEPS ... [LABELS ...]): one gtest
+# executable, each of its TESTs registered with ctest (with LABELS, e.g.
+# `long`, so that `ctest -L long` finds them).
 function(mpteb_add_test name)
-  cmake_parse_arguments(ARG "" "" "SOURCES;DEPS" ${ARGN})
+  cmake_parse_arguments(ARG "" "" "SOURCES;DEPS;LABELS" ${ARGN})
   add_executable(${name} ${ARG_SOURCES})
   target_compile_options(${name} PRIVATE ${MPTEB_WARNINGS})
   target_link_libraries(${name} PRIVATE ${ARG_DEPS} GTest::gmock GTest::gtest_main)
   target_compile_definitions(${name} PRIVATE
     MPTEB_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
     MPTEB_BINARY_DIR="${PROJECT_BINARY_DIR}")
+  set(properties "")
+  if(ARG_LABELS)
+    set(properties PROPERTIES LABELS "${ARG_LABELS}" TIMEOUT 900)
+  endif()
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60
-                       WORKING_DIRECTORY ${PROJECT_BINARY_DIR})
+                       WORKING_DIRECTORY ${PROJECT_BINARY_DIR} ${properties})
 endfunction()
 
 # The edge test kit every edge test links.

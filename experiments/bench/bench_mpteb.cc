@@ -59,8 +59,8 @@ void ReportResult(benchmark::State& state, const PlanResult& result) {
   state.counters["ok"] = result.status == PlanStatus::kOk ? 1.0 : 0.0;
   state.counters["poses"] = static_cast<double>(result.trajectory.size());
   int social = 0;
-  for (const char* name : {"human_like", "predicted_human", "priority_side",
-                           "personal_space"}) {
+  for (const char* name :
+       {"human_like", "predicted_human", "priority_side", "personal_space"}) {
     auto it = result.edges_per_type.find(name);
     if (it != result.edges_per_type.end()) social += it->second;
   }
@@ -86,6 +86,42 @@ void BM_MptebCycle(benchmark::State& state) {
   RunWarmCycles(state, MptebConfig());
 }
 BENCHMARK(BM_MptebCycle)->Unit(benchmark::kMillisecond);
+
+// Ages the process as 1000 episodes of `mpteb experiment` do, once: each
+// episode a new MP-TEB planner making 139 planning calls (the mean number
+// of cycles of reverse_direction under table1_params).  The calls are cheap
+// ones (no obstacles, no people, one outer and one inner iteration: the
+// warm band and one class, planned on two threads as every hteb call with
+// a warm band is): what aged a process was the number of planning calls
+// (each made new TBB arenas, which oneTBB never frees,
+// planners/task_arena_pool.h), not their cost.
+void AgeProcessBy1000Episodes() {
+  static const bool aged = [] {
+    constexpr int kEpisodes = 1000;
+    constexpr int kCallsPerEpisode = 139;
+    Scene scene = StandardScene();
+    scene.config.no_outer_iterations = 1;
+    scene.config.no_inner_iterations = 1;
+    scene.request.obstacles.clear();
+    for (int e = 0; e < kEpisodes; ++e) {
+      MptebPlanner planner(scene.config, MptebConfig());
+      for (int c = 0; c < kCallsPerEpisode; ++c) {
+        const PlanResult result = planner.Plan(scene.request);
+        benchmark::DoNotOptimize(result.trajectory.data());
+      }
+    }
+    return true;
+  }();
+  benchmark::DoNotOptimize(aged);
+}
+
+// BM_MptebCycle after AgeProcessBy1000Episodes: equal to BM_MptebCycle
+// when planning time does not depend on how long the process has run.
+void BM_MptebCycleAfter1000(benchmark::State& state) {
+  AgeProcessBy1000Episodes();
+  RunWarmCycles(state, MptebConfig());
+}
+BENCHMARK(BM_MptebCycleAfter1000)->Unit(benchmark::kMillisecond);
 
 // The same with every penalty term linearised even at rest
 // (skip_zero_hinges: false): the baseline for that skip, same run.

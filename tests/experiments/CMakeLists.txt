@@ -15,3 +15,10 @@ endif()
 if(TARGET mpteb::episode)
   mpteb_add_test(experiment_test SOURCES experiment_test.cc DEPS mpteb::episode)
 endif()
+
+# 300 hteb episodes in one process (about a minute on 2 cores): the
+# resident set stays bounded.  ctest -L long.
+if(TARGET mpteb::episode)
+  mpteb_add_test(long_run_test SOURCES long_run_test.cc DEPS mpteb::episode
+                 LABELS long)
+endif()

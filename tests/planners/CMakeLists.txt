@@ -21,5 +21,6 @@ mpteb_add_test(homotopy_test
   SOURCES
     homotopy_planner_test.cc
     initial_path_test.cc
+    task_arena_pool_test.cc
     visibility_graph_test.cc
-  DEPS mpteb::experiments_lib mpteb::planners)
+  DEPS mpteb::experiments_lib mpteb::planners TBB::tbb)
