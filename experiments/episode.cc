@@ -306,6 +306,29 @@ void WriteCyclesCsv(const std::vector<CycleRecord>& cycles,
   }
 }
 
+// Moves the files of `from` into `to`: a rename of the folder when `to`
+// does not exist (one step), else file by file (each replaced in one
+// step); `from` is removed.
+void PublishDirectory(const std::filesystem::path& from,
+                      const std::filesystem::path& to) {
+  namespace fs = std::filesystem;
+  std::error_code error;
+  if (!fs::exists(to)) {
+    if (to.has_parent_path()) fs::create_directories(to.parent_path(), error);
+    fs::rename(from, to, error);
+  } else {
+    for (const auto& entry : fs::directory_iterator(from)) {
+      fs::rename(entry.path(), to / entry.path().filename(), error);
+      if (error) break;
+    }
+    if (!error) fs::remove_all(from, error);
+  }
+  if (error) {
+    throw InputError(to.string() + ": cannot move the episode's files into "
+                     "place (" + error.message() + ")");
+  }
+}
+
 }  // namespace
 
 double EpisodeResult::Metric(const std::string& name) const {
@@ -324,11 +347,11 @@ bool IsTimingMetric(const std::string& name) {
 // local planner in ROS: A* on the static map from start to goal keeping the
 // robot's radius (plus 5 cm) from walls and preferring 0.5 m more, thinned
 // to points about 0.5 m apart.  Without a route (none found) the straight
-// line.
+// line, and *found is false.
 std::vector<Eigen::Vector2d> GlobalRoute(const sim::World& world,
                                          const Eigen::Vector2d& start,
                                          const Eigen::Vector2d& goal,
-                                         double radius) {
+                                         double radius, bool* found) {
   sim::Bounds bounds = world.bounds();
   bounds.Extend(start);
   bounds.Extend(goal);
@@ -336,8 +359,8 @@ std::vector<Eigen::Vector2d> GlobalRoute(const sim::World& world,
   bounds.max += Eigen::Vector2d::Constant(1.0);
   const sim::RoutePlanner planner(world, bounds, 0.05);
   std::vector<Eigen::Vector2d> cells;
-  if (!planner.Plan(start, goal, radius + 0.05, radius + 0.5, &cells) ||
-      cells.size() < 2) {
+  *found = planner.Plan(start, goal, radius + 0.05, radius + 0.5, &cells);
+  if (!*found || cells.size() < 2) {
     return {start, goal};
   }
   std::vector<Eigen::Vector2d> route = {cells.front()};
@@ -373,25 +396,97 @@ std::vector<Pose2d> RemainingRoute(const std::vector<Eigen::Vector2d>& route,
   return plan;
 }
 
+namespace {
+
+std::string FormatPoint(const Eigen::Vector2d& p) {
+  char buffer[64];
+  std::snprintf(buffer, sizeof(buffer), "[%.3g, %.3g]", p.x(), p.y());
+  return buffer;
+}
+
+// The goal must lie within the static map (its obstacles' bounds grown by
+// kGoalMargin, when there are obstacles): a goal outside it ran a whole
+// episode of infeasible cycles.
+constexpr double kGoalMargin = 1.0;  // m
+
+void CheckGoalInWorld(const sim::World& world, const Eigen::Vector2d& goal,
+                      const std::string& file) {
+  const sim::Bounds bounds = world.bounds();
+  if (bounds.Empty()) return;
+  const Eigen::Vector2d lo =
+      bounds.min - Eigen::Vector2d::Constant(kGoalMargin);
+  const Eigen::Vector2d hi =
+      bounds.max + Eigen::Vector2d::Constant(kGoalMargin);
+  if ((goal.array() < lo.array()).any() || (goal.array() > hi.array()).any()) {
+    throw InputError(file + ": key 'robot.goal': " + FormatPoint(goal) +
+                     " lies outside the world (its static obstacles span " +
+                     FormatPoint(bounds.min) + " to " +
+                     FormatPoint(bounds.max) + "; allowed up to 1 m beyond)");
+  }
+}
+
+void CheckRouteFound(bool found, const Eigen::Vector2d& start,
+                     const Eigen::Vector2d& goal, double radius,
+                     const std::string& file) {
+  if (found) return;
+  char buffer[64];
+  std::snprintf(buffer, sizeof(buffer), "%.3g", radius + 0.05);
+  throw InputError(file +
+                   ": key 'robot.goal': no route around the static "
+                   "obstacles from the start " +
+                   FormatPoint(start) + " to the goal " + FormatPoint(goal) +
+                   " keeping " + buffer +
+                   " m (the robot's radius + 0.05 m) "
+                   "from them");
+}
+
+}  // namespace
+
+void CheckEpisodeInput(const EpisodeOptions& options) {
+  if (options.num_samples < 1 || options.num_samples > 1000) {
+    throw InputError("num_samples " + std::to_string(options.num_samples) +
+                     " out of range [1, 1000]");
+  }
+  const sim::Scenario scenario = LoadEpisodeScenario(options);
+  PlannerParams params =
+      ReadPlannerParams(options.params, options.params_source);
+  params.threads = options.planner_threads;
+  CreatePlanner(options.planner, params);
+  OraclePredictor* oracle = nullptr;
+  MakePredictor(options.predictor, &oracle);
+  const sim::World& world = scenario.world;
+  const Eigen::Vector2d start(scenario.robot_start.x, scenario.robot_start.y);
+  CheckGoalInWorld(world, *scenario.goal, options.scenario_file);
+  bool found = false;
+  GlobalRoute(world, start, *scenario.goal, scenario.robot.radius, &found);
+  CheckRouteFound(found, start, *scenario.goal, scenario.robot.radius,
+                  options.scenario_file);
+}
+
 EpisodeResult RunEpisode(const EpisodeOptions& options) {
   if (options.num_samples < 1 || options.num_samples > 1000) {
     throw InputError("num_samples " + std::to_string(options.num_samples) +
                      " out of range [1, 1000]");
+  }
+  if (options.planner_threads < 1 || options.planner_threads > 256) {
+    throw InputError("threads " + std::to_string(options.planner_threads) +
+                     " out of range [1, 256]");
   }
   // Everything that can be wrong with the input is checked before the
   // episode starts.
   sim::Scenario scenario = LoadEpisodeScenario(options);
   PlannerParams params =
       ReadPlannerParams(options.params, options.params_source);
+  params.threads = options.planner_threads;
   // The planner must know the robot it drives: the scenario's radius unless
   // the parameters give a footprint.
   if (!HasKeyAnywhere(options.params, "footprint_model")) {
     params.teb.footprint = RobotFootprint::Circular(scenario.robot.radius);
   }
   // DWA's dynamic window spans one control period.
-  const YAML::Node dwa_section =
-      options.params && options.params.IsMap() ? options.params["dwa"]
-                                               : YAML::Node();
+  const YAML::Node dwa_section = options.params && options.params.IsMap()
+                                     ? options.params["dwa"]
+                                     : YAML::Node();
   if (!(dwa_section && dwa_section.IsMap() && dwa_section["sim_period"])) {
     params.dwa.sim_period = scenario.simulation.control_period;
   }
@@ -434,8 +529,12 @@ EpisodeResult RunEpisode(const EpisodeOptions& options) {
   std::vector<sim::PredictedPath> shown;
   double closest = std::numeric_limits<double>::infinity();
 
-  const std::vector<Eigen::Vector2d> route =
-      GlobalRoute(sim.world(), start, goal, sim.scenario().robot.radius);
+  CheckGoalInWorld(sim.world(), goal, options.scenario_file);
+  bool route_found = false;
+  const std::vector<Eigen::Vector2d> route = GlobalRoute(
+      sim.world(), start, goal, sim.scenario().robot.radius, &route_found);
+  CheckRouteFound(route_found, start, goal, sim.scenario().robot.radius,
+                  options.scenario_file);
   size_t route_next = 0;
 
   // bands.csv, kept in memory until the output directory is written.
@@ -638,24 +737,39 @@ EpisodeResult RunEpisode(const EpisodeOptions& options) {
   };
 
   if (!options.out_dir.empty()) {
+    // Written into a temporary folder beside out_dir and moved into place
+    // at the end, so that the files appear together or not at all (a
+    // failure, e.g. writing episode.png, leaves nothing behind).
+    namespace fs = std::filesystem;
+    const fs::path out = options.out_dir;
+    const fs::path temporary = out.string() + ".partial";
     std::error_code error;
-    std::filesystem::create_directories(options.out_dir, error);
+    fs::remove_all(temporary, error);
+    fs::create_directories(temporary, error);
     if (error) {
-      throw InputError(options.out_dir + ": cannot create directory (" +
+      throw InputError(temporary.string() + ": cannot create directory (" +
                        error.message() + ")");
     }
-    WriteMetricsJson(result, options.out_dir + "/metrics.json");
-    WriteTrajectoryCsv(log, options.out_dir + "/trajectory.csv");
-    WriteCyclesCsv(result.cycles, options.out_dir + "/cycles.csv");
-    if (bands != nullptr) {
-      const std::string path = options.out_dir + "/bands.csv";
-      std::ofstream out(path);
-      if (!out) throw InputError(path + ": cannot write file");
-      out << bands->str();
-    }
-    if (options.render) {
-      sim::WritePng(options.out_dir + "/episode.png",
-                    sim::RenderEpisode(sim.world(), log, shown));
+    try {
+      const std::string dir = temporary.string();
+      WriteMetricsJson(result, dir + "/metrics.json");
+      WriteTrajectoryCsv(log, dir + "/trajectory.csv");
+      WriteCyclesCsv(result.cycles, dir + "/cycles.csv");
+      if (bands != nullptr) {
+        const std::string path = dir + "/bands.csv";
+        std::ofstream out_file(path);
+        if (!out_file) throw InputError(path + ": cannot write file");
+        out_file << bands->str();
+        if (!out_file) throw InputError(path + ": write failed");
+      }
+      if (options.render) {
+        sim::WritePng(dir + "/episode.png",
+                      sim::RenderEpisode(sim.world(), log, shown));
+      }
+      PublishDirectory(temporary, out);
+    } catch (...) {
+      fs::remove_all(temporary, error);
+      throw;
     }
   }
   return result;

@@ -36,7 +36,9 @@ struct EpisodeOptions {
   // people's predictions it was planned against (large: one row per band
   // pose and predicted position of every cycle).
   bool write_bands = false;
-  std::string out_dir;                   // empty: write nothing
+  std::string out_dir;  // empty: write nothing
+  // TBB threads of hteb and MP-TEB (PlannerParams::threads), in [1, 256].
+  int planner_threads = 2;
 };
 
 // What one control cycle did (EpisodeResult::cycles).
@@ -75,8 +77,13 @@ struct EpisodeResult {
 bool IsTimingMetric(const std::string& name);
 
 // Runs one episode; InputError on bad input (scenario file, parameters,
-// planner or predictor name, seed out of range).
+// planner or predictor name, seed out of range, a goal outside the world
+// or without a route around the static obstacles), before the first cycle.
 EpisodeResult RunEpisode(const EpisodeOptions& options);
+// Every check RunEpisode makes before its first cycle, without running it
+// (out_dir and render unused): parses the merged scenario and parameters,
+// makes the planner and the predictor, checks the goal and its route.
+void CheckEpisodeInput(const EpisodeOptions& options);
 
 }  // namespace mpteb
 

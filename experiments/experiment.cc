@@ -18,6 +18,7 @@
 #include "framework/input_error.h"
 #include "framework/yaml_util.h"
 #include "glog/logging.h"
+#include "planners/planner_factory.h"
 
 #ifndef MPTEB_SOURCE_DIR
 #error "MPTEB_SOURCE_DIR must be defined by the build"
@@ -47,14 +48,17 @@ std::vector<std::string> GetStrings(const YamlMap& map, const std::string& key,
 }
 
 // A params value: an inline map or a file name relative to `base`.
+// *source names it for messages.
 YAML::Node ReadParams(const YamlMap& map, const std::string& key,
-                      const std::string& base) {
+                      const std::string& base, std::string* source) {
+  *source = map.source() + ": " + map.KeyPath(key);
   if (!map.Has(key)) return YAML::Node();
   const YAML::Node node = map.node()[key];
   if (node.IsMap()) return YAML::Clone(node);
   if (node.IsScalar()) {
     fs::path file = node.as<std::string>();
     if (file.is_relative()) file = fs::path(base) / file;
+    *source = file.lexically_normal().string();
     return LoadYamlFile(file.string());
   }
   map.Fail(key, "expected a map of planner parameters or a file name");
@@ -169,6 +173,32 @@ std::string CellKeyOf(const std::string& scenario, const std::string& variant,
          perception;
 }
 
+void CheckPlanner(const YamlMap& map, const std::string& key,
+                  const std::string& name) {
+  const std::vector<std::string> known = PlannerNames();
+  if (std::find(known.begin(), known.end(), name) != known.end()) return;
+  std::string list;
+  for (const std::string& n : known) list += (list.empty() ? "" : ", ") + n;
+  map.Fail(key, "unknown planner '" + name + "' (known: " + list + ")");
+}
+
+// A predictor: a built-in name, or a model file relative to the working
+// directory (kept as written) or else to the experiment file.
+std::string ResolvePredictor(const YamlMap& map, const std::string& key,
+                             const std::string& name,
+                             const std::string& base) {
+  if (name == "cv" || name == "linear" || name == "sgan" || name == "oracle") {
+    return name;
+  }
+  CheckName(map, key, name);
+  if (fs::is_regular_file(name)) return name;
+  const fs::path beside = fs::path(base) / name;
+  if (fs::is_regular_file(beside)) return beside.lexically_normal().string();
+  map.Fail(key, "unknown predictor '" + name +
+                    "' (cv, linear, sgan, oracle or a Social GAN model file; "
+                    "no such file here or in " + base + ")");
+}
+
 }  // namespace
 
 std::string DefaultScenarioDirectory() {
@@ -192,7 +222,7 @@ ExperimentSpec ParseExperiment(const YAML::Node& node,
   }
   if (!map.Has("planners")) map.Fail("planners", "required");
   spec.planners = GetStrings(map, "planners", {});
-  for (const std::string& p : spec.planners) CheckName(map, "planners", p);
+  for (const std::string& p : spec.planners) CheckPlanner(map, "planners", p);
 
   if (!map.Has("seeds")) map.Fail("seeds", "required");
   const YAML::Node seeds = node["seeds"];
@@ -215,12 +245,15 @@ ExperimentSpec ParseExperiment(const YAML::Node& node,
   }
   if (spec.seeds.empty()) map.Fail("seeds", "at least one seed");
   spec.predictors = GetStrings(map, "predictors", spec.predictors);
+  for (std::string& p : spec.predictors) {
+    p = ResolvePredictor(map, "predictors", p, base_directory);
+  }
   spec.perceptions = GetStrings(map, "perceptions", spec.perceptions);
   for (const std::string& p : spec.perceptions) {
     if (p != "gt" && p != "sim") map.Fail("perceptions", "gt or sim, not " + p);
   }
   spec.num_samples = map.GetInt("num_samples", spec.num_samples, 1, 100);
-  spec.params = ReadParams(map, "params", base_directory);
+  spec.params = ReadParams(map, "params", base_directory, &spec.params_source);
 
   if (map.Has("variants")) {
     spec.variants.clear();
@@ -234,7 +267,8 @@ ExperimentSpec ParseExperiment(const YAML::Node& node,
       if (!names.insert(variant.name).second) {
         v.Fail("name", "duplicate variant name '" + variant.name + "'");
       }
-      variant.params = ReadParams(v, "params", base_directory);
+      std::string unused;
+      variant.params = ReadParams(v, "params", base_directory, &unused);
       if (v.Has("scenario")) {
         if (!v.node()["scenario"].IsMap()) {
           v.Fail("scenario", "expected a map of scenario keys to override");
@@ -242,7 +276,14 @@ ExperimentSpec ParseExperiment(const YAML::Node& node,
         variant.scenario = YAML::Clone(v.node()["scenario"]);
       }
       variant.planners = GetStrings(v, "planners", {});
+      for (const std::string& p : variant.planners) {
+        CheckPlanner(v, "planners", p);
+      }
       variant.predictor = v.GetString("predictor", "");
+      if (!variant.predictor.empty()) {
+        variant.predictor = ResolvePredictor(v, "predictor", variant.predictor,
+                                             base_directory);
+      }
       variant.perception = v.GetEnum("perception", {"", "gt", "sim"}, "");
       spec.variants.push_back(variant);
     }
@@ -285,7 +326,8 @@ std::string ConfigHash(const RunSpec& run, int num_samples) {
 std::vector<RunSpec> ExpandGrid(const ExperimentSpec& spec) {
   std::vector<RunSpec> runs;
   for (const std::string& file : spec.scenario_files) {
-    for (const ExperimentVariant& variant : spec.variants) {
+    for (size_t v = 0; v < spec.variants.size(); ++v) {
+      const ExperimentVariant& variant = spec.variants[v];
       const YAML::Node params = MergeYaml(spec.params, variant.params);
       for (const std::string& planner : spec.planners) {
         if (!variant.planners.empty() &&
@@ -308,6 +350,7 @@ std::vector<RunSpec> ExpandGrid(const ExperimentSpec& spec) {
             base.scenario = fs::path(file).stem().string();
             base.planner = planner;
             base.variant = variant.name;
+            base.variant_index = static_cast<int>(v);
             base.predictor = predictor;
             base.perception = perception;
             base.params = params;
@@ -340,14 +383,138 @@ std::vector<RunSpec> SelectShard(const std::vector<RunSpec>& runs, int shard,
   return out;
 }
 
+std::string GridHash(const std::vector<RunSpec>& runs) {
+  uint64_t hash = Fnv1a("mpteb grid\n");
+  for (const RunSpec& r : runs) {
+    hash = Fnv1a(std::to_string(r.index) + "|" + r.CellKey() + "|" +
+                     r.config_hash + "|" + std::to_string(r.seed) + "\n",
+                 hash);
+  }
+  char hex[17];
+  std::snprintf(hex, sizeof(hex), "%016llx",
+                static_cast<unsigned long long>(hash));
+  return hex;
+}
+
+void ValidateGrid(const ExperimentSpec& spec, const std::vector<RunSpec>& runs,
+                  int planner_threads) {
+  // The base parameters alone, so that their errors name their own file.
+  ReadPlannerParams(spec.params, spec.params_source);
+  auto variant_source = [&](int v) {
+    return spec.source + ": variants[" + std::to_string(v) + "] (" +
+           spec.variants[v].name + ")";
+  };
+  for (size_t v = 0; v < spec.variants.size(); ++v) {
+    if (!spec.variants[v].params || spec.variants[v].params.IsNull()) continue;
+    ReadPlannerParams(MergeYaml(spec.params, spec.variants[v].params),
+                      variant_source(v) + ".params");
+  }
+  std::set<std::string> cells_checked;
+  for (const RunSpec& run : runs) {
+    const std::string cell = run.CellKey() + "|" + run.config_hash;
+    if (!cells_checked.insert(cell).second) continue;
+    EpisodeOptions options;
+    options.scenario_file = run.scenario_file;
+    options.planner = run.planner;
+    options.seed = run.seed;
+    options.perception = run.perception;
+    options.predictor = run.predictor;
+    options.num_samples = spec.num_samples;
+    options.planner_threads = planner_threads;
+    options.params = YAML::Clone(run.params);
+    const ExperimentVariant& variant = spec.variants[run.variant_index];
+    options.params_source =
+        variant.params && !variant.params.IsNull()
+            ? variant_source(run.variant_index) + ".params"
+            : spec.params_source;
+    // Without the variant's overrides first: the scenario file's own errors
+    // name it.
+    CheckEpisodeInput(options);
+    if (run.scenario_overrides && !run.scenario_overrides.IsNull()) {
+      options.scenario_overrides = YAML::Clone(run.scenario_overrides);
+      try {
+        CheckEpisodeInput(options);
+      } catch (const InputError& e) {
+        throw InputError(variant_source(run.variant_index) +
+                         ".scenario (merged into " + run.scenario_file +
+                         "): " + e.what());
+      }
+    }
+  }
+}
+
+void WriteGridIdentity(const GridIdentity& identity, const std::string& path) {
+  std::ofstream out(path);
+  if (!out) throw InputError(path + ": cannot write file");
+  out << "{\n  \"name\": \"" << identity.name << "\",\n  \"grid_hash\": \""
+      << identity.grid_hash << "\",\n  \"total_runs\": " << identity.total_runs
+      << ",\n  \"shard\": " << identity.shard
+      << ",\n  \"num_shards\": " << identity.num_shards << "\n}\n";
+  if (!out) throw InputError(path + ": write failed");
+}
+
+GridIdentity ReadGridIdentity(const std::string& path) {
+  if (!fs::is_regular_file(path)) {
+    throw InputError(path +
+                     ": no such file (every `mpteb experiment` folder has "
+                     "one; is this an experiment's output folder?)");
+  }
+  const YamlMap map(LoadYamlFile(path), path);
+  map.CheckKeys({"name", "grid_hash", "total_runs", "shard", "num_shards"});
+  GridIdentity id;
+  id.name = map.GetString("name");
+  id.grid_hash = map.GetString("grid_hash");
+  id.total_runs = map.GetInt("total_runs", 1, 100000000);
+  id.num_shards = map.GetInt("num_shards", 1, 100000000);
+  id.shard = map.GetInt("shard", 0, id.num_shards - 1);
+  return id;
+}
+
 RunTable RunExperiment(const std::vector<RunSpec>& runs, int num_samples,
                        int jobs, const std::string& runs_directory,
                        const std::function<void(int, int)>& progress) {
+  ExperimentRunOptions options;
+  options.jobs = jobs;
+  options.runs_directory = runs_directory;
+  options.progress = progress;
+  return RunExperiment(runs, num_samples, options);
+}
+
+namespace {
+
+RunRow RowOf(const RunSpec& run, const EpisodeResult& result) {
+  RunRow row;
+  row.index = run.index;
+  row.scenario = run.scenario;
+  row.planner = run.planner;
+  row.variant = run.variant;
+  row.predictor = run.predictor;
+  row.perception = run.perception;
+  row.seed = run.seed;
+  row.config_hash = run.config_hash;
+  for (const auto& [name, value] : result.metrics) {
+    row.metrics.push_back(value);
+  }
+  return row;
+}
+
+std::vector<std::string> MetricNames(const EpisodeResult& result) {
+  std::vector<std::string> names;
+  for (const auto& [name, value] : result.metrics) names.push_back(name);
+  return names;
+}
+
+}  // namespace
+
+RunTable RunExperiment(const std::vector<RunSpec>& runs, int num_samples,
+                       const ExperimentRunOptions& run_options) {
+  const int jobs = run_options.jobs;
+  const std::string& runs_directory = run_options.runs_directory;
   CHECK_GE(jobs, 1);
   std::vector<EpisodeResult> results(runs.size());
   std::atomic<size_t> next{0};
   std::atomic<int> done{0};
-  std::mutex mutex;  // progress and the first error
+  std::mutex mutex;  // progress, finished and the first error
   std::exception_ptr error;
   auto worker = [&] {
     for (;;) {
@@ -373,14 +540,9 @@ RunTable RunExperiment(const std::vector<RunSpec>& runs, int num_samples,
       options.predictor = run.predictor;
       options.params_source = run.scenario + "/" + run.variant + " params";
       options.num_samples = num_samples;
+      options.planner_threads = run_options.planner_threads;
       if (!runs_directory.empty()) {
-        options.out_dir = (fs::path(runs_directory) / run.scenario /
-                           run.variant / run.planner /
-                           ("seed_" + std::to_string(run.seed)))
-                              .string();
-        if (run.predictor != "cv" || run.perception != "gt") {
-          options.out_dir += "_" + run.predictor + "_" + run.perception;
-        }
+        options.out_dir = EpisodeDirectory(runs_directory, run);
         options.render = run.render;
       }
       try {
@@ -391,9 +553,12 @@ RunTable RunExperiment(const std::vector<RunSpec>& runs, int num_samples,
         return;
       }
       const int finished = ++done;
-      if (progress) {
-        std::lock_guard<std::mutex> lock(mutex);
-        progress(finished, static_cast<int>(runs.size()));
+      std::lock_guard<std::mutex> lock(mutex);
+      if (run_options.finished) {
+        run_options.finished(MetricNames(results[i]), RowOf(run, results[i]));
+      }
+      if (run_options.progress) {
+        run_options.progress(finished, static_cast<int>(runs.size()));
       }
     }
   };
@@ -405,31 +570,62 @@ RunTable RunExperiment(const std::vector<RunSpec>& runs, int num_samples,
 
   RunTable table;
   for (size_t i = 0; i < runs.size(); ++i) {
-    const RunSpec& run = runs[i];
-    const EpisodeResult& result = results[i];
-    std::vector<std::string> names;
-    for (const auto& [name, value] : result.metrics) names.push_back(name);
+    const std::vector<std::string> names = MetricNames(results[i]);
     if (i == 0) {
       table.metric_names = names;
     } else if (names != table.metric_names) {
       // Planners report the same metrics; a difference is a bug.
-      LOG(FATAL) << "episode " << run.index << " reports other metrics";
+      LOG(FATAL) << "episode " << runs[i].index << " reports other metrics";
     }
-    RunRow row;
-    row.index = run.index;
-    row.scenario = run.scenario;
-    row.planner = run.planner;
-    row.variant = run.variant;
-    row.predictor = run.predictor;
-    row.perception = run.perception;
-    row.seed = run.seed;
-    row.config_hash = run.config_hash;
-    for (const auto& [name, value] : result.metrics) {
-      row.metrics.push_back(value);
-    }
-    table.rows.push_back(row);
+    table.rows.push_back(RowOf(runs[i], results[i]));
   }
   return table;
+}
+
+std::string EpisodeDirectory(const std::string& runs_directory,
+                             const RunSpec& run) {
+  std::string dir = (fs::path(runs_directory) / run.scenario / run.variant /
+                     run.planner / ("seed_" + std::to_string(run.seed)))
+                        .string();
+  if (run.predictor != "cv" || run.perception != "gt") {
+    dir += "_" + fs::path(run.predictor).stem().string() + "_" +
+           run.perception;
+  }
+  return dir;
+}
+
+std::string RunsCsvHeader(const std::vector<std::string>& metric_names) {
+  std::string out;
+  for (size_t i = 0; i < KeyColumns().size(); ++i) {
+    out += (i ? "," : "") + KeyColumns()[i];
+  }
+  for (const std::string& m : metric_names) out += "," + m;
+  return out;
+}
+
+std::string FormatExactRow(const RunRow& r) {
+  std::string out = std::to_string(r.index) + "," + r.scenario + "," +
+                    r.planner + "," + r.variant + "," + r.predictor + "," +
+                    r.perception + "," + std::to_string(r.seed) + "," +
+                    r.config_hash;
+  char buffer[40];
+  for (double v : r.metrics) {
+    if (std::isnan(v)) {
+      out += ",nan";
+    } else {
+      std::snprintf(buffer, sizeof(buffer), ",%.17g", v);
+      out += buffer;
+    }
+  }
+  return out;
+}
+
+void WriteRunsExactCsv(const RunTable& table, const std::string& path) {
+  std::ofstream out(path);
+  if (!out) throw InputError(path + ": cannot write file");
+  out << RunsCsvHeader(table.metric_names) << "\n";
+  for (const RunRow& r : table.rows) out << FormatExactRow(r) << "\n";
+  if (!out) throw InputError(path + ": write failed");
 }
 
 void WriteRunsCsv(const RunTable& table, const std::string& path) {
@@ -531,6 +727,113 @@ RunTable MergeRunTables(
     }
   }
   for (const auto& [index, row] : rows) merged.rows.push_back(row.first);
+  return merged;
+}
+
+MergedShards MergeShards(const std::vector<std::string>& directories,
+                         bool allow_partial) {
+  CHECK(!directories.empty());
+  struct Shard {
+    std::string dir;
+    GridIdentity id;
+    RunTable table;
+  };
+  std::vector<Shard> shards;
+  for (const std::string& d : directories) {
+    Shard s;
+    s.dir = d;
+    s.id = ReadGridIdentity((fs::path(d) / "grid.json").string());
+    s.table = ReadRunsCsv((fs::path(d) / "runs_exact.csv").string());
+    shards.push_back(std::move(s));
+  }
+  const Shard& first = shards.front();
+  for (const Shard& s : shards) {
+    if (s.id.grid_hash != first.id.grid_hash ||
+        s.id.total_runs != first.id.total_runs || s.id.name != first.id.name) {
+      throw InputError(
+          s.dir + ": a shard of another grid (grid.json: experiment '" +
+          s.id.name + "', grid_hash " + s.id.grid_hash + ", " +
+          std::to_string(s.id.total_runs) + " runs; " + first.dir +
+          " has '" + first.id.name + "', " + first.id.grid_hash + ", " +
+          std::to_string(first.id.total_runs) +
+          " runs): other scenarios, seeds, parameters or planners");
+    }
+    if (s.table.metric_names != first.table.metric_names) {
+      throw InputError(s.dir + "/runs_exact.csv: its metric columns differ "
+                               "from " + first.dir + "'s");
+    }
+  }
+  const int total = first.id.total_runs;
+  std::vector<int> owner(total, -1);
+  MergedShards merged;
+  merged.table.metric_names = first.table.metric_names;
+  for (size_t k = 0; k < shards.size(); ++k) {
+    for (const RunRow& row : shards[k].table.rows) {
+      if (row.index < 0 || row.index >= total) {
+        throw InputError(shards[k].dir + "/runs_exact.csv: run " +
+                         std::to_string(row.index) + " is outside the grid (" +
+                         std::to_string(total) + " runs)");
+      }
+      if (owner[row.index] >= 0) {
+        throw InputError("run " + std::to_string(row.index) + " is in both " +
+                         shards[owner[row.index]].dir + " and " +
+                         shards[k].dir + " (the same shard given twice?)");
+      }
+      owner[row.index] = static_cast<int>(k);
+      merged.table.rows.push_back(row);
+    }
+  }
+  std::sort(merged.table.rows.begin(), merged.table.rows.end(),
+            [](const RunRow& a, const RunRow& b) { return a.index < b.index; });
+  std::vector<int> missing;
+  for (int i = 0; i < total; ++i) {
+    if (owner[i] < 0) missing.push_back(i);
+  }
+  merged.title = "Experiment " + first.id.name;
+  if (!missing.empty()) {
+    // Which shards are absent (all shards of one count) or incomplete.
+    std::string what;
+    std::set<int> given;
+    bool one_count = true;
+    for (const Shard& s : shards) {
+      given.insert(s.id.shard);
+      one_count = one_count && s.id.num_shards == first.id.num_shards;
+    }
+    if (one_count) {
+      const int n = first.id.num_shards;
+      std::string absent;
+      for (int i = 0; i < n; ++i) {
+        if (!given.count(i)) {
+          absent += (absent.empty() ? "" : ", ") + std::to_string(i) + "/" +
+                    std::to_string(n);
+        }
+      }
+      if (!absent.empty()) what += "; shards not given: " + absent;
+    }
+    for (const Shard& s : shards) {
+      int lacking = 0;
+      for (int i : missing) lacking += i % s.id.num_shards == s.id.shard;
+      if (lacking > 0) {
+        what += "; " + s.dir + " (shard " + std::to_string(s.id.shard) + "/" +
+                std::to_string(s.id.num_shards) + ") lacks " +
+                std::to_string(lacking) +
+                " of its runs (failed or still running? --resume continues it)";
+      }
+    }
+    std::string list;
+    for (size_t i = 0; i < missing.size() && i < 10; ++i) {
+      list += (i ? ", " : "") + std::to_string(missing[i]);
+    }
+    if (missing.size() > 10) list += ", ...";
+    merged.missing = "missing " + std::to_string(missing.size()) + " of " +
+                     std::to_string(total) + " runs (" + list + ")" + what;
+    if (!allow_partial) {
+      throw InputError(merged.missing +
+                       " (--allow-partial merges what there is)");
+    }
+    merged.title += " (partial: " + std::to_string(total - missing.size()) +
+                    " of " + std::to_string(total) + " runs)";
+  }
   return merged;
 }
 
@@ -656,6 +959,7 @@ void WriteExperimentOutputs(const RunTable& table, const std::string& title,
   fs::create_directories(directory);
   const std::vector<CellSummary> cells = Summarize(table);
   WriteRunsCsv(table, (fs::path(directory) / "runs.csv").string());
+  WriteRunsExactCsv(table, (fs::path(directory) / "runs_exact.csv").string());
   WriteSummaryCsv(table, cells, (fs::path(directory) / "summary.csv").string());
   WriteSummaryMarkdown(table, cells, title,
                        (fs::path(directory) / "summary.md").string());

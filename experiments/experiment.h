@@ -37,6 +37,9 @@ struct ExperimentSpec {
   std::vector<std::string> predictors = {"cv"};
   std::vector<std::string> perceptions = {"gt"};
   YAML::Node params;  // base planner parameters (a map or null)
+  // Where `params` came from, for messages: the params file, or
+  // "<source>: params" for an inline map.
+  std::string params_source;
   std::vector<ExperimentVariant> variants = {ExperimentVariant()};
   int num_samples = 3;
 };
@@ -73,6 +76,7 @@ struct RunSpec {
   std::string scenario;  // file stem
   std::string planner;
   std::string variant;
+  int variant_index = 0;  // in ExperimentSpec::variants
   std::string predictor;
   std::string perception;
   uint64_t seed = 0;
@@ -114,6 +118,46 @@ struct RunTable {
   std::vector<RunRow> rows;  // sorted by index
 };
 
+// Checks every cell of the grid before any episode runs: the base
+// parameters and each variant's merged ones are parsed, each scenario file
+// alone and with each variant's overrides, the planner and predictor are
+// made and the goal's route is checked (CheckEpisodeInput).  An InputError
+// names the experiment file and the variant, e.g. "exp.yaml: variants[2]
+// (no_priority).params: key 'mpteb.foo': unknown key ...".
+void ValidateGrid(const ExperimentSpec& spec, const std::vector<RunSpec>& runs,
+                  int planner_threads = 2);
+
+// FNV-1a over every run of the full grid (index, cell, config_hash, seed):
+// equal for shards of the same grid, different for another grid.
+std::string GridHash(const std::vector<RunSpec>& runs);
+
+// grid.json, written by every `mpteb experiment` run into its folder: what
+// `mpteb merge` and `--resume` check.
+struct GridIdentity {
+  std::string name;       // the experiment's name
+  std::string grid_hash;  // GridHash of the full grid
+  int total_runs = 0;     // runs of the full grid
+  int shard = 0;          // this folder's shard I of num_shards
+  int num_shards = 1;
+};
+void WriteGridIdentity(const GridIdentity& identity, const std::string& path);
+// InputError naming the file and key for a missing or malformed grid.json.
+GridIdentity ReadGridIdentity(const std::string& path);
+
+struct ExperimentRunOptions {
+  int jobs = 1;
+  // Non-empty: each episode's files under it (see RunExperiment).
+  std::string runs_directory;
+  int planner_threads = 2;  // EpisodeOptions::planner_threads
+  // Called (done, total) after each episode.
+  std::function<void(int, int)> progress;
+  // Called after each episode with its row, under a lock (e.g. to append
+  // it to runs_exact.csv); the first call also gives the metric names.
+  std::function<void(const std::vector<std::string>& metric_names,
+                     const RunRow& row)>
+      finished;
+};
+
 // Runs every episode on `jobs` threads; results keep the grid order, so
 // the table does not depend on `jobs`.  With `runs_directory` set, each
 // episode writes its own files to
@@ -121,18 +165,49 @@ struct RunTable {
 // _<predictor>_<perception> appended unless those are cv and gt), and the
 // first seed of each cell its episode.png.  `progress`
 // gets (done, total) after each episode.
+// On a failed episode no new episode starts, the running ones finish
+// (and are reported to `finished`) and the first error is rethrown.
 RunTable RunExperiment(
     const std::vector<RunSpec>& runs, int num_samples, int jobs,
     const std::string& runs_directory,
     const std::function<void(int, int)>& progress = nullptr);
+RunTable RunExperiment(const std::vector<RunSpec>& runs, int num_samples,
+                       const ExperimentRunOptions& options);
+
+// runs_directory/<scenario>/<variant>/<planner>/seed_<seed>, with
+// _<predictor>_<perception> appended unless those are cv and gt (a model
+// file's stem).
+std::string EpisodeDirectory(const std::string& runs_directory,
+                             const RunSpec& run);
 
 void WriteRunsCsv(const RunTable& table, const std::string& path);
+// The same columns with every number at full precision (%.17g, so that
+// reading it back gives the same doubles): runs_exact.csv, what merge and
+// --resume read.  Rows may come in any order (readers sort them).
+void WriteRunsExactCsv(const RunTable& table, const std::string& path);
+// One row of runs_exact.csv at full precision (no newline).
+std::string FormatExactRow(const RunRow& row);
+// The header line of runs.csv for these metrics (no newline).
+std::string RunsCsvHeader(const std::vector<std::string>& metric_names);
 // InputError naming the file and line for a malformed runs.csv.
 RunTable ReadRunsCsv(const std::string& path);
 // Joins shards: same columns required; an episode (index) present twice is
 // kept once when the rows agree and an InputError when they do not.
 RunTable MergeRunTables(const std::vector<std::pair<std::string, RunTable>>&
                             tables_with_sources);
+
+// Joins the output folders of `mpteb experiment --shard` runs (their
+// grid.json and runs_exact.csv): every run of the grid exactly once, all
+// of one grid (same grid hash).  InputError naming the foreign shard, a
+// run given twice, or what is missing (unless allow_partial: then
+// `missing` says it and the title is marked partial).
+struct MergedShards {
+  RunTable table;
+  std::string title;    // "Experiment <name>", as the unsharded run's
+  std::string missing;  // empty when complete
+};
+MergedShards MergeShards(const std::vector<std::string>& directories,
+                         bool allow_partial);
 
 // Aggregate of one metric over a cell's runs.
 struct MetricSummary {
@@ -163,7 +238,8 @@ void WriteSummaryMarkdown(const RunTable& table,
                           const std::vector<CellSummary>& cells,
                           const std::string& title, const std::string& path);
 
-// Writes runs.csv, summary.csv and summary.md into `directory`.
+// Writes runs.csv, runs_exact.csv, summary.csv and summary.md into
+// `directory`.
 void WriteExperimentOutputs(const RunTable& table, const std::string& title,
                             const std::string& directory);
 

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <fstream>
+#include <map>
 #include <sstream>
 
 #include "framework/input_error.h"
@@ -32,19 +33,80 @@ int EditDistance(const std::string& a, const std::string& b) {
   return row[b.size()];
 }
 
+// The dotted path of `key` under `path`, as YamlMap::KeyPath writes it.
+std::string Child(const std::string& path, const std::string& key) {
+  return path.empty() ? key : path + "." + key;
+}
+
+void CheckDuplicates(const YAML::Node& node, const std::string& source,
+                     const std::string& path, int depth) {
+  // yaml-cpp's parser nests deeper than this only for adversarial input;
+  // the walk is recursive.
+  if (depth > kMaxYamlDepth) {
+    throw InputError(source + ": key '" + path + "': nested deeper than " +
+                     std::to_string(kMaxYamlDepth) + " levels");
+  }
+  if (node.IsSequence()) {
+    int i = 0;
+    for (const YAML::Node& item : node) {
+      CheckDuplicates(item, source, path + "[" + std::to_string(i++) + "]",
+                      depth + 1);
+    }
+  } else if (node.IsMap()) {
+    std::map<std::string, int> lines;  // key -> line (1-based)
+    for (const auto& item : node) {
+      if (!item.first.IsScalar()) continue;
+      const std::string& key = item.first.Scalar();
+      const int line = item.first.Mark().line + 1;
+      const auto [it, inserted] = lines.emplace(key, line);
+      if (!inserted) {
+        throw InputError(source + ": line " + std::to_string(line) + ": key '" +
+                         Child(path, key) + "' appears twice (first at line " +
+                         std::to_string(it->second) + ")");
+      }
+      CheckDuplicates(item.second, source, Child(path, key), depth + 1);
+    }
+  }
+}
+
 }  // namespace
 
-YAML::Node LoadYamlFile(const std::string& path) {
-  std::ifstream in(path);
-  if (!in) throw InputError(path + ": cannot open file");
+void CheckNoDuplicateKeys(const YAML::Node& node, const std::string& source) {
+  CheckDuplicates(node, source, "", 0);
+}
+
+YAML::Node ParseYaml(const std::string& text, const std::string& source) {
+  // yaml-cpp's recursive descent overflows the stack on deep enough
+  // nesting; no user file nests anywhere near this.
+  int depth = 0;
+  for (char c : text) {
+    if (c == '[' || c == '{') {
+      if (++depth > kMaxYamlDepth) {
+        throw InputError(source + ": nested deeper than " +
+                         std::to_string(kMaxYamlDepth) + " levels");
+      }
+    } else if (c == ']' || c == '}') {
+      depth = std::max(0, depth - 1);
+    }
+  }
+  YAML::Node node;
   try {
-    YAML::Node node = YAML::Load(in);
-    return node;
+    node = YAML::Load(text);
   } catch (const YAML::Exception& e) {
-    throw InputError(path + ": YAML syntax error at line " +
+    throw InputError(source + ": YAML syntax error at line " +
                      std::to_string(e.mark.line + 1) + ", column " +
                      std::to_string(e.mark.column + 1) + ": " + e.msg);
   }
+  CheckNoDuplicateKeys(node, source);
+  return node;
+}
+
+YAML::Node LoadYamlFile(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw InputError(path + ": cannot open file");
+  std::ostringstream text;
+  text << in.rdbuf();
+  return ParseYaml(text.str(), path);
 }
 
 YamlMap::YamlMap(YAML::Node node, std::string source, std::string path)

@@ -15,8 +15,17 @@ namespace mpteb {
 // source is the file name and path the dotted key path (e.g.
 // "robot.max_vel_x").
 
-// Loads a YAML file; a missing file or a syntax error is an InputError.
+// Loads a YAML file; a missing file, a syntax error or a key given twice in
+// one map (yaml-cpp keeps the first silently) is an InputError naming the
+// file, the line and the dotted key.
 YAML::Node LoadYamlFile(const std::string& path);
+// The same for text (`source` names it in messages).
+YAML::Node ParseYaml(const std::string& text, const std::string& source);
+// InputError "<source>: line L: key 'a.b' appears twice (first at line M)"
+// for the first map of `node` (parsed, so with marks) holding a key twice.
+void CheckNoDuplicateKeys(const YAML::Node& node, const std::string& source);
+// Nesting (maps and sequences) beyond this is refused.
+constexpr int kMaxYamlDepth = 64;
 
 // A cursor on one YAML map: remembers the file and the key path so that
 // errors can name them.

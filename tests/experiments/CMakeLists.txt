@@ -22,3 +22,7 @@ if(TARGET mpteb::episode)
   mpteb_add_test(long_run_test SOURCES long_run_test.cc DEPS mpteb::episode
                  LABELS long)
 endif()
+
+if(TARGET mpteb::episode)
+  mpteb_add_test(sweep_test SOURCES sweep_test.cc DEPS mpteb::episode)
+endif()
