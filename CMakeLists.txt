@@ -14,6 +14,7 @@ option(MPTEB_WITH_TORCH "Build the libtorch parts (Social GAN)" ON)
 option(MPTEB_BUILD_TESTS "Build the tests" ON)
 option(MPTEB_BUILD_BENCHMARKS "Build mpteb_bench" ON)
 option(MPTEB_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(MPTEB_BUILD_FUZZERS "Build the libFuzzer targets (clang; make fuzz)" OFF)
 
 if(MPTEB_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer
@@ -23,6 +24,15 @@ if(MPTEB_SANITIZE)
   # does not match the system's libceres (built without it): matrices
   # allocated inside Ceres and freed in our inline code would be freed the
   # wrong way.  Keep glibc's aligned malloc, as the library does.
+  add_compile_definitions(EIGEN_MALLOC_ALREADY_ALIGNED=1)
+endif()
+
+if(MPTEB_BUILD_FUZZERS)
+  # Everything instrumented for libFuzzer's coverage and AddressSanitizer;
+  # the fuzz targets (tests/fuzz) link libFuzzer itself.  Eigen as under
+  # MPTEB_SANITIZE.
+  add_compile_options(-fsanitize=fuzzer-no-link,address -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address)
   add_compile_definitions(EIGEN_MALLOC_ALREADY_ALIGNED=1)
 endif()
 
@@ -88,6 +98,9 @@ foreach(folder framework vertices edges predictors planners sim experiments)
 endforeach()
 if(MPTEB_BUILD_TESTS)
   add_subdirectory(tests)
+endif()
+if(MPTEB_BUILD_FUZZERS)
+  add_subdirectory(tests/fuzz)
 endif()
 
 install(EXPORT mptebTargets NAMESPACE mpteb::

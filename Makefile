@@ -7,7 +7,7 @@ SANITIZE_DIR ?= build-sanitize
 JOBS ?= $(shell nproc)
 CMAKE_FLAGS ?=
 
-.PHONY: all deps configure build run test test-sanitize bench clean
+.PHONY: all deps configure build run test test-sanitize fuzz bench clean
 
 all: build
 
@@ -43,11 +43,28 @@ test-sanitize: deps
 	cmake --build $(SANITIZE_DIR) -j$(JOBS)
 	cd $(SANITIZE_DIR) && ASAN_OPTIONS=detect_leaks=1 \
 	  UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
-	  ctest --output-on-failure -j$(JOBS) -E InstallAndFindPackage
+	  ctest --output-on-failure -j$(JOBS) -E InstallAndFindPackage -LE 'long|slurm'
+
+# libFuzzer targets of the readers of user files (scenario, params,
+# experiment, model file) under AddressSanitizer, each for FUZZ_SECONDS from
+# the seed corpus in tests/fuzz/corpus/ (scripts/run_fuzzers.sh).  Only the
+# libraries those readers need are built, with clang, in FUZZ_DIR.
+FUZZ_DIR ?= build-fuzz
+FUZZ_SECONDS ?= 30
+FUZZ_FLAGS ?= -O1 -g1
+fuzz: deps
+	cmake -S . -B $(FUZZ_DIR) -DCMAKE_BUILD_TYPE=RelWithDebInfo \
+	  -DCMAKE_C_COMPILER=clang-14 -DCMAKE_CXX_COMPILER=clang++-14 \
+	  -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="$(FUZZ_FLAGS)" \
+	  -DCMAKE_C_FLAGS_RELWITHDEBINFO="$(FUZZ_FLAGS)" \
+	  -DMPTEB_BUILD_FUZZERS=ON -DMPTEB_WITH_TORCH=OFF \
+	  -DMPTEB_BUILD_BENCHMARKS=OFF -DMPTEB_BUILD_TESTS=OFF
+	cmake --build $(FUZZ_DIR) -j$(JOBS) --target mpteb_fuzzers
+	bash scripts/run_fuzzers.sh $(FUZZ_DIR) $(FUZZ_SECONDS)
 
 bench: build
 	./$(BUILD_DIR)/experiments/mpteb_bench --benchmark_repetitions=5 \
 	  --benchmark_report_aggregates_only=true
 
 clean:
-	rm -rf $(BUILD_DIR) $(SANITIZE_DIR)
+	rm -rf $(BUILD_DIR) $(SANITIZE_DIR) $(FUZZ_DIR)

@@ -88,6 +88,9 @@ void AddRunCommand(CLI::App& app, CommandAction* selected) {
       ->check(CLI::Range(1, 1000));
   sub->add_option("--params", options->params_file,
                   "Planner parameters YAML (teb names, dwa: section, ...)");
+  sub->add_option("--threads", e.planner_threads,
+                  "TBB threads of the hteb/mpteb planner (default 2)")
+      ->check(CLI::Range(1, 256));
   sub->add_flag("--render", e.render, "Also write episode.png");
   sub->add_flag("--bands", e.write_bands,
                 "Also write bands.csv (every cycle's plan and predictions)");

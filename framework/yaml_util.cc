@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <filesystem>
 #include <fstream>
 #include <map>
 #include <sstream>
@@ -102,6 +103,11 @@ YAML::Node ParseYaml(const std::string& text, const std::string& source) {
 }
 
 YAML::Node LoadYamlFile(const std::string& path) {
+  // Not a device or a fifo, which could be read for ever.
+  std::error_code error;
+  if (!std::filesystem::is_regular_file(path, error)) {
+    throw InputError(path + ": cannot open file (no such regular file)");
+  }
   std::ifstream in(path, std::ios::binary);
   if (!in) throw InputError(path + ": cannot open file");
   std::ostringstream text;

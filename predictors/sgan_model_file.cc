@@ -518,7 +518,11 @@ void CheckTensors(const TensorMap& tensors,
 }
 
 SganModelFile LoadSganModelFile(const std::string& path) {
-  const JsonValue root = LoadJsonFile(path);
+  return ReadSganModelFile(LoadJsonFile(path), path);
+}
+
+SganModelFile ReadSganModelFile(const JsonValue& root,
+                                const std::string& path) {
   ObjectReader reader(root, path, "");
   SganModelFile model;
   const std::string format = reader.GetString("format", kFormat);

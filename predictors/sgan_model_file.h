@@ -8,6 +8,8 @@
 #include <string>
 #include <vector>
 
+#include "predictors/json_reader.h"
+
 namespace mpteb {
 
 // Social GAN model files: the JSON format of the released weights in
@@ -119,6 +121,9 @@ std::map<std::string, std::vector<int>> DiscriminatorShapes(
 // unexpected or wrongly shaped tensor, or a value that is not a finite
 // float32.  The discriminator and training sections are checked when present.
 SganModelFile LoadSganModelFile(const std::string& path);
+// The same checks on a parsed file (ParseJson); `path` names it in
+// messages.
+SganModelFile ReadSganModelFile(const JsonValue& root, const std::string& path);
 
 // Writes `model` (atomically: to path + ".tmp", then renamed).  InputError
 // when the file cannot be written.

@@ -11,6 +11,10 @@ packages=(
   # ATLAS. Serial, so parallel episodes do not oversubscribe the cores. Its
   # alternatives priority (90) beats ATLAS (35), so it becomes active at once.
   libopenblas0-serial
+  # tests/slurm/slurm_array_test.sh: a one-node Slurm cluster.
+  slurm-wlm munge
+  # make fuzz: libFuzzer (libclang_rt.fuzzer) with clang 14.
+  clang-14 libclang-rt-14-dev
 )
 
 missing=()

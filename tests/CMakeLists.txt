@@ -42,3 +42,15 @@ add_test(NAME InstallAndFindPackage
                  -DWORK_DIR=${PROJECT_BINARY_DIR}/consumer_check
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/consumer/run_consumer.cmake)
 set_tests_properties(InstallAndFindPackage PROPERTIES TIMEOUT 600)
+
+# A one-node Slurm cluster runs the `mpteb experiment --slurm` script of a
+# small grid as a 4-task array; the merge must equal the unsharded run
+# (tests/slurm/slurm_array_test.sh; skipped when not root).
+if(TARGET mpteb_episode)
+  add_test(NAME SlurmArrayMergeEqualsUnsharded
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/slurm/slurm_array_test.sh
+                   $<TARGET_FILE:mpteb> ${PROJECT_SOURCE_DIR})
+  set_tests_properties(SlurmArrayMergeEqualsUnsharded PROPERTIES
+                       LABELS slurm SKIP_RETURN_CODE 77 TIMEOUT 900
+                       RUN_SERIAL TRUE)
+endif()
