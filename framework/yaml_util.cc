@@ -56,7 +56,17 @@ void CheckDuplicates(const YAML::Node& node, const std::string& source,
   } else if (node.IsMap()) {
     std::map<std::string, int> lines;  // key -> line (1-based)
     for (const auto& item : node) {
-      if (!item.first.IsScalar()) continue;
+      // yaml-cpp accepts a map or a list as a key ("? [a, b]: 1"), which
+      // no reader expects (as<std::string>() then throws a bare
+      // YAML::BadConversion; found by tests/fuzz).
+      if (!item.first.IsScalar()) {
+        throw InputError(source + ": line " +
+                         std::to_string(item.first.Mark().line + 1) +
+                         ": a key " +
+                         (path.empty() ? std::string("of the document")
+                                       : "under '" + path + "'") +
+                         " is a map or a list, not a name");
+      }
       const std::string& key = item.first.Scalar();
       const int line = item.first.Mark().line + 1;
       const auto [it, inserted] = lines.emplace(key, line);
@@ -105,8 +115,9 @@ YAML::Node ParseYaml(const std::string& text, const std::string& source) {
 YAML::Node LoadYamlFile(const std::string& path) {
   // Not a device or a fifo, which could be read for ever.
   std::error_code error;
-  if (!std::filesystem::is_regular_file(path, error)) {
-    throw InputError(path + ": cannot open file (no such regular file)");
+  if (std::filesystem::exists(path, error) &&
+      !std::filesystem::is_regular_file(path, error)) {
+    throw InputError(path + ": not a regular file");
   }
   std::ifstream in(path, std::ios::binary);
   if (!in) throw InputError(path + ": cannot open file");

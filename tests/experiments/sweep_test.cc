@@ -288,6 +288,22 @@ TEST(Sweep, DuplicateYamlKeysAreErrorsNamingLineAndKey) {
   fs::remove(file);
 }
 
+// Found by tests/fuzz/fuzz_scenario.cc: a list as a map key ("? - ...")
+// made CheckKeys throw YAML::BadConversion instead of an InputError.
+TEST(Sweep, FuzzFindingComplexKeyIsAnInputError) {
+  const std::string file = std::string(MPTEB_SOURCE_DIR) +
+                           "/tests/fuzz/regressions/scenario_complex_key.yaml";
+  const std::string message = ErrorOf([&] { LoadYamlFile(file); });
+  EXPECT_NE(message.find("scenario_complex_key.yaml: line 19: a key of the "
+                         "document is a map or a list, not a name"),
+            std::string::npos)
+      << message;
+  EXPECT_NE(ErrorOf([] {
+              ParseYaml("? [a, b]\n: 1\n", "f.yaml");
+            }).find("f.yaml: line 1: a key of the document is a map"),
+            std::string::npos);
+}
+
 TEST(Sweep, EpisodeFilesAppearTogether) {
   const fs::path dir = fs::temp_directory_path() / "mpteb_sweep_episode";
   fs::remove_all(dir);
