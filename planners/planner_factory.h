@@ -30,6 +30,9 @@ struct PlannerParams {
   MptebConfig mpteb;  // the `mpteb:` section
   OrcaPlannerConfig orca;       // the `orca:` section
   SocialForcePlannerConfig sf;  // the `sf:` section
+  // TBB threads of hteb (and of MP-TEB's hteb base): not a file key, the
+  // tool's --threads.
+  int threads = 2;
 };
 
 // Parses a parameter map (a file's root); InputError naming `source` and the

@@ -61,7 +61,9 @@ Outcome Drive(LocalPlanner* planner, double person_y, double person_vx) {
       break;
     }
     EXPECT_EQ(r.status, PlanStatus::kOk) << r.reason;
-    if (r.v <= 1e-3) EXPECT_FALSE(r.reason.empty()) << k;
+    if (r.v <= 1e-3) {
+      EXPECT_FALSE(r.reason.empty()) << k;
+    }
     const double a = request.start.theta + 0.05 * r.omega;
     request.start.x += 0.1 * r.v * std::cos(a);
     request.start.y += 0.1 * r.v * std::sin(a);
