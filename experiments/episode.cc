@@ -31,6 +31,11 @@ constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 // The robot's id as an agent of the predictor's scene (people's ids are
 // >= 0 in the simulator and >= 1 from the tracker).
 constexpr int kRobotAgentId = -1;
+
+// A robot standing still with nobody within this distance of it or of its
+// plan is freezing (the freezing robot problem: it stops where nothing
+// stops it).
+constexpr double kFreezingDistance = 1.5;  // m
 // The released model the predictors README measures best on average among
 // the pooling (interaction-aware) models; the paper used 20VP-20.
 constexpr char kDefaultSganModel[] = "sgan-20vp-20_zara1_12_model.json";
@@ -583,6 +588,7 @@ EpisodeResult RunEpisode(const EpisodeOptions& options) {
   }
 
   int cycle = 0;
+  double freezing = 0.0;  // s
   while (!sim.done()) {
     const double now = sim.time();
     const sim::RobotState robot = sim.robot();
@@ -709,6 +715,23 @@ EpisodeResult RunEpisode(const EpisodeOptions& options) {
       }
     }
 
+    // Freezing: standing still, and told to stay, with nobody near the plan.
+    if (std::abs(robot.v) < sim::kStillSpeed && std::abs(robot.omega) < 0.01 &&
+        std::abs(plan.v) < sim::kStillSpeed && std::abs(plan.omega) < 0.01 &&
+        plan.status != PlanStatus::kGoalReached) {
+      double nearest = std::numeric_limits<double>::infinity();
+      for (const sim::Person& p : sim.people()) {
+        if (!p.active) continue;
+        nearest = std::min(nearest, (p.position - robot.position()).norm());
+        for (const TrajectoryPoint& q : plan.trajectory) {
+          nearest = std::min(nearest, (p.position - Eigen::Vector2d(q.x, q.y)).norm());
+        }
+      }
+      if (nearest > kFreezingDistance) {
+        freezing += sim.scenario().simulation.control_period;
+      }
+    }
+
     sim.Step(plan.v, plan.omega);
     ++cycle;
   }
@@ -770,6 +793,8 @@ EpisodeResult RunEpisode(const EpisodeOptions& options) {
       {"linear_jerk", m.mean_linear_jerk},
       {"angular_jerk", m.mean_angular_jerk},
       {"time_not_moving_s", m.time_not_moving},
+      {"time_reversing_s", m.time_reversing},
+      {"freezing_s", freezing},
       {"robot_radius_m", log.robot_radius},
       {"person_radius_m", people ? radius_sum / m.people_present : kNaN},
       {"num_people", static_cast<double>(m.people_present)},

@@ -67,9 +67,10 @@ EpisodeMetrics ComputeMetrics(const EpisodeLog& log,
     const double dt = k > 0 ? log.times[k] - log.times[k - 1] : 0.0;
     if (k > 0) {
       m.path_length += (r.position() - log.robot[k - 1].position()).norm();
-      if (std::abs(r.v) < 0.01 && std::abs(r.omega) < 0.01) {
+      if (std::abs(r.v) < kStillSpeed && std::abs(r.omega) < 0.01) {
         m.time_not_moving += dt;
       }
+      if (r.v < -kStillSpeed) m.time_reversing += dt;
     }
     if (goal.has_value() && !m.reached_goal &&
         (r.position() - *goal).norm() <= goal_tolerance) {

@@ -108,6 +108,7 @@ struct EpisodeMetrics {
   // Mean |heading - bearing to goal| over moving steps, rad.
   double path_irregularity = 0.0;
   double time_not_moving = 0.0;  // s with |v| < 0.01 and |omega| < 0.01
+  double time_reversing = 0.0;   // s with v < -0.01 m/s
 
   std::string ToString() const;
 };

@@ -59,6 +59,31 @@ TEST(Episode, DwaReachesTheGoalInAnEmptyWorld) {
   EXPECT_EQ(r.scenario, "empty_world");
 }
 
+// A robot the simulator holds still (max_v and max_omega 0) freezes: with
+// nobody near it for the whole episode; not with a person standing beside
+// it.  A robot driven backwards reverses.
+TEST(Episode, FreezingAndReversingAreTimed) {
+  EpisodeOptions still = Options("empty_world.yaml", "teb");
+  still.scenario_overrides = YAML::Load(
+      "robot: {max_v: 0, max_omega: 0}\nsimulation: {duration: 3}");
+  still.params = YAML::Load("max_vel_x: 0.01\nmax_vel_theta: 0.01");
+  const EpisodeResult frozen = RunEpisode(still);
+  EXPECT_GT(frozen.Metric("freezing_s"), 2.5);
+  EXPECT_EQ(frozen.Metric("time_reversing_s"), 0.0);
+  still.scenario_overrides["people"] = YAML::Load("[{start: [0, 1.2]}]");
+  EXPECT_EQ(RunEpisode(still).Metric("freezing_s"), 0.0);
+
+  // The goal behind the robot and a planner that may reverse.
+  EpisodeOptions back = Options("empty_world.yaml", "teb");
+  back.scenario_overrides = YAML::Load(
+      "robot: {start: [0, 0, 0], goal: [-1.0, 0], min_v: -0.3}\n"
+      "simulation: {duration: 8}");
+  back.params = YAML::Load("max_vel_x_backwards: 0.3\nweight_kinematics_forward_drive: 0");
+  const EpisodeResult reversed = RunEpisode(back);
+  EXPECT_GT(reversed.Metric("time_reversing_s"), 1.0);
+  EXPECT_EQ(reversed.Metric("freezing_s"), 0.0);
+}
+
 TEST(Episode, TebPassesAnOncomingPerson) {
   const EpisodeResult r = RunEpisode(Options("oncoming.yaml", "teb"));
   EXPECT_EQ(r.Metric("success"), 1.0);
