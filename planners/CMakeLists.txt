@@ -33,6 +33,7 @@ mpteb_add_library(planners
     planner.cc
     planner_factory.cc
     polyline.cc
+    stop_reason.cc
     task_arena_pool.cc
     teb_band_optimizer.cc
     teb_config.cc
@@ -55,6 +56,7 @@ mpteb_add_library(planners
     planner.h
     planner_factory.h
     polyline.h
+    stop_reason.h
     task_arena_pool.h
     teb_band_optimizer.h
     teb_config.h

@@ -9,6 +9,7 @@
 #include "planners/dwa_planner.h"
 #include "planners/homotopy_planner.h"
 #include "planners/mpteb_planner.h"
+#include "planners/stop_reason.h"
 #include "planners/teb_planner.h"
 
 namespace mpteb {
@@ -17,7 +18,7 @@ namespace {
 // Top-level keys that are sections, not teb keys.
 const std::set<std::string>& SectionKeys() {
   static const std::set<std::string> keys = {"edges", "dwa", "mpteb", "orca",
-                                              "sf"};
+                                             "sf"};
   return keys;
 }
 
@@ -58,8 +59,10 @@ std::vector<std::string> PlannerNames() {
   return {"dwa", "teb", "hteb", "mpteb", "orca", "sf"};
 }
 
-std::unique_ptr<LocalPlanner> CreatePlanner(const std::string& name,
-                                            const PlannerParams& params) {
+namespace {
+
+std::unique_ptr<LocalPlanner> CreateBarePlanner(const std::string& name,
+                                                const PlannerParams& params) {
   if (name == "dwa") {
     return std::make_unique<DwaPlanner>(params.teb, params.dwa);
   }
@@ -70,7 +73,8 @@ std::unique_ptr<LocalPlanner> CreatePlanner(const std::string& name,
     return std::make_unique<HomotopyTebPlanner>(params.teb, &params.edges,
                                                 params.threads);
   }
-  if (name == "orca") return std::make_unique<OrcaPlanner>(params.teb, params.orca);
+  if (name == "orca")
+    return std::make_unique<OrcaPlanner>(params.teb, params.orca);
   if (name == "sf") {
     return std::make_unique<SocialForcePlanner>(params.teb, params.sf);
   }
@@ -83,6 +87,13 @@ std::unique_ptr<LocalPlanner> CreatePlanner(const std::string& name,
     known += (known.empty() ? "" : ", ") + n;
   }
   throw InputError("unknown planner '" + name + "' (known: " + known + ")");
+}
+
+}  // namespace
+
+std::unique_ptr<LocalPlanner> CreatePlanner(const std::string& name,
+                                            const PlannerParams& params) {
+  return WithStopReasons(CreateBarePlanner(name, params));
 }
 
 }  // namespace mpteb

@@ -46,7 +46,8 @@ PlannerParams LoadPlannerParams(const std::string& path);
 std::vector<std::string> PlannerNames();
 
 // A planner by name (see PlannerNames()); InputError for an unknown name,
-// listing the known ones.  `params` must outlive the planner.
+// listing the known ones.  `params` must outlive the planner.  Its stops,
+// turns on the spot and reverses carry a reason (planners/stop_reason.h).
 std::unique_ptr<LocalPlanner> CreatePlanner(const std::string& name,
                                             const PlannerParams& params);
 

@@ -64,8 +64,8 @@ TEST(Episode, DwaReachesTheGoalInAnEmptyWorld) {
 // it.  A robot driven backwards reverses.
 TEST(Episode, FreezingAndReversingAreTimed) {
   EpisodeOptions still = Options("empty_world.yaml", "teb");
-  still.scenario_overrides = YAML::Load(
-      "robot: {max_v: 0, max_omega: 0}\nsimulation: {duration: 3}");
+  still.scenario_overrides =
+      YAML::Load("robot: {max_v: 0, max_omega: 0}\nsimulation: {duration: 3}");
   still.params = YAML::Load("max_vel_x: 0.01\nmax_vel_theta: 0.01");
   const EpisodeResult frozen = RunEpisode(still);
   EXPECT_GT(frozen.Metric("freezing_s"), 2.5);
@@ -78,10 +78,38 @@ TEST(Episode, FreezingAndReversingAreTimed) {
   back.scenario_overrides = YAML::Load(
       "robot: {start: [0, 0, 0], goal: [-1.0, 0], min_v: -0.3}\n"
       "simulation: {duration: 8}");
-  back.params = YAML::Load("max_vel_x_backwards: 0.3\nweight_kinematics_forward_drive: 0");
+  back.params = YAML::Load(
+      "max_vel_x_backwards: 0.3\nweight_kinematics_forward_drive: 0");
   const EpisodeResult reversed = RunEpisode(back);
   EXPECT_GT(reversed.Metric("time_reversing_s"), 1.0);
   EXPECT_EQ(reversed.Metric("freezing_s"), 0.0);
+}
+
+// No planner stops, turns on the spot or reverses before the goal without
+// saying why (cycles.csv's reason): with a person coming head-on, and with
+// the goal behind the robot.
+TEST(Episode, EveryStopAndReverseHasAReason) {
+  for (const char* planner : {"dwa", "teb", "hteb", "mpteb", "orca", "sf"}) {
+    EpisodeOptions oncoming = Options("oncoming.yaml", planner);
+    EpisodeOptions back = Options("empty_world.yaml", planner);
+    back.scenario_overrides = YAML::Load(
+        "robot: {start: [0, 0, 0], goal: [-1.0, 0], min_v: -0.3}\n"
+        "simulation: {duration: 6}");
+    back.params = YAML::Load("max_vel_x_backwards: 0.3");
+    int held = 0;
+    for (const EpisodeOptions& options : {oncoming, back}) {
+      const EpisodeResult r = RunEpisode(options);
+      for (const CycleRecord& c : r.cycles) {
+        if (c.status != PlanStatus::kOk || c.cmd_v > 0.01) continue;
+        ++held;
+        EXPECT_FALSE(c.reason.empty())
+            << planner << " " << r.scenario << " t " << c.t << " v " << c.cmd_v
+            << " omega " << c.cmd_omega;
+      }
+    }
+    // The goal behind makes every planner turn or back up at least once.
+    EXPECT_GT(held, 0) << planner;
+  }
 }
 
 TEST(Episode, TebPassesAnOncomingPerson) {
