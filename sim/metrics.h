@@ -2,7 +2,7 @@
 #define MPTEB_SIM_METRICS_H_
 
 // What an episode recorded and the social-navigation metrics computed from
-// it (see /work/shared/reference/README.md sections 2 and 6).
+// it (the definitions and units are in experiments/README.md).
 
 #include <optional>
 #include <string>
