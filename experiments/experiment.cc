@@ -259,8 +259,8 @@ ExperimentSpec ParseExperiment(const YAML::Node& node,
     spec.variants.clear();
     std::set<std::string> names;
     for (const YamlMap& v : map.GetMapSequence("variants")) {
-      v.CheckKeys({"name", "params", "scenario", "planners", "predictor",
-                   "perception"});
+      v.CheckKeys({"name", "params", "scenario", "scenarios", "planners",
+                   "predictor", "perception"});
       ExperimentVariant variant;
       variant.name = v.GetString("name");
       CheckName(v, "name", variant.name);
@@ -274,6 +274,15 @@ ExperimentSpec ParseExperiment(const YAML::Node& node,
           v.Fail("scenario", "expected a map of scenario keys to override");
         }
         variant.scenario = YAML::Clone(v.node()["scenario"]);
+      }
+      for (const std::string& name : GetStrings(v, "scenarios", {})) {
+        const std::string file = ResolveScenario(v, name, base_directory);
+        if (std::find(spec.scenario_files.begin(), spec.scenario_files.end(),
+                      file) == spec.scenario_files.end()) {
+          v.Fail("scenarios",
+                 "'" + name + "' is not one of the experiment's scenarios");
+        }
+        variant.scenario_files.push_back(file);
       }
       variant.planners = GetStrings(v, "planners", {});
       for (const std::string& p : variant.planners) {
@@ -328,6 +337,12 @@ std::vector<RunSpec> ExpandGrid(const ExperimentSpec& spec) {
   for (const std::string& file : spec.scenario_files) {
     for (size_t v = 0; v < spec.variants.size(); ++v) {
       const ExperimentVariant& variant = spec.variants[v];
+      if (!variant.scenario_files.empty() &&
+          std::find(variant.scenario_files.begin(),
+                    variant.scenario_files.end(),
+                    file) == variant.scenario_files.end()) {
+        continue;
+      }
       const YAML::Node params = MergeYaml(spec.params, variant.params);
       for (const std::string& planner : spec.planners) {
         if (!variant.planners.empty() &&

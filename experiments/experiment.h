@@ -24,6 +24,9 @@ struct ExperimentVariant {
   YAML::Node params;                  // merged into the base params
   YAML::Node scenario;                // merged into every scenario file
   std::vector<std::string> planners;  // empty: every planner
+  // Scenario files (resolved like the experiment's) the variant runs on;
+  // empty: every scenario of the experiment.
+  std::vector<std::string> scenario_files;
   std::string predictor;              // empty: the experiment's list
   std::string perception;             // empty: the experiment's list
 };

@@ -112,6 +112,9 @@ YAML::Node StandaloneExperiment(const ExperimentSpec& spec) {
     variant["name"] = v.name;
     if (v.params && v.params.IsMap()) variant["params"] = v.params;
     if (v.scenario && v.scenario.IsMap()) variant["scenario"] = v.scenario;
+    for (const std::string& f : v.scenario_files) {
+      variant["scenarios"].push_back(absolute(f));
+    }
     for (const std::string& p : v.planners) variant["planners"].push_back(p);
     if (!v.predictor.empty()) variant["predictor"] = predictor(v.predictor);
     if (!v.perception.empty()) variant["perception"] = v.perception;

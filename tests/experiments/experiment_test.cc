@@ -51,12 +51,50 @@ TEST(Experiment, ExpandsTheGridScenarioMajor) {
   for (size_t i = 0; i < runs.size(); ++i) EXPECT_EQ(runs[i].index, int(i));
   // Merged parameters: the base value and the variant's switch.
   EXPECT_DOUBLE_EQ(runs[4].params["max_vel_x"].as<double>(), 1.0);
-  EXPECT_FALSE(
-      runs[4].params["edges"]["priority_side"]["enabled"].as<bool>());
+  EXPECT_FALSE(runs[4].params["edges"]["priority_side"]["enabled"].as<bool>());
   // Same cell, same hash; seeds do not enter it; other params do.
   EXPECT_EQ(runs[0].config_hash, runs[1].config_hash);
   EXPECT_NE(runs[2].config_hash, runs[4].config_hash);
   EXPECT_EQ(runs[0].config_hash.size(), 16u);
+}
+
+// A variant's scenarios: limit it to those of the experiment's list; one
+// that is not in the list is an error naming the variant's key.
+TEST(Experiment, VariantsCanRunOnSomeScenarios) {
+  const ExperimentSpec spec = ParseExperiment(
+      YAML::Load("scenarios: [reverse_direction, corridor]\n"
+                 "planners: [teb, dwa]\nseeds: [1, 2]\nvariants:\n"
+                 "  - {name: all}\n"
+                 "  - {name: corridor_only, scenarios: [corridor]}\n"
+                 "  - {name: corridor_dwa, scenarios: [corridor.yaml],"
+                 " planners: [dwa]}\n"),
+      "e.yaml", Scenarios());
+  const std::vector<RunSpec> runs = ExpandGrid(spec);
+  // all: 2 scenarios x 2 planners x 2 seeds; corridor_only: 1 x 2 x 2;
+  // corridor_dwa: 1 x 1 x 2.
+  ASSERT_EQ(runs.size(), 8u + 4u + 2u);
+  int corridor_only = 0, corridor_dwa = 0;
+  for (const RunSpec& r : runs) {
+    if (r.variant == "corridor_only") {
+      ++corridor_only;
+      EXPECT_EQ(r.scenario, "corridor");
+    }
+    if (r.variant == "corridor_dwa") {
+      ++corridor_dwa;
+      EXPECT_EQ(r.scenario, "corridor");
+      EXPECT_EQ(r.planner, "dwa");
+    }
+  }
+  EXPECT_EQ(corridor_only, 4);
+  EXPECT_EQ(corridor_dwa, 2);
+  const std::string message = Message(
+      "scenarios: [corridor]\nplanners: [teb]\nseeds: [1]\n"
+      "variants: [{name: a, scenarios: [turn_right]}]\n");
+  EXPECT_NE(message.find("variants[0].scenarios"), std::string::npos)
+      << message;
+  EXPECT_NE(message.find("not one of the experiment's scenarios"),
+            std::string::npos)
+      << message;
 }
 
 TEST(Experiment, VariantsOverrideScenarioKeys) {
@@ -174,9 +212,9 @@ TEST(Experiment, RunsCsvRoundTripsAndShardsMerge) {
   WriteExperimentOutputs(a, "a", (dir / "a").string());
   WriteExperimentOutputs(b, "b", (dir / "b").string());
   WriteExperimentOutputs(table, "all", (dir / "all").string());
-  const RunTable merged = MergeRunTables(
-      {{"a", ReadRunsCsv((dir / "a" / "runs.csv").string())},
-       {"b", ReadRunsCsv((dir / "b" / "runs.csv").string())}});
+  const RunTable merged =
+      MergeRunTables({{"a", ReadRunsCsv((dir / "a" / "runs.csv").string())},
+                      {"b", ReadRunsCsv((dir / "b" / "runs.csv").string())}});
   WriteExperimentOutputs(merged, "all", (dir / "merged").string());
   auto read = [](const fs::path& p) {
     std::ifstream in(p);
@@ -252,8 +290,9 @@ TEST(Experiment, ParallelRunsShareOneParamsTreeSafely) {
 // table1.csv's first columns are a contract other tools read.
 TEST(Table1, CsvHasTheIssuesColumnsAndThePapersFigures) {
   RunTable t;
-  t.metric_names = {"success", "collisions", "timeout", "path_length_m",
-                    "total_time_s", "min_hr_center_m", "min_hr_surface_m"};
+  t.metric_names = {"success",         "collisions",   "timeout",
+                    "path_length_m",   "total_time_s", "min_hr_center_m",
+                    "min_hr_surface_m"};
   for (int i = 0; i < 3; ++i) {
     RunRow r;
     r.index = i;
@@ -263,8 +302,8 @@ TEST(Table1, CsvHasTheIssuesColumnsAndThePapersFigures) {
     r.predictor = "cv";
     r.perception = "sim";
     r.seed = i + 1;
-    r.metrics = {i < 2 ? 1.0 : 0.0, i == 2 ? 1.0 : 0.0, 0.0, 7.0 + i,
-                 20.0,      0.8,     0.3 + 0.1 * i};
+    r.metrics = {i < 2 ? 1.0 : 0.0, i == 2 ? 1.0 : 0.0, 0.0, 7.0 + i, 20.0, 0.8,
+                 0.3 + 0.1 * i};
     t.rows.push_back(r);
   }
   const fs::path dir = fs::temp_directory_path() / "mpteb_table1_test";
