@@ -289,288 +289,188 @@ void HomotopyTebPlanner::AppendPeopleAtMeetingPoints(
   }
 }
 
-PlanResult HomotopyTebPlanner::Plan(const PlanRequest& request) {
-  const auto start_time = std::chrono::steady_clock::now();
-  PlanResult result;
-  candidates_.clear();
-  chosen_ = -1;
-  chosen_optimizer_ = -1;
-  classes_found_ = 0;
-  warm_ran_ahead_ = false;
-  auto finish_time = [&] {
-    result.solve_ms = std::chrono::duration<double, std::milli>(
-                          std::chrono::steady_clock::now() - start_time)
-                          .count();
-  };
-  if (CheckGoal(request, config_, &result)) {
-    finish_time();
+std::vector<int> SelectionOrder(const TebConfig& config, bool have_warm,
+                                std::vector<CandidateBand>* candidates,
+                                int* chosen) {
+  CHECK(candidates != nullptr);
+  CHECK(chosen != nullptr);
+  std::vector<CandidateBand>& c = *candidates;
+  for (CandidateBand& b : c) {
+    b.current_class = have_warm && b.signature == c[0].signature;
+  }
+  MarkDuplicateClasses(candidates);
+  *chosen = SelectCandidate(config, candidates);
+  std::vector<int> order;
+  for (size_t i = 0; i < c.size(); ++i) {
+    if (Selectable(c[i])) order.push_back(static_cast<int>(i));
+  }
+  std::stable_sort(order.begin(), order.end(), [&](int a, int b) {
+    return SelectionKey(c[a]) < SelectionKey(c[b]);
+  });
+  return order;
+}
+
+// One planning cycle of HomotopyTebPlanner::Plan: its steps, in the order
+// Run() takes them, and the state they share.  It lives for one call and
+// works on the planner's optimisers and candidates.
+class HomotopyTebPlanner::Cycle {
+ public:
+  Cycle(HomotopyTebPlanner* planner, const PlanRequest& request)
+      : planner_(*planner),
+        request_(request),
+        config_(planner->config_),
+        candidates_(planner->candidates_),
+        outer_(config_.no_outer_iterations),
+        screen_(outer_) {}
+
+  PlanResult Run() {
+    obstacles_ = request_.obstacles;
+    if (config_.include_dynamic_obstacles && planner_.people_in_bands_) {
+      AppendPeopleAsObstacles(request_.people, &obstacles_);
+    }
+    TakeWarmBand();
+    Screen();
+    SelectAndFinish();
+    PlanResult result = Report();
+    KeepChosenWarm(result.status);
     return result;
   }
 
-  Obstacles obstacles = request.obstacles;
-  if (config_.include_dynamic_obstacles && people_in_bands_) {
-    AppendPeopleAsObstacles(request.people, &obstacles);
-  }
-  // How a band is set up for this cycle's first outer iteration: a warm
-  // one keeps its poses (Prepare below), a new one starts from `path` (or
-  // the straight line).
-  auto prepare_band = [&](TebBandOptimizer* optimizer, bool warm,
-                          const ClassPath* path) {
-    optimizer->SetEdgeConfig(edge_config_);
-    optimizer->SetEdgeHook(edge_hook_);
-    if (!warm) {
-      optimizer->Reset();
-      PlanRequest init;
-      init.start = request.start;
-      init.goal = request.goal;
-      init.global_plan =
-          path != nullptr ? PathPoses(path->points, request.start, request.goal)
-                          : request.global_plan;
-      optimizer->Prepare(init);
-    }
-    optimizer->SetObstacles(obstacles);
-    optimizer->SetViaPoints(request.via_points);
-    optimizer->SetStartVelocity(request.start_v, request.start_omega);
-    optimizer->SetPreferredRotation(0);
-  };
-
-  // The band chosen last cycle, warm-started; its poses before this
-  // cycle's iterations give its class.
-  TebBandOptimizer* warm_optimizer = nullptr;
-  std::vector<Eigen::Vector2d> warm_points;
-  // A warm band that drives backwards gets a cold rival of its own class
-  // (TebConfig::detour_recovery); otherwise its class is never started
-  // again.
-  bool warm_rival = false;
-  int rival_job = -1;
-  if (has_current_) {
-    TebBandOptimizer* warm = Optimizer(0);
-    warm->Prepare(request);
-    if (!warm->band().IsEmpty()) {
-      warm_points = BandPoints(warm->band());
-      warm_optimizer = warm;
-      warm_rival = DetourRecoveryDue(config_, warm->band());
-    }
-  }
-  const bool have_warm = warm_optimizer != nullptr;
-
-  // Candidate paths, one per class, around the inflated obstacles (dynamic
-  // ones and people at their current positions).  What the classes go
-  // around: also the people when they have no terms of their own in the
-  // bands, at their current positions or (with SetPeopleAtMeetingPoints)
-  // where the robot would meet them.
-  const std::vector<Eigen::Vector2d> initial_plan = InitialPlan(request);
-  VisibilityGraphOptions graph_options;
-  graph_options.inflation =
-      config_.footprint.CircumscribedRadius() + config_.min_obstacle_dist;
-  graph_options.person_inflation = class_person_inflation_;
-  const int max_classes = config_.enable_homotopy_class_planning
-                              ? std::max(1, config_.max_number_classes)
-                              : 1;
-  std::unique_ptr<VisibilityGraph> graph;
-  std::vector<ClassPath> paths;
-  HSignature initial_signature;
-
-  // Jobs: the warm band (slot 0), then new classes until max_classes bands.
+ private:
+  // A job: one band of this cycle, in the optimiser `optimizer`.
   struct Job {
     int optimizer = 0;
     bool warm = false;
     const ClassPath* path = nullptr;  // nullptr: warm or straight fallback
   };
-  std::vector<Job> jobs;
-  bool fallback = false;
-  // Optimise every band; one optimiser per band, so the solves share
-  // nothing but the read-only config, edge config and obstacles.  With
-  // screening, every band gets the first selection_screening_iterations
-  // outer iterations, and the selection_screening_keep best the rest
-  // (below).
-  const int outer = config_.no_outer_iterations;
-  int screen = outer;
-  std::vector<int> progress;
-  std::vector<char> failed;
-  std::vector<double> screened_cost;
 
-  // Searches the classes and sets up the jobs and their candidates; reads
-  // no optimiser, so the warm band can iterate meanwhile.
-  auto set_up_jobs = [&] {
-    Obstacles class_obstacles = obstacles;
-    if (config_.include_dynamic_obstacles && !people_in_bands_) {
-      if (meeting_horizon_ > 0.0) {
-        AppendPeopleAtMeetingPoints(request, initial_plan, &class_obstacles);
+  // Step 1: the band chosen last cycle, warm-started (teb's updateAndPrune);
+  // its poses before this cycle's iterations give its class.  A warm band
+  // that drives backwards gets a cold rival of its own class
+  // (TebConfig::detour_recovery); otherwise its class is never started
+  // again.
+  void TakeWarmBand() {
+    if (!planner_.has_current_) return;
+    TebBandOptimizer* warm = planner_.Optimizer(0);
+    warm->Prepare(request_);
+    if (warm->band().IsEmpty()) return;
+    warm_points_ = BandPoints(warm->band());
+    warm_optimizer_ = warm;
+    warm_rival_ = DetourRecoveryDue(config_, warm->band());
+  }
+  bool have_warm() const { return warm_optimizer_ != nullptr; }
+
+  // Step 2: candidate paths, one per class, around the inflated obstacles
+  // (dynamic ones and people at their current positions), and the jobs
+  // and candidates: the warm band (slot 0), then new classes until
+  // max_classes bands.  What the classes go around: also the people when
+  // they have no terms of their own in the bands, at their current
+  // positions or (with SetPeopleAtMeetingPoints) where the robot would meet
+  // them.  Reads no optimiser, so the warm band can iterate meanwhile.
+  void SearchClasses() {
+    initial_plan_ = InitialPlan(request_);
+    graph_options_.inflation =
+        config_.footprint.CircumscribedRadius() + config_.min_obstacle_dist;
+    graph_options_.person_inflation = planner_.class_person_inflation_;
+    const int max_classes = config_.enable_homotopy_class_planning
+                                ? std::max(1, config_.max_number_classes)
+                                : 1;
+    Obstacles class_obstacles = obstacles_;
+    if (config_.include_dynamic_obstacles && !planner_.people_in_bands_) {
+      if (planner_.meeting_horizon_ > 0.0) {
+        planner_.AppendPeopleAtMeetingPoints(request_, initial_plan_,
+                                             &class_obstacles);
       } else {
-        AppendPeopleAsObstacles(request.people, &class_obstacles);
+        AppendPeopleAsObstacles(request_.people, &class_obstacles);
       }
     }
-    graph = std::make_unique<VisibilityGraph>(
-        class_obstacles, request.start.position(), request.goal.position(),
-        graph_options);
-    paths = FindClassPaths(*graph, max_classes);
-    classes_found_ = static_cast<int>(paths.size());
-    initial_signature = ComputeHSignature(initial_plan, graph->charges());
+    graph_ = std::make_unique<VisibilityGraph>(
+        class_obstacles, request_.start.position(), request_.goal.position(),
+        graph_options_);
+    paths_ = FindClassPaths(*graph_, max_classes);
+    planner_.classes_found_ = static_cast<int>(paths_.size());
+    initial_signature_ = ComputeHSignature(initial_plan_, graph_->charges());
     HSignature warm_signature;
-    if (have_warm) {
-      warm_signature = ComputeHSignature(warm_points, graph->charges());
-      jobs.push_back({0, true, nullptr});
+    if (have_warm()) {
+      warm_signature = ComputeHSignature(warm_points_, graph_->charges());
+      jobs_.push_back({0, true, nullptr});
     }
-    for (const ClassPath& path : paths) {
-      if (static_cast<int>(jobs.size()) >= max_classes) break;
-      if (have_warm && path.signature == warm_signature) {
-        if (!warm_rival) continue;
-        rival_job = static_cast<int>(jobs.size());
-        ++detour_rivals_;
+    for (const ClassPath& path : paths_) {
+      if (static_cast<int>(jobs_.size()) >= max_classes) break;
+      if (have_warm() && path.signature == warm_signature) {
+        if (!warm_rival_) continue;
+        rival_job_ = static_cast<int>(jobs_.size());
+        ++planner_.detour_rivals_;
       }
-      jobs.push_back({static_cast<int>(jobs.size()), false, &path});
+      jobs_.push_back({static_cast<int>(jobs_.size()), false, &path});
     }
-    fallback = jobs.empty();
-    if (fallback) {
+    fallback_ = jobs_.empty();
+    if (fallback_) {
       // No class around the inflated obstacles (e.g. the goal is walled
       // in, or a gap narrower than the inflation): teb's straight line (or
       // the global plan) as the one candidate.
-      jobs.push_back({0, false, nullptr});
+      jobs_.push_back({0, false, nullptr});
     }
-    if (jobs.size() > 1 && config_.selection_screening_iterations > 0) {
-      screen = std::min(config_.selection_screening_iterations, outer);
+    // With screening, every band gets the first
+    // selection_screening_iterations outer iterations, and the
+    // selection_screening_keep best the rest (SelectAndFinish).
+    if (jobs_.size() > 1 && config_.selection_screening_iterations > 0) {
+      screen_ = std::min(config_.selection_screening_iterations, outer_);
     }
     // Optimizer(i) may grow optimizers_, so the warm band's iteration
     // holds its optimiser's pointer, not an index into it.
-    for (const Job& job : jobs) Optimizer(job.optimizer);
+    for (const Job& job : jobs_) planner_.Optimizer(job.optimizer);
     // One candidate per job, read out when its band has had the screening
     // iterations (or, below, when it failed on the way).
-    candidates_.resize(jobs.size());
-    for (size_t j = 0; j < jobs.size(); ++j) {
-      const Job& job = jobs[j];
+    candidates_.resize(jobs_.size());
+    for (size_t j = 0; j < jobs_.size(); ++j) {
+      const Job& job = jobs_[j];
       CandidateBand& c = candidates_[j];
       c.optimizer_index = job.optimizer;
       c.warm_start = job.warm;
-      c.fallback = fallback;
+      c.fallback = fallback_;
       if (job.path != nullptr) {
         c.initial_path = job.path->points;
         c.initial_signature = job.path->signature;
       }
     }
-    progress.assign(jobs.size(), 0);
-    failed.assign(jobs.size(), 0);
-    screened_cost.assign(jobs.size(), 0.0);
-  };
+    progress_.assign(jobs_.size(), 0);
+    failed_.assign(jobs_.size(), 0);
+    screened_cost_.assign(jobs_.size(), 0.0);
+  }
 
-  // Read out, drop duplicates, select.
-  auto read_out = [&](const TebBandOptimizer& optimizer, CandidateBand* c) {
-    c->cost = optimizer.SelectionCost();
-    c->trajectory = BandTrajectory(optimizer.band());
-    c->clearance = BandCheckClearance(optimizer.band(), config_, obstacles);
-    if (band_check_) {
-      c->clearance = std::min(c->clearance, band_check_(c->trajectory));
+  // Step 3: the screening iterations of every band; one optimiser per band,
+  // so the solves share nothing but the read-only config, edge config and
+  // obstacles.
+  void Screen() {
+    if (have_warm() && planner_.num_threads_ > 1) {
+      ScreenWithWarmAhead();
+    } else {
+      SearchClasses();
+      RunOuterIterations(MakeScreening(-1).get(), planner_.arena_.get());
     }
-    c->collides = !(c->clearance > 0.0);
-    c->signature =
-        ComputeHSignature(BandPoints(optimizer.band()), graph->charges());
-    c->initial_plan_class = c->signature == initial_signature;
-  };
-  auto screened = [&](size_t j) {
-    CandidateBand& c = candidates_[j];
-    read_out(*optimizers_[c.optimizer_index], &c);
-    screened_cost[j] =
-        c.collides ? std::numeric_limits<double>::infinity() : c.cost;
-  };
-  // One task of the screening (or, without it, of every iteration): band
-  // j's outer iteration i, read out at the screening iteration (a band
-  // continued beyond it keeps that read-out until it is finished).
-  auto step = [&](size_t j, int i) {
-    TebBandOptimizer* optimizer = optimizers_[jobs[j].optimizer].get();
-    if (i == 0) prepare_band(optimizer, jobs[j].warm, jobs[j].path);
-    if (!optimizer->OptimizeIterations(i, i + 1)) return false;
-    if (i + 1 == screen) screened(j);
-    return true;
-  };
-  // The candidates as the screening leaves them, and the selection among
-  // them: the class in use is the warm band's class after this cycle's
-  // solve; returns the selectable candidates, best first.
-  auto mark_screened = [&](std::vector<CandidateBand>* c) {
-    for (size_t j = 0; j < c->size(); ++j) {
-      (*c)[j].outer_iterations = screen;
-      (*c)[j].solver_ok = progress[j] >= screen;
+    MarkScreened(&candidates_);
+    for (CandidateBand& c : candidates_) {
+      // Failed within the screening iterations: the band as it was left.
+      if (!c.solver_ok) ReadOut(Optimizer(c), &c);
     }
-  };
-  auto select = [&](std::vector<CandidateBand>* c, int* chosen) {
-    for (CandidateBand& b : *c) {
-      b.current_class = have_warm && b.signature == (*c)[0].signature;
-    }
-    MarkDuplicateClasses(c);
-    *chosen = SelectCandidate(config_, c);
-    std::vector<int> order;
-    for (size_t i = 0; i < c->size(); ++i) {
-      if (Selectable((*c)[i])) order.push_back(static_cast<int>(i));
-    }
-    std::stable_sort(order.begin(), order.end(), [&](int a, int b) {
-      return SelectionKey((*c)[a]) < SelectionKey((*c)[b]);
-    });
-    return order;
-  };
-  auto keep = [&](const std::vector<int>& order) {
-    return std::min(order.size(),
-                    static_cast<size_t>(config_.selection_screening_keep));
-  };
-  // What an idle thread does in the screening (under its lock).  While the
-  // last bands are screened: continue the screened band of lowest screened
-  // cost (it is nearly always among those kept).  Once all are: continue the
-  // bands the screening keeps (as select will find them below, on the same
-  // read-outs), least advanced first, so that their remaining iterations start
-  // without waiting for the others'. The choice only decides what runs when;
-  // each band's result is the same.
-  std::vector<int> kept;
-  bool kept_known = false;
-  auto idle = [&](const std::vector<char>& busy) {
-    bool all_screened = true;
-    for (size_t j = 0; j < jobs.size(); ++j) {
-      if (!failed[j] && progress[j] < screen) all_screened = false;
-    }
-    int best = -1;
-    if (!all_screened) {
-      for (size_t j = 0; j < jobs.size(); ++j) {
-        if (progress[j] < screen || progress[j] >= outer || failed[j] ||
-            busy[j] || !std::isfinite(screened_cost[j])) {
-          continue;
-        }
-        if (best < 0 || screened_cost[j] < screened_cost[best]) {
-          best = static_cast<int>(j);
-        }
-      }
-      return best;
-    }
-    if (!kept_known) {
-      std::vector<CandidateBand> c = candidates_;
-      mark_screened(&c);
-      int chosen = -1;
-      kept = select(&c, &chosen);
-      kept.resize(keep(kept));
-      kept_known = true;
-    }
-    for (int b : kept) {
-      if (busy[b] || failed[b] || progress[b] >= outer) continue;
-      if (best < 0 || progress[b] < progress[best]) best = b;
-    }
-    return best;
-  };
-  auto make_screening = [&](int running) {
-    return std::make_unique<OuterIterations>(
-        std::vector<int>(jobs.size(), screen), step, &progress, &failed,
-        screen < outer ? OuterIterations::Idle(idle) : nullptr, running);
-  };
+  }
 
-  if (have_warm && num_threads_ > 1) {
-    // The warm band's first iteration needs nothing from the class search:
-    // it starts on a second thread while this one searches, and goes on
-    // with the screening when both are done.  If no thread has taken it up
-    // by the end of the search, it is queued as usual.
+  // The class search of step 2 and the screening, with the warm band's
+  // first iteration, which needs nothing from the search, started on a
+  // second thread while this one searches; it goes on with the screening
+  // when both are done.  If no thread has taken it up by the end of the
+  // search, it is queued as usual.
+  void ScreenWithWarmAhead() {
     enum class Warm { kPending, kClaimed, kRunning, kDone };
     std::mutex mutex;  // guards warm and screening's creation
     Warm warm = Warm::kPending;
     bool warm_ok = false;
     std::unique_ptr<OuterIterations> screening;
-    // The warm band's first iteration as step(0, 0) would end it, counted
+    // The warm band's first iteration as Step(0, 0) would end it, counted
     // in `screening`, which holds band 0 as running.
     auto count_warm = [&](bool ok) {
-      if (ok && screen == 1) screened(0);
+      if (ok && screen_ == 1) Screened(0);
       screening->Ran(0, 0, ok);
     };
     auto warm_ahead = [&] {
@@ -579,8 +479,8 @@ PlanResult HomotopyTebPlanner::Plan(const PlanRequest& request) {
         if (warm != Warm::kPending) return;
         warm = Warm::kRunning;
       }
-      prepare_band(warm_optimizer, /*warm=*/true, nullptr);
-      const bool ok = warm_optimizer->OptimizeIterations(0, 1);
+      PrepareBand(warm_optimizer_, /*warm=*/true, nullptr);
+      const bool ok = warm_optimizer_->OptimizeIterations(0, 1);
       std::unique_lock<std::mutex> lock(mutex);
       warm = Warm::kDone;
       warm_ok = ok;
@@ -589,168 +489,347 @@ PlanResult HomotopyTebPlanner::Plan(const PlanRequest& request) {
       count_warm(ok);
       screening->Work();
     };
-    arena_->Execute([&] {
+    planner_.arena_->Execute([&] {
       tbb::task_group group;
       group.run(warm_ahead);
-      if (class_search_hook_) class_search_hook_();
-      set_up_jobs();
+      if (planner_.class_search_hook_) planner_.class_search_hook_();
+      SearchClasses();
       {
         std::lock_guard<std::mutex> lock(mutex);
         if (warm == Warm::kPending) warm = Warm::kClaimed;
-        warm_ran_ahead_ = warm != Warm::kClaimed;
-        screening = make_screening(warm == Warm::kClaimed ? -1 : 0);
+        planner_.warm_ran_ahead_ = warm != Warm::kClaimed;
+        screening = MakeScreening(warm == Warm::kClaimed ? -1 : 0);
         // Finished before the queue existed: counted here.
         if (warm == Warm::kDone) count_warm(warm_ok);
       }
       // Threads beyond the two, as RunOuterIterations would use them.
-      const int workers = std::min(num_threads_, static_cast<int>(jobs.size()));
+      const int workers =
+          std::min(planner_.num_threads_, static_cast<int>(jobs_.size()));
       for (int w = 2; w < workers; ++w) {
         group.run([&] { screening->Work(); });
       }
       screening->Work();
       group.wait();
     });
-  } else {
-    set_up_jobs();
-    RunOuterIterations(make_screening(-1).get(), arena_.get());
   }
-  mark_screened(&candidates_);
-  for (CandidateBand& c : candidates_) {
-    // Failed within the screening iterations: the band as it was left.
-    if (!c.solver_ok) read_out(*optimizers_[c.optimizer_index], &c);
+
+  // Step 4: selection.  Screened: the selection_screening_keep best by the
+  // screened selection costs are finished and selected among; if all of
+  // them collide, the next best one, until one does not or none is left.
+  // Nothing usable: the cheapest band that the solver finished (it
+  // collides, so the status says infeasible), else the first.
+  void SelectAndFinish() {
+    int& chosen = planner_.chosen_;
+    const std::vector<int> order =
+        SelectionOrder(config_, have_warm(), &candidates_, &chosen);
+    if (screen_ < outer_) {
+      for (CandidateBand& c : candidates_) c.screened_out = true;
+      const size_t kept_count = Keep(order);
+      std::vector<int> finished(order.begin(), order.begin() + kept_count);
+      if (rival_job_ >= 0) {
+        // The detour rival starts cold, so after the screening iterations
+        // it is far from its optimum, and as a band of the warm band's
+        // class one of the two would be dropped there as a duplicate: the
+        // rival never won (traced in turn_right, seed 108: 128-150 against
+        // 14 for a warm band of 14 s for 5 m), or won unfinished.  Both
+        // are finished and compared on their finished costs.
+        for (const int j : {0, rival_job_}) {
+          if (std::find(finished.begin(), finished.end(), j) ==
+              finished.end()) {
+            finished.push_back(j);
+          }
+        }
+      }
+      Finish(finished);
+      MarkDuplicateClasses(&candidates_);
+      chosen = SelectCandidate(config_, &candidates_);
+      for (size_t next = kept_count; chosen < 0 && next < order.size();
+           ++next) {
+        Finish({order[next]});
+        MarkDuplicateClasses(&candidates_);
+        chosen = SelectCandidate(config_, &candidates_);
+      }
+    }
+    if (chosen < 0) {
+      double best = std::numeric_limits<double>::infinity();
+      for (size_t i = 0; i < candidates_.size(); ++i) {
+        if (candidates_[i].solver_ok && candidates_[i].cost < best) {
+          best = candidates_[i].cost;
+          chosen = static_cast<int>(i);
+        }
+      }
+      if (chosen < 0) chosen = 0;
+      candidates_[chosen].chosen = true;
+      if (candidates_[chosen].outer_iterations < outer_) Finish({chosen});
+    }
+    for (size_t j = 0; j < candidates_.size(); ++j) {
+      candidates_[j].iterations_run = progress_[j] + (failed_[j] ? 1 : 0);
+    }
+    if (rival_job_ >= 0 && chosen == rival_job_) ++planner_.detour_switches_;
   }
-  // Finishes screened bands: the remaining outer iterations (from where the
-  // screening left each), interleaved on the threads.
-  auto finish = [&](const std::vector<int>& which) {
-    const std::vector<int> before = progress;
-    std::vector<int> last = progress;  // no iterations for the others
-    for (int b : which) last[b] = outer;
+
+  // Step 5: the result follows the chosen band.
+  PlanResult Report() const {
+    PlanResult result;
+    const CandidateBand& chosen = candidates_[planner_.chosen_];
+    const TebBandOptimizer& optimizer = Optimizer(chosen);
+    if (!chosen.solver_ok) {
+      result.status = PlanStatus::kFailed;
+      result.reason = "solver failed: " + optimizer.last_result().message;
+      result.trajectory = chosen.trajectory;
+    } else {
+      FinishBandResult(optimizer.band(), config_, obstacles_, &result);
+      if (result.status == PlanStatus::kOk && chosen.collides) {
+        // Clear of the obstacles, so it is the caller's band check that
+        // fails.
+        result.status = PlanStatus::kInfeasible;
+        result.reason = planner_.band_check_reason_;
+        result.v = 0.0;
+        result.omega = 0.0;
+      }
+    }
+    if (fallback_) {
+      const std::string why =
+          "no homotopy class around the obstacles inflated by " +
+          std::to_string(graph_options_.inflation) +
+          " m; used the straight-line band";
+      result.reason = result.reason.empty() ? why : why + "; " + result.reason;
+    }
+    for (const auto& [name, cost] :
+         optimizer.last_result().cost_per_edge_type) {
+      result.cost_per_edge_type[name] = cost.cost;
+      result.edges_per_type[name] = cost.count;
+    }
+    result.total_cost = optimizer.total_cost();
+    return result;
+  }
+
+  // Step 6: the chosen band stays warm in slot 0 for the next cycle.  A
+  // warm band frozen in a local minimum survives new classes of the same
+  // signature (they are skipped): it is dropped when the robot stalls.
+  void KeepChosenWarm(PlanStatus status) {
+    const CandidateBand& chosen = candidates_[planner_.chosen_];
+    if (chosen.solver_ok) {
+      const int from = chosen.optimizer_index;
+      if (from != 0) {
+        std::swap(planner_.optimizers_[0], planner_.optimizers_[from]);
+        for (CandidateBand& c : candidates_) {
+          if (c.optimizer_index == 0) {
+            c.optimizer_index = from;
+          } else if (c.optimizer_index == from) {
+            c.optimizer_index = 0;
+          }
+        }
+      }
+      planner_.chosen_optimizer_ = 0;
+      planner_.has_current_ = true;
+    } else {
+      planner_.chosen_optimizer_ = chosen.optimizer_index;
+      planner_.has_current_ = false;
+    }
+    if (planner_.stall_.Update(config_, request_, status)) {
+      planner_.has_current_ = false;
+    }
+  }
+
+  TebBandOptimizer& Optimizer(const CandidateBand& c) const {
+    return *planner_.optimizers_[c.optimizer_index];
+  }
+
+  // How a band is set up for this cycle's first outer iteration: a warm
+  // one keeps its poses (Prepare in TakeWarmBand), a new one starts from
+  // `path` (or the straight line).
+  void PrepareBand(TebBandOptimizer* optimizer, bool warm,
+                   const ClassPath* path) const {
+    optimizer->SetEdgeConfig(planner_.edge_config_);
+    optimizer->SetEdgeHook(planner_.edge_hook_);
+    if (!warm) {
+      optimizer->Reset();
+      PlanRequest init;
+      init.start = request_.start;
+      init.goal = request_.goal;
+      init.global_plan =
+          path != nullptr
+              ? PathPoses(path->points, request_.start, request_.goal)
+              : request_.global_plan;
+      optimizer->Prepare(init);
+    }
+    optimizer->SetObstacles(obstacles_);
+    optimizer->SetViaPoints(request_.via_points);
+    optimizer->SetStartVelocity(request_.start_v, request_.start_omega);
+    optimizer->SetPreferredRotation(0);
+  }
+
+  // A candidate's cost, trajectory, clearance and class, read off its band.
+  void ReadOut(const TebBandOptimizer& optimizer, CandidateBand* c) const {
+    c->cost = optimizer.SelectionCost();
+    c->trajectory = BandTrajectory(optimizer.band());
+    c->clearance = BandCheckClearance(optimizer.band(), config_, obstacles_);
+    if (planner_.band_check_) {
+      c->clearance =
+          std::min(c->clearance, planner_.band_check_(c->trajectory));
+    }
+    c->collides = !(c->clearance > 0.0);
+    c->signature =
+        ComputeHSignature(BandPoints(optimizer.band()), graph_->charges());
+    c->initial_plan_class = c->signature == initial_signature_;
+  }
+
+  void Screened(size_t j) {
+    CandidateBand& c = candidates_[j];
+    ReadOut(Optimizer(c), &c);
+    screened_cost_[j] =
+        c.collides ? std::numeric_limits<double>::infinity() : c.cost;
+  }
+
+  // One task of the screening (or, without it, of every iteration): band
+  // j's outer iteration i, read out at the screening iteration (a band
+  // continued beyond it keeps that read-out until it is finished).
+  bool Step(size_t j, int i) {
+    TebBandOptimizer* optimizer =
+        planner_.optimizers_[jobs_[j].optimizer].get();
+    if (i == 0) PrepareBand(optimizer, jobs_[j].warm, jobs_[j].path);
+    if (!optimizer->OptimizeIterations(i, i + 1)) return false;
+    if (i + 1 == screen_) Screened(j);
+    return true;
+  }
+
+  // The candidates as the screening leaves them.
+  void MarkScreened(std::vector<CandidateBand>* c) const {
+    for (size_t j = 0; j < c->size(); ++j) {
+      (*c)[j].outer_iterations = screen_;
+      (*c)[j].solver_ok = progress_[j] >= screen_;
+    }
+  }
+
+  size_t Keep(const std::vector<int>& order) const {
+    return std::min(order.size(),
+                    static_cast<size_t>(config_.selection_screening_keep));
+  }
+
+  // What an idle thread does in the screening (under its lock).  While the
+  // last bands are screened: continue the screened band of lowest screened
+  // cost (it is nearly always among those kept).  Once all are: continue
+  // the bands the screening keeps (as SelectAndFinish will find them, on
+  // the same read-outs), least advanced first, so that their remaining
+  // iterations start without waiting for the others'.  The choice only
+  // decides what runs when; each band's result is the same.
+  int Idle(const std::vector<char>& busy) {
+    bool all_screened = true;
+    for (size_t j = 0; j < jobs_.size(); ++j) {
+      if (!failed_[j] && progress_[j] < screen_) all_screened = false;
+    }
+    int best = -1;
+    if (!all_screened) {
+      for (size_t j = 0; j < jobs_.size(); ++j) {
+        if (progress_[j] < screen_ || progress_[j] >= outer_ || failed_[j] ||
+            busy[j] || !std::isfinite(screened_cost_[j])) {
+          continue;
+        }
+        if (best < 0 || screened_cost_[j] < screened_cost_[best]) {
+          best = static_cast<int>(j);
+        }
+      }
+      return best;
+    }
+    if (!kept_known_) {
+      std::vector<CandidateBand> c = candidates_;
+      MarkScreened(&c);
+      int chosen = -1;
+      kept_ = SelectionOrder(config_, have_warm(), &c, &chosen);
+      kept_.resize(Keep(kept_));
+      kept_known_ = true;
+    }
+    for (int b : kept_) {
+      if (busy[b] || failed_[b] || progress_[b] >= outer_) continue;
+      if (best < 0 || progress_[b] < progress_[best]) best = b;
+    }
+    return best;
+  }
+
+  std::unique_ptr<OuterIterations> MakeScreening(int running) {
+    return std::make_unique<OuterIterations>(
+        std::vector<int>(jobs_.size(), screen_),
+        [this](size_t j, int i) { return Step(j, i); }, &progress_, &failed_,
+        screen_ < outer_
+            ? OuterIterations::Idle(
+                  [this](const std::vector<char>& busy) { return Idle(busy); })
+            : nullptr,
+        running);
+  }
+
+  // Finishes screened bands: the remaining outer iterations (from where
+  // the screening left each), interleaved on the threads.
+  void Finish(const std::vector<int>& which) {
+    const std::vector<int> before = progress_;
+    std::vector<int> last = progress_;  // no iterations for the others
+    for (int b : which) last[b] = outer_;
     OuterIterations finishing(
         last,
         [&](size_t j, int i) {
           CandidateBand& c = candidates_[j];
-          if (!optimizers_[c.optimizer_index]->OptimizeIterations(i, i + 1)) {
-            return false;
-          }
+          if (!Optimizer(c).OptimizeIterations(i, i + 1)) return false;
           // Read out on the band's thread, while others may still run.
-          if (i + 1 == outer) read_out(*optimizers_[c.optimizer_index], &c);
+          if (i + 1 == outer_) ReadOut(Optimizer(c), &c);
           return true;
         },
-        &progress, &failed);
-    RunOuterIterations(&finishing, arena_.get());
+        &progress_, &failed_);
+    RunOuterIterations(&finishing, planner_.arena_.get());
     for (int b : which) {
       CandidateBand& c = candidates_[b];
-      c.solver_ok = !failed[b] && progress[b] == outer;
-      c.outer_iterations = outer;
+      c.solver_ok = !failed_[b] && progress_[b] == outer_;
+      c.outer_iterations = outer_;
       c.screened_out = false;
       // Read out here: a band that failed on the way (as it was left), and
       // one the screening had already taken to the end.
-      if (!c.solver_ok || before[b] >= outer) {
-        read_out(*optimizers_[c.optimizer_index], &c);
-      }
-    }
-  };
-  const std::vector<int> order = select(&candidates_, &chosen_);
-  if (screen < outer) {
-    // Screened: the selection_screening_keep best by the screened selection
-    // costs are finished and selected among; if all of them collide, the
-    // next best one, until one does not or none is left.
-    for (CandidateBand& c : candidates_) c.screened_out = true;
-    const size_t kept_count = keep(order);
-    std::vector<int> finished(order.begin(), order.begin() + kept_count);
-    if (rival_job >= 0) {
-      // The detour rival starts cold, so after the screening iterations it
-      // is far from its optimum, and as a band of the warm band's class one
-      // of the two would be dropped there as a duplicate: the rival never
-      // won (traced in turn_right, seed 108: 128-150 against 14 for a warm
-      // band of 14 s for 5 m), or won unfinished.  Both are finished and
-      // compared on their finished costs.
-      for (const int j : {0, rival_job}) {
-        if (std::find(finished.begin(), finished.end(), j) == finished.end()) {
-          finished.push_back(j);
-        }
-      }
-    }
-    finish(finished);
-    MarkDuplicateClasses(&candidates_);
-    chosen_ = SelectCandidate(config_, &candidates_);
-    for (size_t next = kept_count; chosen_ < 0 && next < order.size(); ++next) {
-      finish({order[next]});
-      MarkDuplicateClasses(&candidates_);
-      chosen_ = SelectCandidate(config_, &candidates_);
+      if (!c.solver_ok || before[b] >= outer_) ReadOut(Optimizer(c), &c);
     }
   }
-  if (chosen_ < 0) {
-    // Nothing usable: report the cheapest band that the solver finished (it
-    // collides, so the status says infeasible), else the first.
-    double best = std::numeric_limits<double>::infinity();
-    for (size_t i = 0; i < candidates_.size(); ++i) {
-      if (candidates_[i].solver_ok && candidates_[i].cost < best) {
-        best = candidates_[i].cost;
-        chosen_ = static_cast<int>(i);
-      }
-    }
-    if (chosen_ < 0) chosen_ = 0;
-    candidates_[chosen_].chosen = true;
-    if (candidates_[chosen_].outer_iterations < outer) finish({chosen_});
-  }
-  for (size_t j = 0; j < candidates_.size(); ++j) {
-    candidates_[j].iterations_run = progress[j] + (failed[j] ? 1 : 0);
-  }
-  if (rival_job >= 0 && chosen_ == rival_job) ++detour_switches_;
-  const CandidateBand& chosen = candidates_[chosen_];
-  const TebBandOptimizer& optimizer = *optimizers_[chosen.optimizer_index];
 
-  if (!chosen.solver_ok) {
-    result.status = PlanStatus::kFailed;
-    result.reason = "solver failed: " + optimizer.last_result().message;
-    result.trajectory = chosen.trajectory;
-  } else {
-    FinishBandResult(optimizer.band(), config_, obstacles, &result);
-    if (result.status == PlanStatus::kOk && chosen.collides) {
-      // Clear of the obstacles, so it is the caller's band check that fails.
-      result.status = PlanStatus::kInfeasible;
-      result.reason = band_check_reason_;
-      result.v = 0.0;
-      result.omega = 0.0;
-    }
-  }
-  if (fallback) {
-    const std::string why =
-        "no homotopy class around the obstacles inflated by " +
-        std::to_string(graph_options.inflation) +
-        " m; used the straight-line band";
-    result.reason = result.reason.empty() ? why : why + "; " + result.reason;
-  }
-  for (const auto& [name, cost] : optimizer.last_result().cost_per_edge_type) {
-    result.cost_per_edge_type[name] = cost.cost;
-    result.edges_per_type[name] = cost.count;
-  }
-  result.total_cost = optimizer.total_cost();
+  HomotopyTebPlanner& planner_;
+  const PlanRequest& request_;
+  const TebConfig& config_;
+  std::vector<CandidateBand>& candidates_;  // the planner's
+  const int outer_;                         // no_outer_iterations
+  int screen_;  // outer iterations every band gets before selection
 
-  // Keep the chosen band warm in slot 0 for the next cycle.
-  if (chosen.solver_ok) {
-    const int from = chosen.optimizer_index;
-    if (from != 0) {
-      std::swap(optimizers_[0], optimizers_[from]);
-      for (CandidateBand& c : candidates_) {
-        if (c.optimizer_index == 0) {
-          c.optimizer_index = from;
-        } else if (c.optimizer_index == from) {
-          c.optimizer_index = 0;
-        }
-      }
-    }
-    chosen_optimizer_ = 0;
-    has_current_ = true;
-  } else {
-    chosen_optimizer_ = chosen.optimizer_index;
-    has_current_ = false;
+  Obstacles obstacles_;  // of the bands
+  TebBandOptimizer* warm_optimizer_ = nullptr;
+  std::vector<Eigen::Vector2d> warm_points_;
+  bool warm_rival_ = false;
+  int rival_job_ = -1;
+
+  std::vector<Eigen::Vector2d> initial_plan_;
+  VisibilityGraphOptions graph_options_;
+  std::unique_ptr<VisibilityGraph> graph_;
+  std::vector<ClassPath> paths_;  // jobs_ point into it
+  HSignature initial_signature_;
+  std::vector<Job> jobs_;
+  bool fallback_ = false;
+
+  // Per job: outer iterations done, failed, cost after the screening.
+  std::vector<int> progress_;
+  std::vector<char> failed_;
+  std::vector<double> screened_cost_;
+  // The bands the screening keeps, once every band is screened (Idle).
+  std::vector<int> kept_;
+  bool kept_known_ = false;
+};
+
+PlanResult HomotopyTebPlanner::Plan(const PlanRequest& request) {
+  const auto start_time = std::chrono::steady_clock::now();
+  candidates_.clear();
+  chosen_ = -1;
+  chosen_optimizer_ = -1;
+  classes_found_ = 0;
+  warm_ran_ahead_ = false;
+  PlanResult result;
+  if (!CheckGoal(request, config_, &result)) {
+    result = Cycle(this, request).Run();
   }
-  // A warm band frozen in a local minimum survives new classes of the same
-  // signature (they are skipped): drop it when the robot stalls.
-  if (stall_.Update(config_, request, result.status)) has_current_ = false;
-  finish_time();
+  result.solve_ms = std::chrono::duration<double, std::milli>(
+                        std::chrono::steady_clock::now() - start_time)
+                        .count();
   return result;
 }
 

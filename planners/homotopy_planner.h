@@ -87,6 +87,17 @@ int SelectCandidate(const TebConfig& config,
 // out candidates take no part (their costs are not comparable).
 void MarkDuplicateClasses(std::vector<CandidateBand>* candidates);
 
+// The selection of one cycle, on candidates read out after the same number
+// of outer iterations: marks current_class (the class of candidate 0, the
+// warm band, when `have_warm`), the duplicates (MarkDuplicateClasses) and
+// the winner (SelectCandidate, its index in *chosen, -1 for none); returns
+// the indices of the selectable candidates, cheapest selection cost first
+// (ties in candidate order).  The screening finishes the first
+// selection_screening_keep of them.
+std::vector<int> SelectionOrder(const TebConfig& config, bool have_warm,
+                                std::vector<CandidateBand>* candidates,
+                                int* chosen);
+
 // TEB with homotopy-class planning (teb_local_planner's HomotopyClassPlanner
 // without its sampled roadmap): every cycle
 //  1. the obstacles (and people, at their current positions) are inflated by
@@ -204,6 +215,9 @@ class HomotopyTebPlanner : public LocalPlanner {
   const TimedElasticBand& band() const;
 
  private:
+  // One call of Plan(), as named steps (homotopy_planner.cc).
+  class Cycle;
+
   TebBandOptimizer* Optimizer(int i);
   void AppendPeopleAtMeetingPoints(const PlanRequest& request,
                                    const std::vector<Eigen::Vector2d>& route,

@@ -243,6 +243,55 @@ TEST(SelectCandidate, PrefersTheInitialPlanClass) {
   EXPECT_EQ(SelectCandidate(config, &c), 0);
 }
 
+// The cycle's selection: the warm band's class is the class in use, the
+// duplicates and the unusable drop out, the rest come cheapest first.
+TEST(SelectionOrder, WarmClassDuplicatesAndOrder) {
+  TebConfig config;
+  config.selection_cost_hysteresis = 0.5;
+  config.selection_prefer_initial_plan = 1.0;
+  std::vector<CandidateBand> c(5);
+  const double costs[] = {10.0, 9.0, 4.0, 7.0, 3.0};
+  for (int i = 0; i < 5; ++i) {
+    c[i].cost = costs[i];
+    c[i].solver_ok = true;
+    c[i].signature = {i, 1};
+  }
+  c[1].signature = c[0].signature;  // a cold band of the warm band's class
+  c[4].collides = true;
+  int chosen = -2;
+  std::vector<int> order = SelectionOrder(config, true, &c, &chosen);
+  EXPECT_TRUE(c[0].current_class);
+  EXPECT_TRUE(c[1].current_class);
+  EXPECT_FALSE(c[2].current_class);
+  // Band 1 is the cheaper of the class in use (9 * 0.5 = 4.5): band 0 is
+  // its duplicate; band 4 collides.
+  EXPECT_TRUE(c[0].duplicate);
+  EXPECT_FALSE(c[1].duplicate);
+  EXPECT_EQ(order, (std::vector<int>{2, 1, 3}));
+  EXPECT_EQ(chosen, 2);
+  EXPECT_TRUE(c[2].chosen);
+  EXPECT_EQ(CountChosen(c), 1);
+
+  // Without a warm band no class is in use: the plain costs decide.
+  order = SelectionOrder(config, false, &c, &chosen);
+  EXPECT_FALSE(c[1].current_class);
+  EXPECT_TRUE(c[0].duplicate);
+  EXPECT_EQ(chosen, 2);
+  EXPECT_EQ(order.front(), 2);
+  ASSERT_EQ(order.size(), 3u);  // 2, 3 and the cheaper of 0/1 (band 1)
+  EXPECT_EQ(order[1], 3);
+  EXPECT_EQ(order[2], 1);
+
+  // Nothing selectable: no winner, an empty order; no candidates at all
+  // is fine too.
+  for (CandidateBand& b : c) b.collides = true;
+  EXPECT_TRUE(SelectionOrder(config, true, &c, &chosen).empty());
+  EXPECT_EQ(chosen, -1);
+  std::vector<CandidateBand> none;
+  EXPECT_TRUE(SelectionOrder(config, true, &none, &chosen).empty());
+  EXPECT_EQ(chosen, -1);
+}
+
 TEST(MarkDuplicateClasses, KeepsTheBestOfEachClass) {
   std::vector<CandidateBand> c(4);
   c[0].signature = {0, 1};
