@@ -1,5 +1,6 @@
 mpteb_add_library(framework
   SOURCES
+    band_cholesky.cc
     edge.cc
     edge_config.cc
     edge_registry.cc
@@ -11,6 +12,7 @@ mpteb_add_library(framework
     vertex.cc
     yaml_util.cc
   HEADERS
+    band_cholesky.h
     edge.h
     edge_config.h
     edge_registry.h

@@ -35,6 +35,11 @@ struct OptimizerOptions {
   // whose residuals are all 0 (EdgeBase::Linearize).  The same steps either
   // way; false is for the tests that show it.
   bool skip_zero_hinges = true;
+  // SolveSparseLm: banded orderings and patterns kept per thread for later
+  // solves with the same blocks and block adjacency (LRU).  A caller that
+  // interleaves N graphs on a thread, each resized from one solve to the
+  // next (hteb's bands), wants N and a few more.
+  int band_cache_size = 8;
   // Ceres progress to stdout.
   bool verbose = false;
 };

@@ -13,6 +13,7 @@
 #include "Eigen/SparseCore"
 #include "ceres/cost_function.h"
 #include "ceres/loss_function.h"
+#include "framework/band_cholesky.h"
 #include "glog/logging.h"
 
 namespace mpteb {
@@ -26,11 +27,6 @@ constexpr double kMaxRadius = 1e16;
 constexpr double kMinRadius = 1e-32;
 constexpr double kMinRelativeDecrease = 1e-3;
 constexpr int kMaxConsecutiveInvalidSteps = 5;
-// A TEB band's half-bandwidth (an acceleration edge spans pose, dT, pose,
-// dT, pose): the band kernels are specialised for it.
-constexpr int kTebBandwidth = 10;
-// Largest half-bandwidth factorised as a dense band.
-constexpr int kMaxBandwidth = 48;
 // Largest ambient size of a free vertex: fixed-size scratch in
 // MoveToCandidate / MaxProjectedGradient and the Jacobian scratch stride.
 constexpr int kMaxAmbient = 16;
@@ -161,105 +157,6 @@ inline void CopySmall(const double* from, int n, double* to) {
   }
 }
 
-// Column j of a band's Cholesky factor L (rows j + 1 .. j + count), then its
-// rank-1 update of the trailing band: a(j + i, j + k) -= L(j + i, j) L(j + k,
-// j) for 0 < k <= i.  The band is stored by rows, row r holding columns r - w
-// .. r, the diagonal last.  kW, kCount > 0: w and count known at compile time,
-// so that the short loops unroll; the arithmetic, hence every rounding, is the
-// same either way.
-template <int kW, int kCount>
-inline void EliminateBandColumn(double* a, int j, int runtime_w,
-                                int runtime_count, double inverse) {
-  const int w = kW > 0 ? kW : runtime_w;
-  const int count = kCount > 0 ? kCount : runtime_count;
-  const int width = w + 1;
-  double column[kMaxBandwidth];
-  for (int i = 1; i <= count; ++i) {
-    double& l = a[static_cast<size_t>(j + i) * width + (w - i)];
-    l *= inverse;
-    column[i - 1] = l;
-  }
-  for (int i = 1; i <= count; ++i) {
-    const double lij = column[i - 1];
-    if (lij == 0.0) continue;
-    double* row_i = a + static_cast<size_t>(j + i) * width + (w + 1 - i);
-    for (int k = 0; k < i; ++k) row_i[k] -= lij * column[k];
-  }
-}
-
-// L L^T of the band in place (right-looking, as LAPACK's dpbtf2: the
-// updates are independent multiply-adds, not a chain of dependent dot
-// products; the diagonal slot keeps 1 / L_jj), then L L^T x = rhs.  False
-// when the band is not positive definite.  kW > 0: w == kW.
-template <int kW>
-bool SolveBand(double* a, int n, int runtime_w, const double* rhs, double* x) {
-  const int w = kW > 0 ? kW : runtime_w;
-  const int width = w + 1;
-  for (int j = 0; j < n; ++j) {
-    double* row_j = a + static_cast<size_t>(j) * width;
-    const double d = row_j[w];
-    if (!(d > 0.0) || !std::isfinite(d)) return false;
-    const double inverse = 1.0 / std::sqrt(d);
-    row_j[w] = inverse;
-    const int count = std::min(n - 1 - j, w);
-    if (kW > 0 && count == kW) {
-      EliminateBandColumn<kW, kW>(a, j, w, count, inverse);
-    } else {
-      EliminateBandColumn<kW, 0>(a, j, w, count, inverse);
-    }
-  }
-  for (int i = 0; i < n; ++i) {  // L y = rhs
-    const double* row_i = a + static_cast<size_t>(i) * width;
-    double sum = rhs[i];
-    if (kW > 0 && i >= w) {
-      for (int k = 0; k < w; ++k) sum -= row_i[k] * x[i - w + k];
-    } else {
-      for (int k = std::max(0, i - w); k < i; ++k)
-        sum -= row_i[k - i + w] * x[k];
-    }
-    x[i] = sum * row_i[w];
-  }
-  for (int i = n - 1; i >= 0; --i) {  // L^T x = y
-    const double* row_i = a + static_cast<size_t>(i) * width;
-    x[i] *= row_i[w];
-    const double xi = x[i];
-    if (kW > 0 && i >= w) {
-      for (int k = 0; k < w; ++k) x[i - w + k] -= row_i[k] * xi;
-    } else {
-      for (int k = std::max(0, i - w); k < i; ++k)
-        x[k] -= row_i[k - i + w] * xi;
-    }
-  }
-  return true;
-}
-
-// y = A x for the symmetric band A stored as in SolveBand (row i: columns
-// i - w .. i).  kW > 0: w == kW, for unrolled loops; same arithmetic.
-template <int kW>
-void BandTimesVector(const double* a, int n, int runtime_w, const double* x,
-                     double* y) {
-  const int w = kW > 0 ? kW : runtime_w;
-  std::fill(y, y + n, 0.0);
-  for (int i = 0; i < n; ++i) {
-    const double* row_i = a + static_cast<size_t>(i) * (w + 1);
-    double yi = y[i];
-    if (kW > 0 && i >= w) {
-      for (int k = 0; k < w; ++k) {
-        const double v = row_i[k];
-        yi += v * x[i - w + k];
-        y[i - w + k] += v * x[i];
-      }
-    } else {
-      for (int j = std::max(0, i - w); j < i; ++j) {
-        const double v = row_i[j - i + w];
-        yi += v * x[j];
-        y[j] += v * x[i];
-      }
-    }
-    y[i] = yi + row_i[w] * x[i];
-  }
-}
-
 // The index in `pairs` of the upper-triangle block (row, col), row <= col,
 // of a pattern whose column b's pairs are pairs[column_begin[b] ..
 // column_begin[b + 1]), rows ascending, the diagonal last; -1 if the
@@ -301,11 +198,6 @@ struct BandStructure {
   int bandwidth = 0;
   int off_diagonal_pairs = 0;
 };
-
-// Banded structures kept per thread.  An hteb cycle interleaves up to five
-// bands (one per homotopy class) on each thread, each resized from one
-// outer iteration to the next.
-constexpr int kBandCacheSize = 8;
 
 // Cost and count of the terms of one edge type (by Name() pointer).
 struct TypeCost {
@@ -923,9 +815,10 @@ bool SparseLmSolver::UseCachedBand() {
 }
 
 void SparseLmSolver::CacheBand() {
-  if (static_cast<int>(band_cache_.size()) < kBandCacheSize) {
-    band_cache_.emplace_back();
-  }
+  const size_t capacity = static_cast<size_t>(options_.band_cache_size);
+  if (band_cache_.size() > capacity) band_cache_.resize(capacity);
+  if (capacity == 0) return;
+  if (band_cache_.size() < capacity) band_cache_.emplace_back();
   // The least recently used entry, its arrays' capacity reused.
   std::rotate(band_cache_.begin(), band_cache_.end() - 1, band_cache_.end());
   BandStructure& s = band_cache_.front();
@@ -1197,12 +1090,7 @@ bool SparseLmSolver::ComputeStep(double radius) {
       a[diagonal_slots_[j]] +=
           lm_diagonal_[j] / (radius * scale_[j] * scale_[j]);
     }
-    // Other widths than TEB's take the same arithmetic with run-time loop
-    // bounds.
-    const bool ok =
-        w == kTebBandwidth
-            ? SolveBand<kTebBandwidth>(a, n, w, rhs_.data(), step_.data())
-            : SolveBand<0>(a, n, w, rhs_.data(), step_.data());
+    const bool ok = SolveBandCholesky(a, n, w, rhs_.data(), step_.data());
     return ok && step_.allFinite();
   }
   system_ = hessian_;
@@ -1226,12 +1114,7 @@ double SparseLmSolver::ModelCostChange() {
   if (banded_) {
     const int n = num_parameters_;
     const int w = bandwidth_;
-    if (w == kTebBandwidth) {
-      BandTimesVector<kTebBandwidth>(band_.data(), n, w, step_.data(),
-                                     h_step_.data());
-    } else {
-      BandTimesVector<0>(band_.data(), n, w, step_.data(), h_step_.data());
-    }
+    BandTimesVector(band_.data(), n, w, step_.data(), h_step_.data());
   } else {
     h_step_.noalias() = hessian_.selfadjointView<Eigen::Upper>() * step_;
   }
@@ -1304,6 +1187,7 @@ double SparseLmSolver::StateNorm() const {
 
 OptimizerResult SparseLmSolver::Solve(const OptimizerOptions& options,
                                       Graph* graph, const EdgeConfig* config) {
+  CHECK_GE(options.band_cache_size, 0);
   options_ = options;
   graph_ = graph;
   config_ = config;

@@ -17,9 +17,10 @@ namespace mpteb {
 // per solve from the edges' vertex pairs (vertices numbered in reverse
 // Cuthill-McKee order, which makes a band's J^T J banded without fill;
 // ordering and pattern are reused when a solve's blocks and block adjacency
-// are those of the thread's solve before or of one of its last eight banded
-// structures, OptimizerResult::structure_reused), and each step is one
-// banded Cholesky or Eigen::SimplicialLDLT factorisation.
+// are those of the thread's solve before or of one of its last
+// OptimizerOptions::band_cache_size banded structures,
+// OptimizerResult::structure_reused), and each step is one banded Cholesky
+// (band_cholesky.h) or Eigen::SimplicialLDLT factorisation.
 //
 // Why it exists: a TEB band is a chain of ~100 small blocks solved for 5
 // iterations, rebuilt 4 times per planning call.  Measured on the standard

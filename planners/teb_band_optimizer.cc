@@ -1,5 +1,6 @@
 #include "planners/teb_band_optimizer.h"
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 
@@ -39,6 +40,9 @@ OptimizerOptions SolverOptions(const TebConfig& config) {
                         ? OptimizerOptions::Backend::kCeres
                         : OptimizerOptions::Backend::kSparseLm;
   options.skip_zero_hinges = config.skip_zero_hinges;
+  // An hteb cycle interleaves up to max_number_classes bands on each
+  // thread, each resized from one outer iteration to the next.
+  options.band_cache_size = std::max(1, config.max_number_classes) + 3;
   return options;
 }
 

@@ -477,6 +477,32 @@ TEST(SparseLm, ReusesTheStructureOfAnEarlierSolve) {
   sequence.join();
 }
 
+// OptimizerOptions::band_cache_size: how many banded structures a thread
+// keeps.  A, B, A reuses A's ordering on the third solve only when the
+// cache holds two; the numbers are the same either way.
+TEST(SparseLm, BandCacheSizeBoundsWhatIsKept) {
+  auto a = [](Graph* g) { BuildKinematicChain(g); };
+  auto b = [](Graph* g) { BuildChain(g, 12, false); };
+  for (int size : {0, 1, 2, 8}) {
+    OptimizerOptions options = Iterations(4);
+    options.band_cache_size = size;
+    std::vector<Solved> solved;
+    std::thread sequence([&] {
+      for (const auto& build :
+           {std::function<void(Graph*)>(a), std::function<void(Graph*)>(b),
+            std::function<void(Graph*)>(a)}) {
+        solved.push_back(SolveWith(Backend::kSparseLm, options, build));
+      }
+    });
+    sequence.join();
+    ASSERT_EQ(solved.size(), 3u);
+    EXPECT_FALSE(solved[1].result.structure_reused) << size;
+    EXPECT_EQ(solved[2].result.structure_reused, size >= 2) << size;
+    EXPECT_EQ(solved[2].values, solved[0].values) << size;
+    EXPECT_EQ(solved[2].result.final_cost, solved[0].result.final_cost);
+  }
+}
+
 TEST(SparseLm, GraphsWithoutWorkAreNotErrors) {
   // No edges.
   const Solved empty = SolveWith(Backend::kSparseLm, Iterations(5),
