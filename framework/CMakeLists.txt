@@ -13,6 +13,7 @@ mpteb_add_library(framework
     yaml_util.cc
   HEADERS
     band_cholesky.h
+    band_structure_cache.h
     edge.h
     edge_config.h
     edge_registry.h

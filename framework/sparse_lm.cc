@@ -14,6 +14,7 @@
 #include "ceres/cost_function.h"
 #include "ceres/loss_function.h"
 #include "framework/band_cholesky.h"
+#include "framework/band_structure_cache.h"
 #include "glog/logging.h"
 
 namespace mpteb {
@@ -32,6 +33,10 @@ constexpr int kMaxConsecutiveInvalidSteps = 5;
 constexpr int kMaxAmbient = 16;
 
 using SparseMatrix = Eigen::SparseMatrix<double, Eigen::ColMajor, int>;
+using sparse_lm::BandStructure;
+using sparse_lm::BandStructureCache;
+using sparse_lm::FindPair;
+using sparse_lm::Pair;
 
 // A free (not fixed) vertex: its coordinates in the tangent space.
 struct Block {
@@ -46,14 +51,6 @@ struct Block {
   bool plus_identity = true;
   // No manifold, or an IdentityPlusJacobianManifold: plus_identity always.
   bool identity_manifold = true;
-};
-
-// One J_a^T J_b block of the upper triangle: row block a <= column block b.
-struct Pair {
-  int row_block = 0;
-  int col_block = 0;
-  // Index into the matrix' values of the pair's first row, per column.
-  int slots_begin = 0;
 };
 
 // One enabled edge as the solver sees it; its vertices' parameter pointers,
@@ -156,48 +153,6 @@ inline void CopySmall(const double* from, int n, double* to) {
       std::copy(from, from + n, to);
   }
 }
-
-// The index in `pairs` of the upper-triangle block (row, col), row <= col,
-// of a pattern whose column b's pairs are pairs[column_begin[b] ..
-// column_begin[b + 1]), rows ascending, the diagonal last; -1 if the
-// pattern has no such block.
-int FindPair(const std::vector<Pair>& pairs,
-             const std::vector<int>& column_begin, int row, int col) {
-  const int begin = column_begin[col];
-  const int end = column_begin[col + 1];
-  if (row == col) return end - 1;
-  // A column whose rows are consecutive blocks (every column of a band
-  // numbered along it) is indexed directly.
-  const int top = pairs[begin].row_block;
-  if (end - begin == col - top + 1) {
-    return row >= top ? begin + (row - top) : -1;
-  }
-  int lo = begin;
-  int hi = end - 1;  // the diagonal is not searched
-  while (lo < hi) {
-    const int mid = (lo + hi) / 2;
-    if (pairs[mid].row_block < row) {
-      lo = mid + 1;
-    } else {
-      hi = mid;
-    }
-  }
-  return lo < end - 1 && pairs[lo].row_block == row ? lo : -1;
-}
-
-// A banded ordering and pattern that OrderBlocks() and BuildPattern()
-// found, kept for later solves whose blocks and block adjacency are the
-// same (SparseLmSolver::UseCachedBand).
-struct BandStructure {
-  std::vector<int> sizes;      // SparseLmSolver::SizeKey()
-  std::vector<int> order;      // order_
-  std::vector<int> new_index;  // new_index_
-  std::vector<Pair> pairs;
-  std::vector<int> column_begin;
-  std::vector<int> slots;
-  int bandwidth = 0;
-  int off_diagonal_pairs = 0;
-};
 
 // Cost and count of the terms of one edge type (by Name() pointer).
 struct TypeCost {
@@ -368,7 +323,7 @@ class SparseLmSolver {
   std::vector<int> candidate_key_;
   bool has_structure_ = false;
   // Most recently used first.
-  std::vector<BandStructure> band_cache_;
+  BandStructureCache band_cache_;
   std::vector<int> size_key_;
   // MatchTermPairs' marks of the pairs seen, by stamp.
   std::vector<int> pair_stamps_;
@@ -790,13 +745,10 @@ bool SparseLmSolver::MatchTermPairs(const BandStructure& s) {
 
 bool SparseLmSolver::UseCachedBand() {
   // size_key_ is SameStructureAsBefore()'s, in BuildTerms' numbering.
-  for (size_t i = 0; i < band_cache_.size(); ++i) {
-    if (band_cache_[i].sizes != size_key_ || !MatchTermPairs(band_cache_[i])) {
-      continue;
-    }
-    std::rotate(band_cache_.begin(), band_cache_.begin() + i,
-                band_cache_.begin() + i + 1);
-    const BandStructure& s = band_cache_.front();
+  const BandStructure* found = band_cache_.Find(
+      size_key_, [this](const BandStructure& s) { return MatchTermPairs(s); });
+  if (found != nullptr) {
+    const BandStructure& s = *found;
     // The same ordering: the reverse Cuthill-McKee order is a function of
     // the adjacency alone.
     order_ = s.order;
@@ -815,13 +767,9 @@ bool SparseLmSolver::UseCachedBand() {
 }
 
 void SparseLmSolver::CacheBand() {
-  const size_t capacity = static_cast<size_t>(options_.band_cache_size);
-  if (band_cache_.size() > capacity) band_cache_.resize(capacity);
-  if (capacity == 0) return;
-  if (band_cache_.size() < capacity) band_cache_.emplace_back();
-  // The least recently used entry, its arrays' capacity reused.
-  std::rotate(band_cache_.begin(), band_cache_.end() - 1, band_cache_.end());
-  BandStructure& s = band_cache_.front();
+  BandStructure* slot = band_cache_.Store(options_.band_cache_size);
+  if (slot == nullptr) return;
+  BandStructure& s = *slot;
   s.sizes = size_key_;  // SameStructureAsBefore()'s, in BuildTerms' numbering
   s.order = order_;
   s.new_index = new_index_;

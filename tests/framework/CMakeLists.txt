@@ -1,6 +1,7 @@
 mpteb_add_test(framework_test
   SOURCES
     band_cholesky_test.cc
+    band_structure_cache_test.cc
     edge_config_test.cc
     edge_evaluate_test.cc
     edge_registry_test.cc
