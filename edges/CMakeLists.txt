@@ -1,6 +1,7 @@
 mpteb_add_library(edges
   SOURCES
     builtin_edges.cc
+    chain_scene.cc
     edge_human_like.cc
     edge_personal_space.cc
     edge_predicted_human.cc
@@ -9,6 +10,7 @@ mpteb_add_library(edges
   HEADERS
     band_kinematics.h
     builtin_edges.h
+    chain_scene.h
     edge_acceleration.h
     edge_dynamic_obstacle.h
     edge_human_like.h

@@ -16,7 +16,7 @@ namespace mpteb {
 // equals teb's.  The vector form is linear in the poses: Gauss-Newton models
 // it exactly, where the scalar norm's model drops the lateral curvature (a
 // large-residual problem) and Levenberg-Marquardt crawls.  Measured on the
-// 12-pose zig-zag chain of experiments/chain_scene.h: with the scalar form
+// 12-pose zig-zag chain of edges/chain_scene.h: with the scalar form
 // the first pose was still 0.21 m from even spacing after 200 iterations;
 // with this form the solve converges in 5.  It is also smooth for
 // coincident poses.  Summed over the

@@ -1,6 +1,5 @@
 # Pieces of the experiments layer that the tool, tests and benchmarks share.
 add_library(mpteb_experiments_lib
-  chain_scene.cc
   plan_render.cc
   scene.cc
 )

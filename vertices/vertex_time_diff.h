@@ -16,7 +16,7 @@ namespace mpteb {
 //               = m + s * exp(d / s)           for d <  0,  s = x - m
 //
 // which is C1 at d = 0 (slope 1) and never goes below m.  Measured on the
-// 12-pose chain of experiments/chain_scene.h (every dT ends at its bound):
+// 12-pose chain of edges/chain_scene.h (every dT ends at its bound):
 // 5 Levenberg-Marquardt iterations to convergence with this manifold, 10
 // with a Ceres lower bound, same final cost.
 class LowerBoundManifold final : public IdentityPlusJacobianManifold {

@@ -2,7 +2,7 @@
 // solve), the cost of building the problem alone.
 
 #include "benchmark/benchmark.h"
-#include "experiments/chain_scene.h"
+#include "edges/chain_scene.h"
 #include "framework/optimizer.h"
 #include "framework/problem_builder.h"
 

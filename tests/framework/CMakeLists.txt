@@ -12,4 +12,4 @@ mpteb_add_test(framework_test
     sparse_lm_test.cc
     vertex_test.cc
     yaml_util_test.cc
-  DEPS mpteb::edge_test_kit mpteb::experiments_lib mpteb::edges mpteb::vertices mpteb::framework)
+  DEPS mpteb::edge_test_kit mpteb::edges mpteb::vertices mpteb::framework)

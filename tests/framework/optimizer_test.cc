@@ -5,7 +5,7 @@
 #include "edges/builtin_edges.h"
 #include "edges/edge_shortest_path.h"
 #include "edges/edge_time_optimal.h"
-#include "experiments/chain_scene.h"
+#include "edges/chain_scene.h"
 #include "framework/edge_config.h"
 #include "gtest/gtest.h"
 

@@ -14,7 +14,7 @@
 #include "edges/edge_time_optimal.h"
 #include "edges/edge_velocity.h"
 #include "edges/edge_via_point.h"
-#include "experiments/chain_scene.h"
+#include "edges/chain_scene.h"
 #include "framework/edge.h"
 #include "framework/edge_config.h"
 #include "framework/graph.h"

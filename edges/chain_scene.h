@@ -1,5 +1,5 @@
-#ifndef MPTEB_EXPERIMENTS_CHAIN_SCENE_H_
-#define MPTEB_EXPERIMENTS_CHAIN_SCENE_H_
+#ifndef MPTEB_EDGES_CHAIN_SCENE_H_
+#define MPTEB_EDGES_CHAIN_SCENE_H_
 
 #include <vector>
 
@@ -37,4 +37,4 @@ void BuildChainScene(const ChainSceneOptions& options, ChainScene* scene);
 
 }  // namespace mpteb
 
-#endif  // MPTEB_EXPERIMENTS_CHAIN_SCENE_H_
+#endif  // MPTEB_EDGES_CHAIN_SCENE_H_

@@ -1,4 +1,4 @@
-#include "experiments/chain_scene.h"
+#include "edges/chain_scene.h"
 
 #include <cmath>
 
