@@ -6,6 +6,7 @@
 #include <limits>
 #include <utility>
 
+#include "framework/geometry.h"
 #include "glog/logging.h"
 
 namespace mpteb {
@@ -16,14 +17,12 @@ constexpr double kObstacleDistance = 1.0;  // m: walls nearer than this ahead
 constexpr double kBandStep = 0.05;         // m: the band has moved
 constexpr double kClosingSpeed = 0.05;     // m/s: worth saying
 
-double WrapAngle(double a) { return std::atan2(std::sin(a), std::cos(a)); }
-
 double Degrees(double rad) { return rad * 180.0 / M_PI; }
 
 // Bearing of `p` seen from the robot, relative to its heading, in (-pi, pi].
 double Bearing(const Pose2d& robot, const Eigen::Vector2d& p) {
   const Eigen::Vector2d d = p - robot.position();
-  return WrapAngle(std::atan2(d.y(), d.x()) - robot.theta);
+  return NormalizeAngle(std::atan2(d.y(), d.x()) - robot.theta);
 }
 
 const char* Side(double bearing) {
