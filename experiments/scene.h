@@ -37,7 +37,7 @@ struct Scene {
 // The robot keys override `base` (defaults or a --params file).
 Scene LoadScene(const std::string& path, const TebConfig& base = TebConfig());
 
-// The benchmark scene of issue 3: start (0, 0, 0) at rest, goal (10, 0, 0),
+// The built-in standard scene of the benchmarks and `mpteb plan`: start (0, 0, 0) at rest, goal (10, 0, 0),
 // point obstacles at (2.0, 0.2), (3.5, -0.2), (5.0, 0.2), (6.5, -0.2),
 // (8.0, 0.2), point footprint, teb defaults.
 Scene StandardScene();

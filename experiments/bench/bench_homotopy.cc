@@ -1,8 +1,9 @@
 // hteb (homotopy-class TEB) benchmarks.  BM_HomotopyStandardScene is the
-// TEB standard scene of issue 3 with up to max_number_classes (5) bands, one
-// cold planning call per iteration, range(0) threads for the bands; compare
-// with BM_TebStandardScene (bench_teb.cc) in the same run.  The
-// visibility-graph series times class generation alone.
+// built-in standard scene (StandardScene(), experiments/scene.h) with up to
+// max_number_classes (5) bands, one cold planning call per iteration,
+// range(0) threads for the bands; compare with BM_TebStandardScene
+// (bench_teb.cc) in the same run.  The visibility-graph series times class
+// generation alone.
 
 #include <algorithm>
 #include <cmath>

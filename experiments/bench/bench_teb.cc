@@ -1,6 +1,6 @@
-// TEB planner benchmarks.  BM_TebStandardScene is the scene of issue 3 (one
-// cold planning call); the scaling series vary the number of poses and of
-// obstacles.
+// TEB planner benchmarks.  BM_TebStandardScene is the built-in standard
+// scene (StandardScene(), experiments/scene.h; one cold planning call); the
+// scaling series vary the number of poses and of obstacles.
 
 #include <algorithm>
 #include <cmath>

@@ -318,9 +318,10 @@ TEST(SocialGanPredictorTest,
   EXPECT_EQ(built_mismatches, 0) << "of " << kBuilds << " new predictors";
 }
 
-// The five models trained by this project (models/sgan/, issue 6) load as
-// generators, and hotel's gives the test figures of models/sgan/README.md
-// (the smallest of the scenes that are not eth; ~1.5 s).
+// The five leave-one-out SGAN-20VP-20 models trained by this project
+// (models/sgan/) load as generators, and hotel's gives the test figures of
+// models/sgan/README.md (the smallest of the scenes that are not eth;
+// ~1.5 s).
 TEST(TrainedModelsTest, LoadAndHotelGivesItsReadmeFigures) {
   for (const std::string scene : {"eth", "hotel", "univ", "zara1", "zara2"}) {
     const SocialGanPredictor predictor(kSourceDir + "/models/sgan/" + scene +
