@@ -1,5 +1,5 @@
 #!/bin/bash
-# Trains the five leave-one-out SGAN-20VP-20 models (issue 6) one after
+# Trains the five leave-one-out SGAN-20VP-20 models (models/sgan/) one after
 # another, each resumed from its file if one exists, so the script can be
 # stopped at any time and started again (`mpteb predict train --resume`
 # continues exactly).  Long: ~1.6-2 h of one core per scene; run it in the
@@ -10,11 +10,12 @@
 # models/sgan/training/<scene>_12.json.xz when that exists.  Extra
 # arguments go to `mpteb predict train`.
 # Note: with kernel.sched_autogroup_enabled=1 (Debian's default) nice only
-# ranks processes within one session: a trainer started with setsid or from
-# another terminal takes a full share of the cores from builds whatever its
-# nice value.  Started as a session leader (`setsid scripts/...`), the
-# script therefore gives its own session's autogroup nice 19
-# (/proc/self/autogroup), so that builds and tests in other sessions get
+# ranks processes within one autogroup (the processes descending from one
+# setsid(2) call): a trainer started with setsid or from another terminal
+# takes a full share of the cores from builds whatever its nice value.
+# Started with its own autogroup (`setsid scripts/...`, its pid is then its
+# sid), the script therefore gives that autogroup nice 19
+# (/proc/self/autogroup), so that builds and tests in other autogroups get
 # the cores first.  For benchmarks pause it anyway (`pkill -STOP -f
 # mpteb_train`, then -CONT): it still shares caches and memory bandwidth.
 # SCENES (default "zara1 zara2 univ hotel eth") picks the scenes, e.g. two
@@ -28,8 +29,8 @@ if [ $# -gt 0 ] && [ "$1" != "--" ]; then mpteb=$1; shift; fi
 if [ $# -gt 0 ] && [ "$1" = "--" ]; then shift; fi
 [ -x "$mpteb" ] || { echo "no $mpteb: run make build first" >&2; exit 1; }
 mkdir -p "$out"
-# Only as a session leader: otherwise the autogroup is the caller's session
-# (its shell, its builds), which must keep its priority.
+# Only when started with setsid (sid = pid): otherwise the autogroup is the
+# caller's (its shell, its builds), which must keep its priority.
 if [ "$(ps -o sid= -p $$ | tr -d ' ')" = "$$" ] && [ -w /proc/self/autogroup ]; then
   echo 19 > /proc/self/autogroup || true
 fi
@@ -40,8 +41,8 @@ for scene in ${SCENES:-zara1 zara2 univ hotel eth}; do
     echo "$(date) $scene: models/sgan/${scene}_12.json exists, skipped" >> "$out/$scene.log"
     continue
   fi
-  # A training interrupted in an earlier session and committed to the
-  # repository (models/sgan/training/README.md) continues from there.
+  # A training interrupted earlier and committed to the repository
+  # (models/sgan/training/README.md) continues from there.
   saved="models/sgan/training/${scene}_12.json.xz"
   if [ ! -f "$file" ] && [ -f "$saved" ]; then
     xz -dc "$saved" > "$file.tmp" && mv "$file.tmp" "$file"
