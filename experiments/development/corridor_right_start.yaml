@@ -1,4 +1,4 @@
-# Fourteenth session, a diagnostic: can the corridor be passed once the
+# A diagnostic (2026-12-18): can the corridor be passed once the
 # robot is on its side?  The corridor with the robot's start and goal 0.35
 # m to its right (experiments/development/scenarios/corridor_right_start.yaml,
 # a diagnostic scene in no table), teb's wall clearance as in Table 1

@@ -1,6 +1,6 @@
 # Development runs for delta_mp (eq. 8: the scale of every social term) in
 # Table 1's setting (Social GAN, simulated perception), beside the
-# ninth session's sweep with constant-velocity predictions and ground truth
+# ablation's sweep with constant-velocity predictions and ground truth
 # (experiments/ablations/delta_mp.yaml), on development seeds 101-110,
 # which no table or ablation uses.  The question: is the trade the
 # predicted-human weight showed (human_weight.yaml: more distance in

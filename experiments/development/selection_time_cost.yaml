@@ -1,4 +1,4 @@
-# Seventeenth session: teb's selection_alternative_time_cost (off by
+# 2026-12-18: teb's selection_alternative_time_cost (off by
 # default, as in teb; README "Planners").  Bands are compared (hteb's
 # selection, the detour rival of teb and hteb) on their total cost with the
 # time-optimal terms' cost (sum of dT^2, which with auto-resize grows only as
