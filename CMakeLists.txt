@@ -75,14 +75,15 @@ if(MPTEB_BUILD_TESTS)
   enable_testing()
 endif()
 
-# Layers, lowest first: framework <- vertices <- edges <- planners; agents
+# Layers, lowest first: framework <- vertices <- edges <- terms <- planners;
+# terms (the social cost terms as plug-ins) know no planner; agents
 # (ORCA) stands on framework alone, below planners and sim, which may both
 # use it; predictors and sim stand beside planners; experiments wires
 # everything together.
 # MPTEB_SKIP_FOLDERS leaves folders out (e.g. "sim;predictors"), for working
 # on one layer while another is mid-change.
 set(MPTEB_SKIP_FOLDERS "" CACHE STRING "Folders not to build")
-foreach(folder framework agents vertices edges predictors planners sim experiments)
+foreach(folder framework agents vertices edges terms predictors planners sim experiments)
   if(EXISTS ${PROJECT_SOURCE_DIR}/${folder}/CMakeLists.txt
      AND NOT folder IN_LIST MPTEB_SKIP_FOLDERS)
     add_subdirectory(${folder})

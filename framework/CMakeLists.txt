@@ -6,9 +6,13 @@ mpteb_add_library(framework
     graph.cc
     obstacles.cc
     optimizer.cc
+    options.cc
+    polyline.cc
+    predicted_person.cc
     problem_builder.cc
     sparse_lm.cc
     vertex.cc
+    yaml_include.cc
     yaml_util.cc
   HEADERS
     edge.h
@@ -19,11 +23,15 @@ mpteb_add_library(framework
     input_error.h
     obstacles.h
     optimizer.h
+    options.h
     penalties.h
+    polyline.h
+    predicted_person.h
     problem_builder.h
     sparse_lm.h
     version.h
     vertex.h
+    yaml_include.h
     yaml_util.h
   PUBLIC_DEPS
     Ceres::ceres

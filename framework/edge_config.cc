@@ -1,5 +1,7 @@
 #include "framework/edge_config.h"
 
+#include <algorithm>
+
 #include "framework/input_error.h"
 #include "framework/yaml_util.h"
 #include "glog/logging.h"
@@ -10,16 +12,29 @@ EdgeConfig EdgeConfig::FromYaml(const YAML::Node& node,
                                 const EdgeRegistry& registry,
                                 const std::string& source,
                                 const std::string& path) {
+  return FromYaml(node, registry.Names(), source, path);
+}
+
+EdgeConfig EdgeConfig::FromYaml(const YAML::Node& node,
+                                const std::vector<std::string>& known_names,
+                                const std::string& source,
+                                const std::string& path) {
   EdgeConfig config;
   const YamlMap map(node, source, path);
+  std::vector<std::string> known = known_names;
+  std::sort(known.begin(), known.end());
+  known.erase(std::unique(known.begin(), known.end()), known.end());
+  std::string list;
+  for (const std::string& n : known) list += (list.empty() ? "" : ", ") + n;
   for (const auto& item : map.node()) {
     const std::string name = item.first.as<std::string>();
-    if (!registry.Contains(name)) {
-      const std::string nearest = NearestName(name, registry.Names());
-      map.Fail(name, "unknown edge type" +
-                         (nearest.empty() ? std::string()
-                                          : " (did you mean '" + nearest + "'?)") +
-                         "; known edge types: " + registry.NamesList());
+    if (!std::binary_search(known.begin(), known.end(), name)) {
+      const std::string nearest = NearestName(name, known);
+      map.Fail(name,
+               "unknown edge type" +
+                   (nearest.empty() ? std::string()
+                                    : " (did you mean '" + nearest + "'?)") +
+                   "; known edge types: " + list);
     }
     const YamlMap entry = map.GetMap(name);
     entry.CheckKeys({"enabled", "weight_scale"});

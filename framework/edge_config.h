@@ -3,6 +3,7 @@
 
 #include <map>
 #include <string>
+#include <vector>
 
 #include "framework/edge_registry.h"
 #include "yaml-cpp/yaml.h"
@@ -34,6 +35,12 @@ class EdgeConfig {
   // node itself, for messages.
   static EdgeConfig FromYaml(const YAML::Node& node,
                              const EdgeRegistry& registry,
+                             const std::string& source,
+                             const std::string& path = "edges");
+  // The same with the known edge type names given directly: a registry's
+  // names and those of the edges that a program's own cost terms add.
+  static EdgeConfig FromYaml(const YAML::Node& node,
+                             const std::vector<std::string>& known_names,
                              const std::string& source,
                              const std::string& path = "edges");
 

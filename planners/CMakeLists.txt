@@ -30,7 +30,6 @@ mpteb_add_library(planners
     mpteb_planner.cc
     planner.cc
     planner_factory.cc
-    polyline.cc
     teb_band_optimizer.cc
     teb_config.cc
     teb_planner.cc
@@ -49,13 +48,13 @@ mpteb_add_library(planners
     mpteb_planner.h
     planner.h
     planner_factory.h
-    polyline.h
     teb_band_optimizer.h
     teb_config.h
     teb_planner.h
     timed_elastic_band.h
     visibility_graph.h
   PUBLIC_DEPS
+    mpteb::terms
     mpteb::edges
     mpteb::vertices
     mpteb::framework

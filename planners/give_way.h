@@ -8,7 +8,7 @@
 #include "Eigen/Core"
 #include "framework/obstacles.h"
 #include "planners/planner.h"
-#include "planners/polyline.h"
+#include "framework/polyline.h"
 
 namespace mpteb {
 

@@ -1,9 +1,7 @@
 #ifndef MPTEB_PLANNERS_MPTEB_PLANNER_H_
 #define MPTEB_PLANNERS_MPTEB_PLANNER_H_
 
-#include <functional>
 #include <memory>
-#include <optional>
 #include <vector>
 
 #include "framework/edge_config.h"
@@ -13,94 +11,25 @@
 #include "planners/teb_band_optimizer.h"
 #include "planners/teb_config.h"
 #include "planners/timed_elastic_band.h"
+#include "terms/social_term.h"
 
 namespace mpteb {
 
-// What the social edges of one planning call are built from: the people
-// in range with their predictions, the robot's own prediction, and the
-// parameters.  Immutable while bands are optimised, so one context serves
-// several bands optimised in parallel (hteb).
-struct SocialContext {
-  const TebConfig* teb = nullptr;
-  const MptebConfig* mpteb = nullptr;
-  const EdgeConfig* edges = nullptr;  // may be null: everything enabled
-  std::vector<PredictedPerson> people;
-  // false: the bands get no terms for `people` (the robot's own
-  // prediction still counts), e.g. while a band to a give-way spot ignores
-  // them; `people` stay for the planner's collision checks.
-  bool people_in_edges = true;
-  std::optional<PredictedPerson> robot_prediction;
-  // With MptebConfig::priority_margin_within_walls: per person (as
-  // `people`), the margin the priority side may ask at times
-  // k * kPriorityRoomStep (PriorityRoom), the last one beyond; empty: the
-  // full priority_margin.
-  std::vector<std::vector<double>> priority_room;
-};
-
-// Time step (s) of SocialContext::priority_room.
-constexpr double kPriorityRoomStep = 0.1;
-// The lateral steps (m) PriorityRoom tries; no priority term asks less.
-constexpr double kPriorityRoomResolution = 0.05;
-
-// The largest lateral offset d (in kPriorityRoomResolution steps, at most
-// `margin`) at which the footprint at person + d * direction (heading
-// `heading`) keeps min_obstacle_dist from every static obstacle of
-// `obstacles`; 0 when no step does.  `direction` is a unit vector.
-double PriorityRoom(const Eigen::Vector2d& person,
-                    const Eigen::Vector2d& direction, double heading,
-                    double margin, const Obstacles& obstacles,
-                    const TebConfig& teb);
-
-// Counts of the social edges added by one AddSocialEdges call.
-struct SocialEdgeCounts {
-  int human_like = 0;
-  int predicted_human = 0;
-  int priority_side = 0;
-  int personal_space = 0;
-};
-
-// Adds the social terms of eq. 8 to a band's graph (the TebBandOptimizer
-// edge hook).  For band pose i (not the fixed first and last) at time t_i
-// = sum of the dT before it, up to social_horizon:
-//  - EdgeHumanLike to the closest point of the robot's own predicted path
-//    (its position now, then the mean over its samples at each predicted
-//    time), when there is a robot prediction and the pose does not lie
-//    beyond the path's end.  The paper's eq. 5 compares positions at equal
-//    times; a time-indexed target drags the poses along the path as the
-//    band's timing changes between rebuilds (measured: a 1 m bend was not
-//    followed within teb's 4 x 5 iterations), so the target is the path
-//    itself, which is what "follow the socially acceptable path" asks;
-//  - EdgePredictedHuman to each person's position at t_i in each of the
-//    first max_samples samples (weights renormalised over those), when the
-//    centres are within human_inflation_dist + both radii + 1 m at build
-//    time (rebuilt each outer iteration, as teb's obstacle association);
-//  - EdgePrioritySide for each person whose mean predicted position is
-//    ahead and oncoming at t_i (PriorityApplies), its margin limited to
-//    SocialContext::priority_room at t_i when that is given (none under
-//    0.05 m);
-//  - EdgePersonalSpace for each person within 3 sigma_front of the pose,
-//    heading from the person's predicted velocity (towards the robot when
-//    they stand).
-// Predicted positions enter the graph as VertexHuman; the graph's existing
-// VertexHuman vertices are reused so the graph does not grow across
-// rebuilds.  `weight_multiplier` (weight_adapt_factor^iteration) scales
-// only the clearance hinge, like teb's obstacle weights.  Thread-safe for
-// different bands.
-SocialEdgeCounts AddSocialEdges(const SocialContext& context,
-                                TimedElasticBand* band,
-                                double weight_multiplier);
-
 // The MP-TEB planner (Canh et al. 2024, eq. 8): a TEB band planner (teb or
-// hteb, MptebConfig::base_planner) whose graph also holds the social
-// terms over predicted people.  People beyond people_range are left out.
-// When the predicted_human edge is switched off (weight 0 or `edges:`),
-// the people are handed to the base planner as constant-velocity dynamic
-// obstacles instead (eq. 6 as printed, teb's EdgeDynamicObstacle), so an
-// ablation never makes them invisible.  Before a band is commanded its
-// first feasibility_check_no_poses poses are checked against the people's
-// predicted positions (every sample used).  With MptebConfig::give_way the
-// band's goal is GiveWay's spot while it gives way (the status is then kOk,
-// and the command zero once the spot is reached).
+// hteb, MptebConfig::base_planner) whose graph also holds the social terms
+// its config lists (plug-ins, terms/social_term.h), added to every band on
+// every outer iteration (AddSocialTermEdges).  People beyond
+// people.range are left out.  When no term keeps the band clear of the
+// people (SocialTerm::KeepsClearOfPeople: predicted_human left out or
+// switched off), the people are handed to the base planner as
+// constant-velocity dynamic obstacles instead (eq. 6 as printed, teb's
+// EdgeDynamicObstacle), so an ablation never makes them invisible; when
+// one does, the band's first feasibility_check_no_poses poses are checked
+// against every used predicted sample before it is commanded.  With
+// give_way the band's goal is GiveWay's spot while it gives way (the
+// status is then kOk, and the command zero once the spot is reached).  The
+// edges each band held after its last solve are in
+// PlanResult::edges_per_type.
 class MptebPlanner : public LocalPlanner {
  public:
   MptebPlanner(const TebConfig& teb, const MptebConfig& mpteb,
@@ -113,13 +42,19 @@ class MptebPlanner : public LocalPlanner {
 
   // The base planner (TebPlanner or HomotopyTebPlanner).
   LocalPlanner* base() { return base_.get(); }
-  const SocialContext& context() const { return context_; }
-  // The social edges added in the last outer iteration of the last call
-  // (of the last band to finish, for hteb).
-  SocialEdgeCounts last_counts() const;
+  // The TEB parameters of the bands (MptebConfig::weight_optimaltime as
+  // the time weight).
+  const TebConfig& teb() const { return teb_; }
+  // The last call's scene (its obstacles pointer is null between calls).
+  const SocialScene& scene() const { return scene_; }
+  // The terms in every band, in order.
+  const std::vector<std::unique_ptr<SocialTerm>>& terms() const {
+    return terms_;
+  }
+  // Whether a term keeps the bands clear of the people.
+  bool keeps_clear_of_people() const { return keeps_clear_; }
 
  private:
-  bool PredictedHumanEnabled() const;
   // The least distance (m) between the footprint at the trajectory's first
   // feasibility_check_no_poses poses and every predicted sample of
   // `people` at the same times; not > 0 when they collide.
@@ -129,11 +64,12 @@ class MptebPlanner : public LocalPlanner {
   TebConfig teb_;
   MptebConfig mpteb_;
   const EdgeConfig* edges_;
-  SocialContext context_;
+  std::vector<std::unique_ptr<SocialTerm>> terms_;
+  std::vector<const SocialTerm*> term_list_;
+  bool keeps_clear_ = false;
+  SocialScene scene_;
   std::unique_ptr<LocalPlanner> base_;
-  std::unique_ptr<GiveWay> give_way_;  // null unless MptebConfig::give_way
-  struct Counts;
-  std::unique_ptr<Counts> counts_;
+  std::unique_ptr<GiveWay> give_way_;  // null unless give_way.enabled
 };
 
 }  // namespace mpteb

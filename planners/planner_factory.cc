@@ -4,11 +4,13 @@
 
 #include "edges/builtin_edges.h"
 #include "framework/input_error.h"
+#include "framework/yaml_include.h"
 #include "framework/yaml_util.h"
 #include "planners/dwa_planner.h"
 #include "planners/homotopy_planner.h"
 #include "planners/mpteb_planner.h"
 #include "planners/teb_planner.h"
+#include "terms/builtin_terms.h"
 
 namespace mpteb {
 namespace {
@@ -23,7 +25,14 @@ const std::set<std::string>& SectionKeys() {
 
 PlannerParams ReadPlannerParams(const YAML::Node& node,
                                 const std::string& source) {
+  return ReadPlannerParams(node, source, BuiltinTermRegistry());
+}
+
+PlannerParams ReadPlannerParams(const YAML::Node& node,
+                                const std::string& source,
+                                const TermRegistry& terms) {
   PlannerParams params;
+  params.mpteb.term_registry = &terms;
   if (!node || node.IsNull()) return params;
   if (!node.IsMap()) {
     throw InputError(source + ": expected a map of planner parameters");
@@ -37,8 +46,11 @@ PlannerParams ReadPlannerParams(const YAML::Node& node,
   }
   params.teb.ApplyYaml(YamlMap(teb_keys, source));
   if (root.Has("edges")) {
-    params.edges =
-        EdgeConfig::FromYaml(node["edges"], BuiltinEdgeRegistry(), source);
+    std::vector<std::string> edge_types = BuiltinEdgeRegistry().Names();
+    for (const std::string& type : terms.EdgeTypes()) {
+      edge_types.push_back(type);
+    }
+    params.edges = EdgeConfig::FromYaml(node["edges"], edge_types, source);
   }
   if (root.Has("dwa")) params.dwa.ApplyYaml(root.GetMap("dwa"));
   if (root.Has("mpteb")) params.mpteb.ApplyYaml(root.GetMap("mpteb"));
@@ -47,7 +59,7 @@ PlannerParams ReadPlannerParams(const YAML::Node& node,
 
 PlannerParams LoadPlannerParams(const std::string& path) {
   if (path.empty()) return PlannerParams();
-  return ReadPlannerParams(LoadYamlFile(path), path);
+  return ReadPlannerParams(LoadYamlFileWithIncludes(path), path);
 }
 
 std::vector<std::string> PlannerNames() { return {"dwa", "teb", "hteb", "mpteb"}; }

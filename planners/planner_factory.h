@@ -10,6 +10,7 @@
 #include "planners/mpteb_config.h"
 #include "planners/planner.h"
 #include "planners/teb_config.h"
+#include "terms/term_registry.h"
 #include "yaml-cpp/yaml.h"
 
 namespace mpteb {
@@ -30,9 +31,16 @@ struct PlannerParams {
 };
 
 // Parses a parameter map (a file's root); InputError naming `source` and the
-// key for anything unknown or out of range.
+// key for anything unknown or out of range.  MP-TEB's terms come from the
+// built-in registry.
 PlannerParams ReadPlannerParams(const YAML::Node& node,
                                 const std::string& source);
+// The same with a program's own registry of terms (its own terms and, if
+// it registered them, the built-in ones), which must outlive the result;
+// `edges:` then also takes the edge types of its terms.
+PlannerParams ReadPlannerParams(const YAML::Node& node,
+                                const std::string& source,
+                                const TermRegistry& terms);
 // ReadPlannerParams of a file; an empty path gives the defaults.
 PlannerParams LoadPlannerParams(const std::string& path);
 

@@ -21,7 +21,7 @@ target_compile_options(mpteb_edge_test_kit PRIVATE ${MPTEB_WARNINGS})
 target_include_directories(mpteb_edge_test_kit PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(mpteb_edge_test_kit PUBLIC mpteb::framework GTest::gtest)
 
-foreach(folder framework agents edges predictors planners sim experiments)
+foreach(folder framework agents edges terms predictors planners sim experiments)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${folder}/CMakeLists.txt
      AND NOT folder IN_LIST MPTEB_SKIP_FOLDERS)
     add_subdirectory(${folder})

@@ -13,6 +13,7 @@
 #include "benchmark/benchmark.h"
 #include "experiments/scene.h"
 #include "planners/mpteb_planner.h"
+#include "planners/planner_factory.h"
 #include "planners/teb_planner.h"
 
 namespace mpteb {
@@ -59,8 +60,8 @@ void ReportResult(benchmark::State& state, const PlanResult& result) {
   state.counters["ok"] = result.status == PlanStatus::kOk ? 1.0 : 0.0;
   state.counters["poses"] = static_cast<double>(result.trajectory.size());
   int social = 0;
-  for (const char* name : {"human_like", "predicted_human", "priority_side",
-                           "personal_space"}) {
+  for (const char* name :
+       {"human_like", "predicted_human", "priority_side", "personal_space"}) {
     auto it = result.edges_per_type.find(name);
     if (it != result.edges_per_type.end()) social += it->second;
   }
@@ -100,13 +101,15 @@ BENCHMARK(BM_MptebCycleNoHingeSkip)->Unit(benchmark::kMillisecond);
 // samples alone, teb's time weight.  The baseline for what the new
 // defaults cost, same run.
 void BM_MptebCycleBefore(benchmark::State& state) {
-  MptebConfig config;
-  config.give_way = false;
-  config.select_clear_of_predictions = false;
-  config.priority_margin_within_walls = false;
-  config.weight_predicted_human = 50.0;
-  config.constant_velocity_sample = 0.0;
-  config.weight_optimaltime_factor = 1.0;
+  const MptebConfig config =
+      ReadPlannerParams(
+          YAML::Load("mpteb: {give_way: {enabled: false}, selection: "
+                     "{clear_of_predictions: false}, weight_optimaltime: 1, "
+                     "priority_side: {margin_within_walls: false}, "
+                     "predicted_human: {weight: 50, constant_velocity_sample: "
+                     "{enabled: false}}}"),
+          "BM_MptebCycleBefore")
+          .mpteb;
   RunWarmCycles(state, config);
 }
 BENCHMARK(BM_MptebCycleBefore)->Unit(benchmark::kMillisecond);
@@ -119,15 +122,13 @@ BENCHMARK(BM_MptebCycleBefore)->Unit(benchmark::kMillisecond);
 // (kept under their names, which earlier reports quote).
 void BM_MptebCycleSelectClear(benchmark::State& state) {
   MptebConfig config;
-  config.select_clear_of_predictions = true;
+  config.selection.clear_of_predictions = true;
   RunWarmCycles(state, config);
 }
 BENCHMARK(BM_MptebCycleSelectClear)->Unit(benchmark::kMillisecond);
 
 void BM_MptebCyclePriorityWithinWalls(benchmark::State& state) {
-  MptebConfig config;
-  config.priority_margin_within_walls = true;
-  RunWarmCycles(state, config);
+  RunWarmCycles(state, MptebConfig());  // margin_within_walls is the default
 }
 BENCHMARK(BM_MptebCyclePriorityWithinWalls)->Unit(benchmark::kMillisecond);
 

@@ -7,6 +7,8 @@ mpteb_add_test(framework_test
     geometry_test.cc
     graph_test.cc
     optimizer_test.cc
+    options_test.cc
+    polyline_test.cc
     sparse_lm_test.cc
     vertex_test.cc
     yaml_util_test.cc

@@ -13,7 +13,6 @@ mpteb_add_test(mpteb_test
     give_way_test.cc
     meeting_point_test.cc
     mpteb_planner_test.cc
-    polyline_test.cc
   DEPS mpteb::planners)
 
 # hteb: the visibility graph, the class search and the planner.

@@ -242,7 +242,7 @@ TEST(GiveWay, ReleasedOnceThePersonIsBehindEvenTheStartOfThePlan) {
 // there, and the status stays kOk.
 TEST(MptebGiveWay, TheBandEndsAtTheSpotAndTheRobotWaitsThere) {
   MptebConfig config;
-  config.give_way = true;
+  config.give_way.enabled = true;
   config.base_planner = "teb";
   MptebPlanner planner(Robot(), config);
   PlanRequest request = CorridorRequest();
@@ -264,7 +264,7 @@ TEST(MptebGiveWay, TheBandEndsAtTheSpotAndTheRobotWaitsThere) {
 
   // Off: the band goes toward the goal.
   MptebConfig off;
-  off.give_way = false;
+  off.give_way.enabled = false;
   off.base_planner = "teb";
   MptebPlanner plain(Robot(), off);
   PlanResult ahead;
@@ -276,22 +276,21 @@ TEST(MptebGiveWay, TheBandEndsAtTheSpotAndTheRobotWaitsThere) {
 
 TEST(MptebGiveWay, WithBandIgnoresPeopleOnlyTheCollisionCheckSeesThem) {
   MptebConfig config;
-  config.give_way = true;
+  config.give_way.enabled = true;
   config.base_planner = "teb";
   // The person 4 m ahead: the band to the spot (3 m ahead) comes within
   // their clearance.
   PlanRequest request = CorridorRequest();
   request.people[0].position = {5.5, 0.3};
   MptebPlanner seeing(Robot(), config);
-  seeing.Plan(request);
-  EXPECT_GT(seeing.last_counts().predicted_human, 0);
+  EXPECT_GT(seeing.Plan(request).edges_per_type.count("predicted_human"), 0u);
 
-  config.give_way_band_ignores_people = true;
+  config.give_way.band_ignores_people = true;
   MptebPlanner ignoring(Robot(), config);
   const PlanResult result = ignoring.Plan(request);
   EXPECT_EQ(result.reason, "giving way to person 1");
-  EXPECT_EQ(ignoring.last_counts().predicted_human, 0);
-  EXPECT_EQ(ignoring.last_counts().priority_side, 0);
+  EXPECT_EQ(result.edges_per_type.count("predicted_human"), 0u);
+  EXPECT_EQ(result.edges_per_type.count("priority_side"), 0u);
   // The people are back for the next call: a person standing on the
   // band's first poses still stops the robot.
   PlanRequest blocked = CorridorRequest();

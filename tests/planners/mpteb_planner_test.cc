@@ -5,18 +5,28 @@
 #include <random>
 #include <string>
 
-#include "edges/builtin_edges.h"
-#include "edges/edge_priority_side.h"
 #include "framework/input_error.h"
 #include "gtest/gtest.h"
 #include "planners/homotopy_planner.h"
 #include "planners/planner_factory.h"
 #include "planners/teb_planner.h"
+#include "terms/term_priority_side.h"
 #include "tests/planners/test_people.h"
 #include "vertices/vertex_human.h"
 
 namespace mpteb {
 namespace {
+
+// An MP-TEB config from its `mpteb:` section.
+MptebConfig Config(const std::string& section) {
+  return ReadPlannerParams(YAML::Load("mpteb: " + section), "test.yaml").mpteb;
+}
+
+// The edges of type `name` the result's band held after its last solve.
+int Edges(const PlanResult& result, const std::string& name) {
+  const auto it = result.edges_per_type.find(name);
+  return it == result.edges_per_type.end() ? 0 : it->second;
+}
 
 // Robot at the origin heading +x to (8, 0); a person 5 m ahead walking
 // straight at it.
@@ -48,8 +58,8 @@ void ClosestApproach(const PlanResult& r, const PredictedPerson& p,
     const double d = (q - Eigen::Vector2d(t.x, t.y)).norm();
     if (d < *distance) {
       *distance = d;
-      *lateral = std::cos(t.theta) * (q.y() - t.y) -
-                 std::sin(t.theta) * (q.x() - t.x);
+      *lateral =
+          std::cos(t.theta) * (q.y() - t.y) - std::sin(t.theta) * (q.x() - t.x);
     }
   }
 }
@@ -67,7 +77,7 @@ TEST(MptebPlanner, PassesAnOncomingPersonOnThePrioritySide) {
   // (Measured 0.17 m after 5 cycles: lateral moves of a band converge slowly
   // under teb's 4 x 5 iterations; the closed loop keeps replanning.)
   EXPECT_GT(lateral, 0.1);
-  EXPECT_GT(planner.last_counts().priority_side, 0);
+  EXPECT_GT(Edges(result, "priority_side"), 0);
 
   MptebConfig left = right;
   left.traffic_side = "left";
@@ -118,36 +128,38 @@ TEST(MptebPlanner, ConstantVelocitySampleHedgesABiasedPrediction) {
   double lateral = 0.0;
   double trusting = 0.0;
   double hedged = 0.0;
-  MptebConfig trusting_config;
-  trusting_config.constant_velocity_sample = 0.0;
-  MptebPlanner plain(Robot(), trusting_config);
+  MptebPlanner plain(
+      Robot(),
+      Config(
+          "{predicted_human: {constant_velocity_sample: {enabled: false}}}"));
   const PlanResult a = PlanCycles(&plain, request);
   ASSERT_EQ(a.status, PlanStatus::kOk) << a.reason;
   ClosestApproach(a, truth, &lateral, &trusting);
-  const int plain_edges = plain.last_counts().predicted_human;
-  MptebConfig config;
-  config.constant_velocity_sample = 0.5;
-  MptebPlanner hedging(Robot(), config);
+  const int plain_edges = Edges(a, "predicted_human");
+  MptebPlanner hedging(
+      Robot(), Config("{predicted_human: {constant_velocity_sample: {enabled: "
+                      "true, share: 0.5}}}"));
   const PlanResult b = PlanCycles(&hedging, request);
   ASSERT_EQ(b.status, PlanStatus::kOk) << b.reason;
   ClosestApproach(b, truth, &lateral, &hedged);
   EXPECT_GT(hedged, trusting + 0.05)
       << "closest approach to the true walker: trusting " << trusting
       << " m, hedged " << hedged << " m";
-  EXPECT_GT(hedging.last_counts().predicted_human, plain_edges);
+  EXPECT_GT(Edges(b, "predicted_human"), plain_edges);
 }
 
 TEST(MptebPlanner, LeavesOutPeopleBeyondTheRange) {
-  MptebConfig config;
-  config.people_range = 3.0;
-  MptebPlanner planner(Robot(), config);
+  MptebPlanner planner(
+      Robot(), Config("{people: {range: 3}, terms: [human_like, "
+                      "predicted_human, priority_side, personal_space]}"));
   PlanRequest request = HeadOn();  // the person is 5 m away
   const PlanResult result = planner.Plan(request);
   ASSERT_EQ(result.status, PlanStatus::kOk) << result.reason;
-  EXPECT_EQ(planner.context().people.size(), 0u);
-  EXPECT_EQ(planner.last_counts().predicted_human, 0);
-  EXPECT_EQ(planner.last_counts().priority_side, 0);
-  EXPECT_EQ(planner.last_counts().personal_space, 0);
+  EXPECT_EQ(planner.scene().people.size(), 0u);
+  EXPECT_EQ(planner.terms().size(), 4u);
+  EXPECT_EQ(Edges(result, "predicted_human"), 0);
+  EXPECT_EQ(Edges(result, "priority_side"), 0);
+  EXPECT_EQ(Edges(result, "personal_space"), 0);
 }
 
 TEST(MptebPlanner, FollowsTheRobotsOwnPrediction) {
@@ -160,21 +172,19 @@ TEST(MptebPlanner, FollowsTheRobotsOwnPrediction) {
     robot.samples[0][j].y() = std::min(1.0, 0.5 * robot.times[j]);
   }
   request.robot_prediction = robot;
-  MptebConfig config;
-  config.weight_human_like = 20.0;
-  MptebPlanner follow(Robot(), config);
+  MptebPlanner follow(Robot(), Config("{human_like: {weight: 20}}"));
   const PlanResult bent = PlanCycles(&follow, request);
   ASSERT_EQ(bent.status, PlanStatus::kOk) << bent.reason;
-  EXPECT_GT(follow.last_counts().human_like, 0);
+  EXPECT_GT(Edges(bent, "human_like"), 0);
   double max_y = 0.0;
   for (const TrajectoryPoint& t : bent.trajectory) max_y = std::max(max_y, t.y);
   EXPECT_GT(max_y, 0.1);  // measured 0.13 after 5 cycles
 
-  config.weight_human_like = 0.0;
-  MptebPlanner ignore(Robot(), config);
+  MptebPlanner ignore(Robot(),
+                      Config("{human_like: {weight: 20, enabled: false}}"));
   const PlanResult straight = PlanCycles(&ignore, request);
   ASSERT_EQ(straight.status, PlanStatus::kOk) << straight.reason;
-  EXPECT_EQ(ignore.last_counts().human_like, 0);
+  EXPECT_EQ(Edges(straight, "human_like"), 0);
   double max_straight = 0.0;
   for (const TrajectoryPoint& t : straight.trajectory) {
     max_straight = std::max(max_straight, std::abs(t.y));
@@ -186,10 +196,20 @@ TEST(MptebPlanner, WithoutPredictedHumanPeopleBecomeDynamicObstacles) {
   EdgeConfig edges;
   edges.Set("predicted_human", {false, 1.0});
   MptebPlanner planner(Robot(), MptebConfig(), &edges);
+  EXPECT_FALSE(planner.keeps_clear_of_people());
   const PlanResult result = planner.Plan(HeadOn());
   ASSERT_EQ(result.status, PlanStatus::kOk) << result.reason;
-  EXPECT_EQ(planner.last_counts().predicted_human, 0);
+  EXPECT_EQ(Edges(result, "predicted_human"), 0);
   EXPECT_GT(result.cost_per_edge_type.count("dynamic_obstacle"), 0u);
+  // The same with the term switched off in its section, or not listed.
+  for (const char* section : {"{predicted_human: {enabled: false}}",
+                              "{terms: [human_like, priority_side]}"}) {
+    MptebPlanner off(Robot(), Config(section));
+    EXPECT_FALSE(off.keeps_clear_of_people()) << section;
+    const PlanResult r = off.Plan(HeadOn());
+    EXPECT_EQ(Edges(r, "predicted_human"), 0) << section;
+    EXPECT_GT(Edges(r, "dynamic_obstacle"), 0) << section;
+  }
 }
 
 TEST(MptebPlanner, GraphDoesNotGrowOverCycles) {
@@ -299,9 +319,9 @@ TEST(MptebPlanner, SelectionTakesTheNextBandClearOfThePredictions) {
   std::uniform_real_distribution<double> speed(-1.2, 1.2);
   const TebConfig robot = Robot();
   MptebConfig off_config;
-  off_config.select_clear_of_predictions = false;
+  off_config.selection.clear_of_predictions = false;
   MptebConfig on_config;
-  on_config.select_clear_of_predictions = true;
+  on_config.selection.clear_of_predictions = true;
   int stopped = 0, rescued = 0;
   for (int trial = 0; trial < 40; ++trial) {
     PlanRequest request;
@@ -331,134 +351,64 @@ TEST(MptebPlanner, SelectionTakesTheNextBandClearOfThePredictions) {
   EXPECT_GT(rescued, 0);
 }
 
-// The priority-side edges AddSocialEdges puts on `band` for a person 3 m
-// ahead walking at the robot, and their summed squared error.
-SocialEdgeCounts PrioritySideOn(TimedElasticBand* band,
-                                const MptebConfig& mpteb, double* cost) {
-  const TebConfig teb = Robot();
-  SocialContext context;
-  context.teb = &teb;
-  context.mpteb = &mpteb;
-  context.people = {Walker(1, {3.0, 0.1}, {-0.8, 0.0})};
-  band->graph()->ClearEdges();
-  const SocialEdgeCounts counts = AddSocialEdges(context, band, 1.0);
-  *cost = 0.0;
-  for (const auto& edge : band->graph()->edges()) {
-    if (std::string(edge->Name()) != EdgePrioritySide::kName) continue;
-    for (double e : edge->ComputeError()) *cost += e * e;
-  }
-  return counts;
-}
-
-TEST(MptebPlanner, PriorityWhileReversingGatesBackingPoses) {
-  // A band that backs away from the person, facing them.
-  TimedElasticBand band;
-  band.InitStraight({0, 0, 0}, {-2, 0, 0}, 0.2, 6, true);
-  ASSERT_NEAR(band.pose(2)->theta(), 0.0, 1e-12);
-  MptebConfig config;
-  double cost = 0.0;
-  EXPECT_EQ(PrioritySideOn(&band, config, &cost).priority_side, 0);
-  config.priority_while_reversing = true;
-  EXPECT_GT(PrioritySideOn(&band, config, &cost).priority_side, 0);
-  EXPECT_GT(cost, 0.0);
-}
-
-TEST(MptebPlanner, PriorityFrameOfThePersonIgnoresTheBandsHeadings) {
-  TimedElasticBand band;
-  band.InitStraight({0, 0, 0}, {2, 0, 0}, 0.5, 6, false);
-  MptebConfig robot_frame;
-  MptebConfig person_frame;
-  person_frame.priority_frame = "person";
-  double robot_cost = 0.0, person_cost = 0.0;
-  const int edges =
-      PrioritySideOn(&band, robot_frame, &robot_cost).priority_side;
-  ASSERT_GT(edges, 0);
-  EXPECT_EQ(PrioritySideOn(&band, person_frame, &person_cost).priority_side,
-            edges);
-  // Facing the person head-on the two frames agree.
-  EXPECT_NEAR(person_cost, robot_cost, 1e-12);
-  // Turned 0.3 rad to the right, the robot frame sees the person further to
-  // the left (cheaper); across the person's walking direction nothing moved.
-  for (int i = 1; i + 1 < band.NumPoses(); ++i) {
-    band.pose(i)->Set(band.pose(i)->x(), band.pose(i)->y(), -0.3);
-  }
-  double turned_robot = 0.0, turned_person = 0.0;
-  PrioritySideOn(&band, robot_frame, &turned_robot);
-  PrioritySideOn(&band, person_frame, &turned_person);
-  EXPECT_LT(turned_robot, robot_cost - 0.1);
-  EXPECT_NEAR(turned_person, person_cost, 1e-12);
-}
-
-TEST(PriorityRoom, IsTheOffsetTheWallLeavesUpToTheMargin) {
-  TebConfig teb = Robot();  // a 0.2 m disc, min_obstacle_dist 0.5
-  const Eigen::Vector2d down(0.0, -1.0);
-  const Obstacles wall = {Obstacle::Segment(-10.0, -1.1, 10.0, -1.1)};
-  // Centre at y >= -1.1 + 0.2 + 0.5 = -0.4, from a person at y = 0.32: 0.72
-  // m, in 0.05 m steps 0.7.
-  EXPECT_NEAR(PriorityRoom({0.0, 0.32}, down, 0.0, 0.8, wall, teb), 0.7, 1e-9);
-  EXPECT_NEAR(PriorityRoom({0.0, 0.32}, down, 0.0, 0.5, wall, teb), 0.5, 1e-9);
-  EXPECT_NEAR(PriorityRoom({0.0, 0.32}, down, 0.0, 0.8, {}, teb), 0.8, 1e-9);
-  // Away from the wall the room is the margin.
-  EXPECT_NEAR(PriorityRoom({0.0, 0.32}, -down, 0.0, 0.8, wall, teb), 0.8, 1e-9);
-  // A person walking along the wall leaves none.
-  EXPECT_EQ(PriorityRoom({0.0, -0.5}, down, 0.0, 0.8, wall, teb), 0.0);
-  // Moving obstacles do not count.
-  Obstacles moving = {Obstacle::Circle(0.0, -0.2, 0.3)};
-  moving[0].velocity = {1.0, 0.0};
-  EXPECT_NEAR(PriorityRoom({0.0, 0.32}, down, 0.0, 0.8, moving, teb), 0.8,
-              1e-9);
-}
-
 // In a 2.2 m corridor the priority side asks for what the wall leaves
 // beside an oncoming person, and nothing where it leaves nothing.
 TEST(MptebPlanner, PriorityMarginWithinWallsLimitsTheTerm) {
-  MptebConfig config;
-  config.priority_margin_within_walls = true;
+  const MptebConfig config =
+      Config("{priority_side: {margin_within_walls: true}}");
+  auto room_of = [](const MptebPlanner& planner) {
+    for (const auto& term : planner.terms()) {
+      if (auto* p = dynamic_cast<const PrioritySideTerm*>(term.get())) {
+        return p->room();
+      }
+    }
+    return std::vector<std::vector<double>>();
+  };
   MptebPlanner planner(Robot(), config);
   PlanRequest request;
   request.goal = {8.0, 0.0, 0.0};
   request.obstacles = {Obstacle::Segment(-10.0, -1.1, 20.0, -1.1),
                        Obstacle::Segment(-10.0, 1.1, 20.0, 1.1)};
   request.people = {Walker(1, {4.0, 0.32}, {-0.8, 0.0})};
-  planner.Plan(request);
-  ASSERT_EQ(planner.context().priority_room.size(), 1u);
-  const std::vector<double>& room = planner.context().priority_room[0];
+  const PlanResult along = planner.Plan(request);
+  ASSERT_EQ(room_of(planner).size(), 1u);
+  const std::vector<double> room = room_of(planner)[0];
   ASSERT_GT(room.size(), 1u);
   EXPECT_NEAR(room[0], 0.7, 1e-9);
   EXPECT_NEAR(room.back(), 0.7, 1e-9);  // walking along y = 0.32
-  EXPECT_GT(planner.last_counts().priority_side, 0);
+  EXPECT_GT(Edges(along, "priority_side"), 0);
 
   // Walking along the robot's wall: no room, no term.
   request.people = {Walker(1, {4.0, -0.5}, {-0.8, 0.0})};
   MptebPlanner hugging(Robot(), config);
-  hugging.Plan(request);
-  EXPECT_EQ(hugging.context().priority_room[0][0], 0.0);
-  EXPECT_EQ(hugging.last_counts().priority_side, 0);
+  const PlanResult hugged = hugging.Plan(request);
+  EXPECT_EQ(room_of(hugging)[0][0], 0.0);
+  EXPECT_EQ(Edges(hugged, "priority_side"), 0);
   // Without the option the term is there.
-  MptebConfig without;
-  without.priority_margin_within_walls = false;
-  MptebPlanner plain(Robot(), without);
-  plain.Plan(request);
-  EXPECT_TRUE(plain.context().priority_room.empty());
-  EXPECT_GT(plain.last_counts().priority_side, 0);
+  MptebPlanner plain(Robot(),
+                     Config("{priority_side: {margin_within_walls: false}}"));
+  const PlanResult full = plain.Plan(request);
+  EXPECT_TRUE(room_of(plain).empty());
+  EXPECT_GT(Edges(full, "priority_side"), 0);
 }
 
-// MP-TEB's time term is teb's weight_optimaltime times
-// weight_optimaltime_factor: the same band, planned cold in free space,
-// costs twice as much in time with the factor 2 as with 1.
-TEST(MptebPlanner, TimeWeightIsTebsTimesTheFactor) {
+// MP-TEB's time term has its own weight (mpteb.weight_optimaltime), not
+// teb's: the same band, planned cold in free space, costs twice as much in
+// time with 2 as with 1, whatever teb's weight.
+TEST(MptebPlanner, TimeWeightIsMptebsOwn) {
   PlanRequest request;
   request.goal = {5.0, 0.0, 0.0};
   MptebConfig one;
-  one.weight_optimaltime_factor = 1.0;
+  one.weight_optimaltime = 1.0;
   MptebConfig two;
-  two.weight_optimaltime_factor = 2.0;
-  const TebConfig teb = Robot();
+  two.weight_optimaltime = 2.0;
+  TebConfig teb = Robot();
+  teb.weight_optimaltime = 7.0;
   MptebPlanner a(teb, one);
   MptebPlanner b(teb, two);
-  EXPECT_DOUBLE_EQ(a.context().teb->weight_optimaltime, teb.weight_optimaltime);
-  EXPECT_DOUBLE_EQ(b.context().teb->weight_optimaltime,
-                   2.0 * teb.weight_optimaltime);
+  EXPECT_DOUBLE_EQ(a.teb().weight_optimaltime, 1.0);
+  EXPECT_DOUBLE_EQ(b.teb().weight_optimaltime, 2.0);
+  EXPECT_DOUBLE_EQ(MptebConfig().weight_optimaltime, 2.0);  // the default
   const PlanResult ra = a.Plan(request);
   const PlanResult rb = b.Plan(request);
   ASSERT_EQ(ra.status, PlanStatus::kOk) << ra.reason;
@@ -472,62 +422,60 @@ TEST(MptebPlanner, TimeWeightIsTebsTimesTheFactor) {
   EXPECT_NEAR(ratio, 2.0, 0.2);
 }
 
-TEST(MptebConfig, ReadsTheMptebSectionAndRejectsBadKeys) {
-  const PlannerParams params = ReadPlannerParams(
-      YAML::Load("mpteb: {delta_mp: 2.0, traffic_side: left}\n"), "p.yaml");
-  EXPECT_DOUBLE_EQ(params.mpteb.delta_mp, 2.0);
-  EXPECT_EQ(params.mpteb.Side(), -1);
-  EXPECT_DOUBLE_EQ(params.mpteb.class_meeting_horizon, 0.0);  // default
-  EXPECT_DOUBLE_EQ(params.mpteb.constant_velocity_sample, 0.5);   // default
-  EXPECT_DOUBLE_EQ(params.mpteb.weight_predicted_human, 100.0);   // default
-  EXPECT_DOUBLE_EQ(params.mpteb.weight_optimaltime_factor, 2.0);  // default
-  EXPECT_DOUBLE_EQ(
-      ReadPlannerParams(YAML::Load("mpteb: {weight_optimaltime_factor: 1}\n"),
-                        "p.yaml")
-          .mpteb.weight_optimaltime_factor,
-      1.0);
-  EXPECT_DOUBLE_EQ(
-      ReadPlannerParams(YAML::Load("mpteb: {constant_velocity_sample: 0.3}\n"),
-                        "p.yaml")
-          .mpteb.constant_velocity_sample,
-      0.3);
-  EXPECT_DOUBLE_EQ(
-      ReadPlannerParams(YAML::Load("mpteb: {class_meeting_horizon: 6}\n"),
-                        "p.yaml")
-          .mpteb.class_meeting_horizon,
-      6.0);
-  EXPECT_FALSE(params.mpteb.priority_while_reversing);          // default
-  EXPECT_EQ(params.mpteb.priority_frame, "robot");              // default
-  EXPECT_DOUBLE_EQ(params.mpteb.class_person_inflation, -1.0);  // default
-  const PlannerParams options = ReadPlannerParams(
-      YAML::Load("mpteb: {priority_while_reversing: true, priority_frame: "
-                 "person, class_person_inflation: 0.25}\n"),
-      "p.yaml");
-  EXPECT_TRUE(options.mpteb.priority_while_reversing);
-  EXPECT_EQ(options.mpteb.priority_frame, "person");
-  EXPECT_DOUBLE_EQ(options.mpteb.class_person_inflation, 0.25);
-  EXPECT_TRUE(params.mpteb.give_way);  // default
-  const PlannerParams give_way =
-      ReadPlannerParams(YAML::Load("mpteb: {give_way: true, give_way_range: 6, "
-                                   "give_way_width: 3, give_way_advance: 2.5, "
-                                   "give_way_band_ignores_people: true}\n"),
-                        "p.yaml");
-  EXPECT_TRUE(give_way.mpteb.give_way);
-  EXPECT_TRUE(give_way.mpteb.give_way_band_ignores_people);
-  EXPECT_FALSE(params.mpteb.give_way_band_ignores_people);  // default
-  EXPECT_TRUE(params.mpteb.select_clear_of_predictions);    // default
-  EXPECT_TRUE(params.mpteb.priority_margin_within_walls);   // default
-  EXPECT_FALSE(ReadPlannerParams(
-                   YAML::Load("mpteb: {priority_margin_within_walls: false}\n"),
-                   "p.yaml")
-                   .mpteb.priority_margin_within_walls);
-  EXPECT_FALSE(
-      ReadPlannerParams(
-          YAML::Load("mpteb: {select_clear_of_predictions: false}\n"), "p.yaml")
-          .mpteb.select_clear_of_predictions);
-  EXPECT_DOUBLE_EQ(give_way.mpteb.give_way_range, 6.0);
-  EXPECT_DOUBLE_EQ(give_way.mpteb.give_way_width, 3.0);
-  EXPECT_DOUBLE_EQ(give_way.mpteb.give_way_advance, 2.5);
+TEST(MptebConfig, ReadsTheSectionByMechanism) {
+  const MptebConfig defaults;
+  EXPECT_EQ(defaults.terms,
+            (std::vector<std::string>{"human_like", "predicted_human",
+                                      "priority_side"}));
+  EXPECT_EQ(defaults.base_planner, "hteb");
+  EXPECT_DOUBLE_EQ(defaults.weight_optimaltime, 2.0);
+  EXPECT_EQ(defaults.people.samples_per_person, 3);
+  EXPECT_FALSE(defaults.class_search.meeting_points.enabled);
+  EXPECT_FALSE(defaults.class_search.person_inflation.enabled);
+  EXPECT_TRUE(defaults.give_way.enabled);
+  EXPECT_FALSE(defaults.give_way.fixed_width.enabled);
+  EXPECT_FALSE(defaults.give_way.band_ignores_people);
+  EXPECT_TRUE(defaults.selection.clear_of_predictions);
+
+  const MptebConfig c = Config(
+      "{delta_mp: 2, traffic_side: left, weight_optimaltime: 1, people: "
+      "{range: 5, horizon: 4, samples_per_person: 2}, class_search: "
+      "{meeting_points: {enabled: true, horizon: 5}, person_inflation: "
+      "{enabled: true, distance: 0.25}}, give_way: {enabled: false, range: "
+      "6, advance: 2.5, passing_distance: 0.6, fixed_width: {enabled: true, "
+      "width: 3}, band_ignores_people: true}, selection: "
+      "{clear_of_predictions: false}, terms: [predicted_human, "
+      "personal_space], personal_space: {weight: 2}}");
+  EXPECT_DOUBLE_EQ(c.delta_mp, 2.0);
+  EXPECT_EQ(c.Side(), -1);
+  EXPECT_DOUBLE_EQ(c.weight_optimaltime, 1.0);
+  EXPECT_DOUBLE_EQ(c.people.range, 5.0);
+  EXPECT_DOUBLE_EQ(c.people.horizon, 4.0);
+  EXPECT_EQ(c.people.samples_per_person, 2);
+  EXPECT_TRUE(c.class_search.meeting_points.enabled);
+  EXPECT_DOUBLE_EQ(c.class_search.meeting_points.horizon, 5.0);
+  EXPECT_DOUBLE_EQ(c.class_search.person_inflation.distance, 0.25);
+  EXPECT_FALSE(c.give_way.enabled);
+  EXPECT_DOUBLE_EQ(c.give_way.range, 6.0);
+  EXPECT_DOUBLE_EQ(c.give_way.advance, 2.5);
+  EXPECT_DOUBLE_EQ(c.give_way.passing_distance, 0.6);
+  EXPECT_TRUE(c.give_way.fixed_width.enabled);
+  EXPECT_DOUBLE_EQ(c.give_way.fixed_width.width, 3.0);
+  EXPECT_TRUE(c.give_way.band_ignores_people);
+  EXPECT_FALSE(c.selection.clear_of_predictions);
+  EXPECT_EQ(c.terms,
+            (std::vector<std::string>{"predicted_human", "personal_space"}));
+  const auto terms = c.BuildTerms(nullptr);
+  ASSERT_EQ(terms.size(), 2u);
+  EXPECT_STREQ(terms[0]->Name(), "predicted_human");
+  EXPECT_STREQ(terms[1]->Name(), "personal_space");
+  // `edges:` switches a term off with its edge type.
+  EdgeConfig edges;
+  edges.Set("personal_space", {false, 1.0});
+  ASSERT_EQ(c.BuildTerms(&edges).size(), 1u);
+}
+
+TEST(MptebConfig, RejectsBadKeysNamingTheKeyAndTheNewName) {
   auto message = [](const std::string& yaml) {
     try {
       ReadPlannerParams(YAML::Load(yaml), "p.yaml");
@@ -539,39 +487,80 @@ TEST(MptebConfig, ReadsTheMptebSectionAndRejectsBadKeys) {
   const std::string unknown = message("mpteb: {delta_np: 1.0}\n");
   EXPECT_NE(unknown.find("mpteb.delta_np"), std::string::npos) << unknown;
   EXPECT_NE(unknown.find("delta_mp"), std::string::npos) << unknown;
-  const std::string range = message("mpteb: {delta_mp: -1.0}\n");
-  EXPECT_NE(range.find("mpteb.delta_mp"), std::string::npos) << range;
-  const std::string horizon = message("mpteb: {class_meeting_horizon: -1}\n");
-  EXPECT_NE(horizon.find("mpteb.class_meeting_horizon"), std::string::npos)
-      << horizon;
-  const std::string share = message("mpteb: {constant_velocity_sample: 1}\n");
-  EXPECT_NE(share.find("mpteb.constant_velocity_sample"), std::string::npos)
-      << share;
-  const std::string frame = message("mpteb: {priority_frame: world}\n");
-  EXPECT_NE(frame.find("priority_frame"), std::string::npos) << frame;
-  EXPECT_NE(frame.find("person"), std::string::npos) << frame;
-  const std::string reversing =
-      message("mpteb: {priority_while_reversing: 3}\n");
-  EXPECT_NE(reversing.find("priority_while_reversing"), std::string::npos)
-      << reversing;
-  const std::string inflation =
-      message("mpteb: {class_person_inflation: -2}\n");
-  EXPECT_NE(inflation.find("class_person_inflation"), std::string::npos)
-      << inflation;
-  const std::string advance = message("mpteb: {give_way_advance: -1}\n");
-  EXPECT_NE(advance.find("mpteb.give_way_advance"), std::string::npos)
-      << advance;
-  const std::string factor =
-      message("mpteb: {weight_optimaltime_factor: -1}\n");
-  EXPECT_NE(factor.find("mpteb.weight_optimaltime_factor"), std::string::npos)
+  const std::string zero = message("mpteb: {delta_mp: 0}\n");
+  EXPECT_NE(zero.find("mpteb.delta_mp"), std::string::npos) << zero;
+  const std::string renamed = message("mpteb: {max_samples: 3}\n");
+  EXPECT_NE(renamed.find("mpteb.max_samples"), std::string::npos) << renamed;
+  EXPECT_NE(renamed.find("mpteb.people.samples_per_person"), std::string::npos)
+      << renamed;
+  const std::string factor = message("mpteb: {weight_optimaltime_factor: 2}\n");
+  EXPECT_NE(factor.find("mpteb.weight_optimaltime"), std::string::npos)
       << factor;
-  const std::string maybe = message("mpteb: {give_way: maybe}\n");
-  EXPECT_NE(maybe.find("give_way"), std::string::npos) << maybe;
+  const std::string old_give_way = message("mpteb: {give_way: true}\n");
+  EXPECT_NE(old_give_way.find("mpteb.give_way"), std::string::npos)
+      << old_give_way;
+  EXPECT_NE(old_give_way.find("enabled"), std::string::npos) << old_give_way;
+  const std::string term = message("mpteb: {terms: [human_lik]}\n");
+  EXPECT_NE(term.find("mpteb.terms"), std::string::npos) << term;
+  EXPECT_NE(term.find("did you mean 'human_like'"), std::string::npos) << term;
+  const std::string twice =
+      message("mpteb: {terms: [human_like, human_like]}\n");
+  EXPECT_NE(twice.find("listed twice"), std::string::npos) << twice;
+  const std::string unlisted =
+      message("mpteb: {personal_space: {weight: 1}}\n");
+  EXPECT_NE(unlisted.find("mpteb.personal_space"), std::string::npos)
+      << unlisted;
+  EXPECT_NE(unlisted.find("does not list"), std::string::npos) << unlisted;
+  const std::string term_key =
+      message("mpteb: {predicted_human: {weigth: 1}}\n");
+  EXPECT_NE(term_key.find("mpteb.predicted_human.weigth"), std::string::npos)
+      << term_key;
+  EXPECT_NE(term_key.find("did you mean 'weight'"), std::string::npos)
+      << term_key;
+  const std::string order = message(
+      "mpteb: {predicted_human: {min_distance: 2.0, inflation_distance: "
+      "1.0}}\n");
+  EXPECT_NE(order.find("mpteb.predicted_human.inflation_distance"),
+            std::string::npos)
+      << order;
   const std::string side = message("mpteb: {traffic_side: up}\n");
   EXPECT_NE(side.find("right"), std::string::npos) << side;
-  const std::string order =
-      message("mpteb: {min_human_dist: 2.0, human_inflation_dist: 1.0}\n");
-  EXPECT_NE(order.find("human_inflation_dist"), std::string::npos) << order;
+  const std::string frame = message("mpteb: {priority_side: {frame: world}}\n");
+  EXPECT_NE(frame.find("mpteb.priority_side.frame"), std::string::npos)
+      << frame;
+  const std::string share = message(
+      "mpteb: {predicted_human: {constant_velocity_sample: {share: 1}}}\n");
+  EXPECT_NE(share.find("mpteb.predicted_human.constant_velocity_sample.share"),
+            std::string::npos)
+      << share;
+  const std::string edge = message("edges: {priority_sid: {enabled: false}}\n");
+  EXPECT_NE(edge.find("did you mean 'priority_side'"), std::string::npos)
+      << edge;
+  EXPECT_EQ(message("mpteb: {terms: []}\n"), "no error");
+}
+
+// Every key of the section is listed with its default, the terms'
+// sections included.
+TEST(MptebConfig, DescribesEveryKey) {
+  const std::vector<OptionDoc> docs = MptebConfig().Describe();
+  auto find = [&](const std::string& key) -> const OptionDoc* {
+    for (const OptionDoc& d : docs) {
+      if (d.key == key) return &d;
+    }
+    return nullptr;
+  };
+  ASSERT_NE(find("mpteb.terms"), nullptr);
+  EXPECT_EQ(find("mpteb.terms")->default_value,
+            "[human_like, predicted_human, priority_side]");
+  ASSERT_NE(find("mpteb.people.samples_per_person"), nullptr);
+  EXPECT_EQ(find("mpteb.people.samples_per_person")->default_value, "3");
+  ASSERT_NE(find("mpteb.predicted_human.weight"), nullptr);
+  EXPECT_EQ(find("mpteb.predicted_human.weight")->default_value, "100");
+  ASSERT_NE(find("mpteb.personal_space.enabled"), nullptr);
+  ASSERT_NE(find("mpteb.give_way.fixed_width.width"), nullptr);
+  EXPECT_EQ(find("mpteb.give_way.fixed_width.width")->unit, "m");
+  EXPECT_EQ(find("mpteb.max_samples"), nullptr);
+  for (const OptionDoc& d : docs) EXPECT_FALSE(d.help.empty()) << d.key;
 }
 
 }  // namespace

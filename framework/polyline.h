@@ -1,5 +1,5 @@
-#ifndef MPTEB_PLANNERS_POLYLINE_H_
-#define MPTEB_PLANNERS_POLYLINE_H_
+#ifndef MPTEB_FRAMEWORK_POLYLINE_H_
+#define MPTEB_FRAMEWORK_POLYLINE_H_
 
 #include <algorithm>
 #include <cmath>
@@ -72,4 +72,4 @@ PathPoint PointAlong(const std::vector<Eigen::Vector2d>& path, double s,
 
 }  // namespace mpteb
 
-#endif  // MPTEB_PLANNERS_POLYLINE_H_
+#endif  // MPTEB_FRAMEWORK_POLYLINE_H_

@@ -1,4 +1,4 @@
-#include "planners/polyline.h"
+#include "framework/polyline.h"
 
 #include <cmath>
 #include <limits>

@@ -1,0 +1,18 @@
+mpteb_add_library(terms
+  SOURCES
+    builtin_terms.cc
+    social_term.cc
+    term_registry.cc
+  HEADERS
+    builtin_terms.h
+    social_term.h
+    term_human_like.h
+    term_personal_space.h
+    term_predicted_human.h
+    term_priority_side.h
+    term_registry.h
+  PUBLIC_DEPS
+    mpteb::edges
+    mpteb::vertices
+    mpteb::framework
+)
