@@ -38,6 +38,7 @@ endforeach()
 
 add_executable(mpteb
   mpteb_main.cc
+  params_command.cc
   plan_command.cc
   predict_command.cc
 )

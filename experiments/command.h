@@ -21,6 +21,7 @@ void AddExperimentCommand(CLI::App& app, CommandAction* selected);
 void AddMergeCommand(CLI::App& app, CommandAction* selected);
 void AddTableCommand(CLI::App& app, CommandAction* selected);
 void AddPredictCommand(CLI::App& app, CommandAction* selected);
+void AddParamsCommand(CLI::App& app, CommandAction* selected);
 
 }  // namespace mpteb
 

@@ -16,6 +16,7 @@
 
 #include "experiments/episode.h"
 #include "framework/input_error.h"
+#include "framework/yaml_include.h"
 #include "framework/yaml_util.h"
 #include "glog/logging.h"
 
@@ -51,11 +52,13 @@ YAML::Node ReadParams(const YamlMap& map, const std::string& key,
                       const std::string& base) {
   if (!map.Has(key)) return YAML::Node();
   const YAML::Node node = map.node()[key];
-  if (node.IsMap()) return YAML::Clone(node);
+  if (node.IsMap()) {
+    return ResolveYamlIncludes(YAML::Clone(node), base, map.source());
+  }
   if (node.IsScalar()) {
     fs::path file = node.as<std::string>();
     if (file.is_relative()) file = fs::path(base) / file;
-    return LoadYamlFile(file.string());
+    return LoadYamlFileWithIncludes(file.string());
   }
   map.Fail(key, "expected a map of planner parameters or a file name");
 }

@@ -24,6 +24,7 @@ int main(int argc, char** argv) {
   mpteb::AddMergeCommand(app, &action);
   mpteb::AddTableCommand(app, &action);
   mpteb::AddPredictCommand(app, &action);
+  mpteb::AddParamsCommand(app, &action);
 
   try {
     app.parse(argc, argv);

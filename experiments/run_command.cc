@@ -13,6 +13,7 @@
 
 #include "experiments/command.h"
 #include "experiments/episode.h"
+#include "framework/yaml_include.h"
 #include "framework/yaml_util.h"
 #include "planners/planner_factory.h"
 
@@ -26,7 +27,7 @@ struct RunOptions {
 
 int RunRun(RunOptions options) {
   if (!options.params_file.empty()) {
-    options.episode.params = LoadYamlFile(options.params_file);
+    options.episode.params = LoadYamlFileWithIncludes(options.params_file);
     options.episode.params_source = options.params_file;
   }
   const EpisodeResult result = RunEpisode(options.episode);

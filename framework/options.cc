@@ -25,15 +25,17 @@ std::string JoinOptionChoices(const std::vector<std::string>& choices) {
 }
 
 std::string FormatOptionDocs(const std::vector<OptionDoc>& docs) {
+  // Columns as wide as their entries, up to a cap (a longer entry pushes
+  // the rest of its line).
   size_t key = 3, value = 7, unit = 4, range = 5;
   for (const OptionDoc& d : docs) {
-    key = std::max(key, d.key.size());
-    value = std::max(value, d.default_value.size());
-    unit = std::max(unit, d.unit.size());
-    range = std::max(range, d.range.size());
+    key = std::max(key, std::min<size_t>(d.key.size(), 48));
+    value = std::max(value, std::min<size_t>(d.default_value.size(), 10));
+    unit = std::max(unit, std::min<size_t>(d.unit.size(), 7));
+    range = std::max(range, std::min<size_t>(d.range.size(), 16));
   }
   auto pad = [](const std::string& s, size_t width) {
-    return s + std::string(width - s.size() + 2, ' ');
+    return s + std::string(s.size() < width ? width - s.size() + 2 : 2, ' ');
   };
   std::string out = pad("key", key) + pad("default", value) +
                     pad("unit", unit) + pad("range", range) + "help\n";

@@ -4,6 +4,7 @@
 #include <set>
 #include <string>
 
+#include "framework/options.h"
 #include "framework/yaml_util.h"
 
 namespace mpteb {
@@ -76,6 +77,8 @@ struct DwaConfig {
   // naming the nearest known one, or a value out of range).
   void ApplyYaml(const YamlMap& map);
   static std::set<std::string> KnownKeys();
+  // The keys with their units, ranges and help (`mpteb params --list`).
+  static const OptionTable<DwaConfig>& Options();
 };
 
 }  // namespace mpteb

@@ -234,9 +234,20 @@ std::vector<OptionDoc> MptebConfig::Describe(const std::string& prefix) const {
               {prefix + kTermsKey, "[" + listed + "]", "",
                "list of: " + term_registry->NamesList(),
                "the social terms in every band, in this order"});
+  // The listed terms' sections in their order, then the other terms'.
+  std::vector<std::string> order = terms;
   for (const std::string& name : term_registry->Names()) {
-    const std::vector<OptionDoc> section =
+    if (std::find(order.begin(), order.end(), name) == order.end()) {
+      order.push_back(name);
+    }
+  }
+  for (const std::string& name : order) {
+    std::vector<OptionDoc> section =
         term_registry->Get(name).describe(prefix + name + ".");
+    if (!section.empty() &&
+        std::find(terms.begin(), terms.end(), name) == terms.end()) {
+      section.front().help += "; not in " + prefix + kTermsKey;
+    }
     docs.insert(docs.end(), section.begin(), section.end());
   }
   return docs;

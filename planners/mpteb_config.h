@@ -131,8 +131,9 @@ struct MptebConfig {
   // its new name), a term the registry does not know, a section of a term
   // that `terms` does not list, or a value out of range.
   void ApplyYaml(const YamlMap& map);
-  // Every key of the section with the values of this config as defaults,
-  // the registry's terms' sections included, after `prefix`.
+  // Every key of the section after `prefix`: this config's values as the
+  // defaults, then the sections of the registry's terms (the listed ones
+  // first) with the terms' own defaults.
   std::vector<OptionDoc> Describe(const std::string& prefix = "mpteb.") const;
   // The listed terms that are enabled (in their section and, when `edges`
   // is given, for their edge type under `edges:`), in order.

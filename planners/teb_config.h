@@ -3,8 +3,10 @@
 
 #include <set>
 #include <string>
+#include <vector>
 
 #include "edges/robot_footprint.h"
+#include "framework/options.h"
 #include "framework/yaml_util.h"
 
 namespace mpteb {
@@ -15,35 +17,35 @@ namespace mpteb {
 // `TebLocalPlannerROS:` key as in a ROS parameter file.
 struct TebConfig {
   // Robot.
-  double max_vel_x = 0.4;             // m/s
-  double max_vel_x_backwards = 0.2;   // m/s
-  double max_vel_theta = 0.3;         // rad/s
-  double acc_lim_x = 0.5;             // m/s^2
-  double acc_lim_theta = 0.5;         // rad/s^2
-  double min_turning_radius = 0.0;    // m; > 0 selects car-like kinematics
+  double max_vel_x = 0.4;            // m/s
+  double max_vel_x_backwards = 0.2;  // m/s
+  double max_vel_theta = 0.3;        // rad/s
+  double acc_lim_x = 0.5;            // m/s^2
+  double acc_lim_theta = 0.5;        // rad/s^2
+  double min_turning_radius = 0.0;   // m; > 0 selects car-like kinematics
   RobotFootprint footprint = RobotFootprint::Point();
 
   // Goal tolerance.
-  double xy_goal_tolerance = 0.2;     // m
-  double yaw_goal_tolerance = 0.2;    // rad
+  double xy_goal_tolerance = 0.2;   // m
+  double yaw_goal_tolerance = 0.2;  // rad
   bool free_goal_vel = false;
 
   // Trajectory.
   bool teb_autosize = true;
-  double dt_ref = 0.3;                // s
-  double dt_hysteresis = 0.1;         // s
+  double dt_ref = 0.3;         // s
+  double dt_hysteresis = 0.1;  // s
   int min_samples = 3;
   int max_samples = 500;
   bool global_plan_overwrite_orientation = true;
   bool allow_init_with_backwards_motion = false;
   bool exact_arc_length = false;
-  double force_reinit_new_goal_dist = 1.0;     // m
+  double force_reinit_new_goal_dist = 1.0;                              // m
   double force_reinit_new_goal_angular = 0.5 * 3.14159265358979323846;  // rad
   int feasibility_check_no_poses = 5;
 
   // Obstacles.
-  double min_obstacle_dist = 0.5;     // m
-  double inflation_dist = 0.6;        // m
+  double min_obstacle_dist = 0.5;                // m
+  double inflation_dist = 0.6;                   // m
   double dynamic_obstacle_inflation_dist = 0.6;  // m
   bool include_dynamic_obstacles = true;
   bool legacy_obstacle_association = false;
@@ -176,6 +178,10 @@ struct TebConfig {
   // ignored because they only make sense inside ROS.
   static std::set<std::string> KnownKeys();
   static const std::set<std::string>& IgnoredRosKeys();
+  // The keys with their units, ranges and help (`mpteb params --list`),
+  // this config's values as the defaults.
+  static const OptionTable<TebConfig>& Options();
+  std::vector<OptionDoc> Describe() const;
 };
 
 // Reads a teb `footprint_model` map: {type: point | circular | two_circles |

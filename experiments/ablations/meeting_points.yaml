@@ -1,5 +1,5 @@
 # Where MP-TEB's homotopy classes go around a person: where the robot would
-# meet them (mpteb.class_meeting_horizon 6 s, an option since the ninth
+# meet them (mpteb.class_search.meeting_points 6 s, an option since the ninth
 # session) or where they are now (0, the default), in Table 1's setting
 # (simulated perception, Social GAN 20VP-20 zara1, 3 samples) on the
 # paper's four scenarios and four of ours.  The option looked good on
@@ -12,7 +12,7 @@ planners: [mpteb]
 seeds: {first: 1, count: 10}
 predictors: [sgan]
 perceptions: [sim]
-params: ../table1_params.yaml
+params: {include: [../table1_params.yaml, ../presets/defaults.yaml]}
 variants:
-  - {name: meeting, params: {mpteb: {class_meeting_horizon: 6.0}}}
-  - {name: now, params: {mpteb: {class_meeting_horizon: 0.0}}}
+  - {name: meeting, params: {mpteb: {class_search: {meeting_points: {enabled: true, horizon: 6.0}}}}}
+  - {name: now, params: {mpteb: {class_search: {meeting_points: {enabled: false}}}}}

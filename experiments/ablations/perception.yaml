@@ -7,4 +7,4 @@ planners: [teb, mpteb]
 seeds: {first: 1, count: 10}
 predictors: [cv]
 perceptions: [gt, sim]
-params: ../table1_params.yaml
+params: {include: [../table1_params.yaml, ../presets/defaults.yaml]}

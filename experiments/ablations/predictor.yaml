@@ -7,4 +7,4 @@ planners: [mpteb]
 seeds: {first: 1, count: 10}
 predictors: [cv, sgan, oracle]
 perceptions: [gt]
-params: ../table1_params.yaml
+params: {include: [../table1_params.yaml, ../presets/defaults.yaml]}

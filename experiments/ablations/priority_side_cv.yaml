@@ -8,9 +8,9 @@ planners: [mpteb]
 seeds: {first: 1, count: 10}
 predictors: [cv]
 perceptions: [gt]
-params: ../table1_params.yaml
+params: {include: [../table1_params.yaml, ../presets/defaults.yaml]}
 variants:
-  - {name: w2_r4_reactive, params: {mpteb: {weight_priority_side: 2.0, priority_range: 4.0}}}
-  - {name: w10_r6_reactive, params: {mpteb: {weight_priority_side: 10.0, priority_range: 6.0}}}
-  - {name: w2_r4_scripted, params: {mpteb: {weight_priority_side: 2.0, priority_range: 4.0}}, scenario: {social_force: {react_to_robot: false}}}
-  - {name: w10_r6_scripted, params: {mpteb: {weight_priority_side: 10.0, priority_range: 6.0}}, scenario: {social_force: {react_to_robot: false}}}
+  - {name: w2_r4_reactive, params: {mpteb: {priority_side: {weight: 2.0, range: 4.0}}}}
+  - {name: w10_r6_reactive, params: {mpteb: {priority_side: {weight: 10.0, range: 6.0}}}}
+  - {name: w2_r4_scripted, params: {mpteb: {priority_side: {weight: 2.0, range: 4.0}}}, scenario: {social_force: {react_to_robot: false}}}
+  - {name: w10_r6_scripted, params: {mpteb: {priority_side: {weight: 10.0, range: 6.0}}}, scenario: {social_force: {react_to_robot: false}}}

@@ -7,7 +7,7 @@ planners: [dwa, teb, hteb, mpteb]
 seeds: {first: 1, count: 10}
 predictors: [cv]
 perceptions: [gt]
-params: ../table1_params.yaml
+params: {include: [../table1_params.yaml, ../presets/defaults.yaml]}
 variants:
   - {name: reactive}
   - {name: scripted, scenario: {social_force: {react_to_robot: false}}}

@@ -9,7 +9,7 @@ planners: [hteb, mpteb]
 seeds: {first: 1, count: 10}
 predictors: [cv]
 perceptions: [gt]
-params: ../table1_params.yaml
+params: {include: [../table1_params.yaml, ../presets/defaults.yaml]}
 variants:
   - {name: full_reactive, params: {selection_screening_iterations: 0}}
   - {name: full_scripted, params: {selection_screening_iterations: 0}, scenario: {social_force: {react_to_robot: false}}}

@@ -1,5 +1,5 @@
 # Development runs for MP-TEB's constant-velocity sample (mpteb.
-# constant_velocity_sample: the share of the predicted-human terms' weight
+# predicted_human.constant_velocity_sample: the share of the predicted-human terms' weight
 # given to the person's constant-velocity future beside Social GAN's
 # samples), a hedge against the predictor's bias in multi_persons
 # (paper/README.md, "Why" point 5), in Table 1's setting on development
@@ -13,6 +13,6 @@ predictors: [sgan]
 perceptions: [sim]
 params: ../table1_params.yaml
 variants:
-  - {name: cv0, params: {mpteb: {constant_velocity_sample: 0.0}}}
-  - {name: cv0.25, params: {mpteb: {constant_velocity_sample: 0.25}}}
-  - {name: cv0.5, params: {mpteb: {constant_velocity_sample: 0.5}}}
+  - {name: cv0, params: {mpteb: {predicted_human: {constant_velocity_sample: {enabled: false}}}}}
+  - {name: cv0.25, params: {mpteb: {predicted_human: {constant_velocity_sample: {enabled: true, share: 0.25}}}}}
+  - {name: cv0.5, params: {mpteb: {predicted_human: {constant_velocity_sample: {enabled: true, share: 0.5}}}}}

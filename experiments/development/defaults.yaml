@@ -1,15 +1,17 @@
 # Nineteenth session: how MP-TEB's defaults were chosen.  The options of
-# the fifteenth to eighteenth sessions (give_way, select_clear_of_predictions,
-# priority_margin_within_walls, weight_predicted_human 100,
-# constant_velocity_sample 0.5), each measured alone before and none
-# adopted, and a time weight for MP-TEB (weight_optimaltime_factor: its
-# time weight is teb's times this), in combination, on the 40 development
+# the fifteenth to eighteenth sessions (give_way, selection.clear_of_predictions,
+# priority_side.margin_within_walls, predicted_human.weight 100,
+# predicted_human.constant_velocity_sample 0.5), each measured alone before and none
+# adopted, and a time weight for MP-TEB of its own (then a factor of teb's,
+# now mpteb.weight_optimaltime: 1 is teb's default, 2 twice it), in
+# combination, on the 40 development
 # seeds in Table 1's setting.  The criterion was the issue's goal, against
 # the planners of the same seeds' seeds40.yaml (teb, DWA at their
 # defaults): the largest minimum distance in all four scenes, every run a
 # success, no slower than teb in three.  The variants are written against
 # the nineteenth session's defaults (the last but one is them); `before` is
-# the eighteenth session's defaults.  paper/README.md, "New defaults".
+# the eighteenth session's defaults (experiments/presets/paper_eq8.yaml).
+# paper/README.md, "New defaults".
 # The control at one time weight for every planner is defaults_control.yaml.
 # Run: mpteb experiment experiments/development/defaults.yaml --out out/dev_defaults --jobs 2
 name: defaults
@@ -21,24 +23,24 @@ perceptions: [sim]
 params: ../table1_params.yaml
 variants:
   - name: before
-    params: {mpteb: {give_way: false, select_clear_of_predictions: false, priority_margin_within_walls: false, weight_predicted_human: 50, constant_velocity_sample: 0, weight_optimaltime_factor: 1}}
+    params: {mpteb: {give_way: {enabled: false}, selection: {clear_of_predictions: false}, priority_side: {margin_within_walls: false}, predicted_human: {weight: 50, constant_velocity_sample: {enabled: false}}, weight_optimaltime: 1}}
   - name: gs
-    params: {mpteb: {priority_margin_within_walls: false, weight_predicted_human: 50, constant_velocity_sample: 0, weight_optimaltime_factor: 1}}
+    params: {mpteb: {priority_side: {margin_within_walls: false}, predicted_human: {weight: 50, constant_velocity_sample: {enabled: false}}, weight_optimaltime: 1}}
   - name: gs_walls
-    params: {mpteb: {weight_predicted_human: 50, constant_velocity_sample: 0, weight_optimaltime_factor: 1}}
+    params: {mpteb: {predicted_human: {weight: 50, constant_velocity_sample: {enabled: false}}, weight_optimaltime: 1}}
   - name: gs_walls_m12
-    params: {mpteb: {priority_margin: 1.2, weight_predicted_human: 50, constant_velocity_sample: 0, weight_optimaltime_factor: 1}}
+    params: {mpteb: {priority_side: {margin: 1.2}, predicted_human: {weight: 50, constant_velocity_sample: {enabled: false}}, weight_optimaltime: 1}}
   - name: gs_walls_m12_w100
-    params: {mpteb: {priority_margin: 1.2, constant_velocity_sample: 0, weight_optimaltime_factor: 1}}
+    params: {mpteb: {priority_side: {margin: 1.2}, predicted_human: {constant_velocity_sample: {enabled: false}}, weight_optimaltime: 1}}
   - name: gs_walls_ot2
-    params: {mpteb: {weight_predicted_human: 50, constant_velocity_sample: 0}}
+    params: {mpteb: {predicted_human: {weight: 50, constant_velocity_sample: {enabled: false}}}}
   - name: gs_ot2
-    params: {mpteb: {priority_margin_within_walls: false, weight_predicted_human: 50, constant_velocity_sample: 0}}
+    params: {mpteb: {priority_side: {margin_within_walls: false}, predicted_human: {weight: 50, constant_velocity_sample: {enabled: false}}}}
   - name: gs_walls_ot2_w100
-    params: {mpteb: {constant_velocity_sample: 0}}
+    params: {mpteb: {predicted_human: {constant_velocity_sample: {enabled: false}}}}
   - name: gs_walls_ot2_cv05
-    params: {mpteb: {weight_predicted_human: 50}}
+    params: {mpteb: {predicted_human: {weight: 50}}}
   - name: gs_walls_ot2_w100_cv05
     params: {}
   - name: gs_walls_ot3_w100_cv05
-    params: {mpteb: {weight_optimaltime_factor: 3}}
+    params: {mpteb: {weight_optimaltime: 3}}

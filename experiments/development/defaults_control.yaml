@@ -1,8 +1,8 @@
 # Nineteenth session: the control for defaults.yaml.  MP-TEB's time weight
-# is now twice teb's (mpteb.weight_optimaltime_factor 2); here teb and hteb
-# run at that weight too (weight_optimaltime 2, which MP-TEB's rows would
-# double again, so MP-TEB is not run: its rows at time weight 2 are
-# seeds40.yaml's), on the same 40 development seeds in Table 1's setting.
+# is now its own, twice teb's default (mpteb.weight_optimaltime 2); here
+# teb and hteb run at that weight too (weight_optimaltime 2; MP-TEB is not
+# run: its rows at time weight 2 are seeds40.yaml's), on the same 40
+# development seeds in Table 1's setting.
 # paper/README.md, "New defaults".
 # Run: mpteb experiment experiments/development/defaults_control.yaml --out out/dev_defaults_control --jobs 2
 name: defaults_control

@@ -7,8 +7,8 @@
 # (corridor_right_start.yaml).  Giving way drives the robot to a spot on
 # its side and waits there.  Variants:
 #   a1, a2, a3, a4  mpteb.give_way with the spot 1, 2, 3 or 4 m along the
-#                   plan (give_way_advance; 1 was the first guess)
-#   a3_w100         a3 and weight_predicted_human 100 (the eleventh
+#                   plan (give_way.advance; 1 was the first guess)
+#   a3_w100         a3 and predicted_human.weight 100 (the eleventh
 #                   session's weight that closed the multi_persons gap but
 #                   cost the corridor its successes, human_weight.yaml)
 # The default MP-TEB and hteb on these seeds are in seeds40.yaml.
@@ -21,8 +21,8 @@ predictors: [sgan]
 perceptions: [sim]
 params: ../table1_params.yaml
 variants:
-  - {name: a1, params: {mpteb: {give_way: true, give_way_advance: 1.0}}}
-  - {name: a2, params: {mpteb: {give_way: true, give_way_advance: 2.0}}}
-  - {name: a3, params: {mpteb: {give_way: true, give_way_advance: 3.0}}}
-  - {name: a4, params: {mpteb: {give_way: true, give_way_advance: 4.0}}}
-  - {name: a3_w100, params: {mpteb: {give_way: true, give_way_advance: 3.0, weight_predicted_human: 100}}}
+  - {name: a1, params: {mpteb: {give_way: {enabled: true, advance: 1.0}}}}
+  - {name: a2, params: {mpteb: {give_way: {enabled: true, advance: 2.0}}}}
+  - {name: a3, params: {mpteb: {give_way: {enabled: true, advance: 3.0}}}}
+  - {name: a4, params: {mpteb: {give_way: {enabled: true, advance: 4.0}}}}
+  - {name: a3_w100, params: {mpteb: {give_way: {enabled: true, advance: 3.0}, predicted_human: {weight: 100}}}}

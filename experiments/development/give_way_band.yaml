@@ -1,5 +1,5 @@
 # Fifteenth session: giving way with a band that ignores the people while
-# it gives way (mpteb.give_way_band_ignores_people; the collision check of
+# it gives way (mpteb.give_way.band_ignores_people; the collision check of
 # its first poses against the predictions stays), on the table's seeds
 # 1-10 and the development seeds 101-140 in Table 1's setting.  Traced on
 # the table's seed 2, the one corridor failure with giving way: the
@@ -19,4 +19,4 @@ predictors: [sgan]
 perceptions: [sim]
 params: ../table1_params.yaml
 variants:
-  - {name: band_ignores_people, params: {mpteb: {give_way: true, give_way_band_ignores_people: true}}}
+  - {name: band_ignores_people, params: {mpteb: {give_way: {enabled: true, band_ignores_people: true}}}}

@@ -3,9 +3,9 @@
 # multi_persons gap in the eleventh session but cost the corridor its
 # successes)?  40 development seeds (101-140) in Table 1's setting,
 # multi_persons and corridor, every variant with mpteb.give_way:
-#   w100             weight_predicted_human 100 (50 in Table 1)
+#   w100             predicted_human.weight 100 (50 in Table 1)
 #   cv0.5            half the clearance weight on a constant-velocity
-#                    sample beside Social GAN's (constant_velocity_sample)
+#                    sample beside Social GAN's (predicted_human.constant_velocity_sample)
 #   w100_cv0.5       both: the constant-velocity sample then weighs 50, as
 #                    hteb's one constant-velocity obstacle per person
 #   w150_cv0.33      every sample and the constant-velocity one at 50
@@ -22,9 +22,9 @@ predictors: [sgan]
 perceptions: [sim]
 params: ../table1_params.yaml
 variants:
-  - {name: w100, params: {mpteb: {give_way: true, weight_predicted_human: 100}}}
-  - {name: cv0.5, params: {mpteb: {give_way: true, constant_velocity_sample: 0.5}}}
-  - {name: w100_cv0.5, params: {mpteb: {give_way: true, weight_predicted_human: 100, constant_velocity_sample: 0.5}}}
-  - {name: w150_cv0.33, params: {mpteb: {give_way: true, weight_predicted_human: 150, constant_velocity_sample: 0.3333}}}
-  - {name: no_human_like, params: {mpteb: {give_way: true}, edges: {human_like: {enabled: false}}}}
-  - {name: priority_range8, params: {mpteb: {give_way: true, priority_range: 8}}}
+  - {name: w100, params: {mpteb: {give_way: {enabled: true}, predicted_human: {weight: 100}}}}
+  - {name: cv0.5, params: {mpteb: {give_way: {enabled: true}, predicted_human: {constant_velocity_sample: {enabled: true, share: 0.5}}}}}
+  - {name: w100_cv0.5, params: {mpteb: {give_way: {enabled: true}, predicted_human: {weight: 100, constant_velocity_sample: {enabled: true, share: 0.5}}}}}
+  - {name: w150_cv0.33, params: {mpteb: {give_way: {enabled: true}, predicted_human: {weight: 150, constant_velocity_sample: {enabled: true, share: 0.3333}}}}}
+  - {name: no_human_like, params: {mpteb: {give_way: {enabled: true}}, edges: {human_like: {enabled: false}}}}
+  - {name: priority_range8, params: {mpteb: {give_way: {enabled: true}, priority_side: {range: 8}}}}

@@ -11,4 +11,4 @@ perceptions: [sim]
 params: ../table1_params.yaml
 variants:
   - {name: default, params: {}}
-  - {name: give_way, params: {mpteb: {give_way: true}}}
+  - {name: give_way, params: {mpteb: {give_way: {enabled: true}}}}

@@ -13,4 +13,4 @@ predictors: [sgan]
 perceptions: [sim]
 params: ../table1_params.yaml
 variants:
-  - {name: give_way, params: {mpteb: {give_way: true}}}
+  - {name: give_way, params: {mpteb: {give_way: {enabled: true}}}}

@@ -1,6 +1,6 @@
 # Development runs for the weight of MP-TEB's predicted-human clearance
-# (mpteb.weight_predicted_human, default 50 as teb's dynamic obstacles, and
-# weight_predicted_human_inflation, default 0.5).  The terms of one pose
+# (mpteb.predicted_human.weight, default 50 as teb's dynamic obstacles, and
+# predicted_human.weight_inflation, default 0.5).  The terms of one pose
 # and person add up to the expected cost over Social GAN's three samples,
 # each at a third of the weight, while hteb weighs its one constant-velocity
 # obstacle per person at the full 50: the hypothesis under test is that
@@ -17,9 +17,9 @@ predictors: [sgan]
 perceptions: [sim]
 params: ../table1_params.yaml
 variants:
-  - {name: w50_i0.5, params: {mpteb: {weight_predicted_human: 50, weight_predicted_human_inflation: 0.5}}}
-  - {name: w70_i0.5, params: {mpteb: {weight_predicted_human: 70, weight_predicted_human_inflation: 0.5}}}
-  - {name: w85_i0.5, params: {mpteb: {weight_predicted_human: 85, weight_predicted_human_inflation: 0.5}}}
-  - {name: w100_i0.5, params: {mpteb: {weight_predicted_human: 100, weight_predicted_human_inflation: 0.5}}}
-  - {name: w150_i0.5, params: {mpteb: {weight_predicted_human: 150, weight_predicted_human_inflation: 0.5}}}
-  - {name: w150_i1.5, params: {mpteb: {weight_predicted_human: 150, weight_predicted_human_inflation: 1.5}}}
+  - {name: w50_i0.5, params: {mpteb: {predicted_human: {weight: 50, weight_inflation: 0.5}}}}
+  - {name: w70_i0.5, params: {mpteb: {predicted_human: {weight: 70, weight_inflation: 0.5}}}}
+  - {name: w85_i0.5, params: {mpteb: {predicted_human: {weight: 85, weight_inflation: 0.5}}}}
+  - {name: w100_i0.5, params: {mpteb: {predicted_human: {weight: 100, weight_inflation: 0.5}}}}
+  - {name: w150_i0.5, params: {mpteb: {predicted_human: {weight: 150, weight_inflation: 0.5}}}}
+  - {name: w150_i1.5, params: {mpteb: {predicted_human: {weight: 150, weight_inflation: 1.5}}}}

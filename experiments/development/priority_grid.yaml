@@ -12,9 +12,9 @@ predictors: [sgan]
 perceptions: [sim]
 params: ../table1_params.yaml
 variants:
-  - {name: w2_r4, params: {mpteb: {weight_priority_side: 2.0, priority_range: 4.0}}}
-  - {name: w5_r4, params: {mpteb: {weight_priority_side: 5.0, priority_range: 4.0}}}
-  - {name: w10_r4, params: {mpteb: {weight_priority_side: 10.0, priority_range: 4.0}}}
-  - {name: w2_r6, params: {mpteb: {weight_priority_side: 2.0, priority_range: 6.0}}}
-  - {name: w5_r6, params: {mpteb: {weight_priority_side: 5.0, priority_range: 6.0}}}
-  - {name: w10_r6, params: {mpteb: {weight_priority_side: 10.0, priority_range: 6.0}}}
+  - {name: w2_r4, params: {mpteb: {priority_side: {weight: 2.0, range: 4.0}}}}
+  - {name: w5_r4, params: {mpteb: {priority_side: {weight: 5.0, range: 4.0}}}}
+  - {name: w10_r4, params: {mpteb: {priority_side: {weight: 10.0, range: 4.0}}}}
+  - {name: w2_r6, params: {mpteb: {priority_side: {weight: 2.0, range: 6.0}}}}
+  - {name: w5_r6, params: {mpteb: {priority_side: {weight: 5.0, range: 6.0}}}}
+  - {name: w10_r6, params: {mpteb: {priority_side: {weight: 10.0, range: 6.0}}}}

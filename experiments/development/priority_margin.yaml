@@ -1,5 +1,5 @@
 # Development runs for the lateral offset MP-TEB's priority-side term asks
-# for (mpteb.priority_margin, default 0.8 m; the ninth session's grid varied
+# for (mpteb.priority_side.margin, default 0.8 m; the ninth session's grid varied
 # only the weight and range).  In multi_persons MP-TEB passes the oncoming
 # person at y = -0.2 with the person 0.85 m to its left, so the term is
 # already satisfied and pushes no further (paper/README.md, "Why" point 5);
@@ -8,7 +8,7 @@
 # moves the robot further to its side in both.  Table 1's setting on
 # development seeds 101-110, which no table or ablation uses; crossing_90
 # and overtaking as in the priority grid, to see what it does elsewhere.
-# Run: mpteb experiment experiments/development/priority_margin.yaml --out out/dev_priority_margin --jobs 2
+# Run: mpteb experiment experiments/development/priority_side.margin.yaml --out out/dev_priority_margin --jobs 2
 name: priority_margin
 scenarios: [reverse_direction, multi_persons, corridor, turn_right, crossing_90, overtaking]
 planners: [mpteb]
@@ -17,6 +17,6 @@ predictors: [sgan]
 perceptions: [sim]
 params: ../table1_params.yaml
 variants:
-  - {name: m0.8, params: {mpteb: {priority_margin: 0.8}}}
-  - {name: m1.0, params: {mpteb: {priority_margin: 1.0}}}
-  - {name: m1.2, params: {mpteb: {priority_margin: 1.2}}}
+  - {name: m0.8, params: {mpteb: {priority_side: {margin: 0.8}}}}
+  - {name: m1.0, params: {mpteb: {priority_side: {margin: 1.0}}}}
+  - {name: m1.2, params: {mpteb: {priority_side: {margin: 1.2}}}}

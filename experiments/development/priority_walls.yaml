@@ -1,4 +1,4 @@
-# Eighteenth session: mpteb.priority_margin_within_walls.  Traced in
+# Eighteenth session: mpteb.priority_side.margin_within_walls.  Traced in
 # turn_right's slowest development seeds: the priority side asks for 0.8 m
 # between the oncoming person and the robot across its heading, a 2.4 m
 # arm with teb's 0.5 m from the walls leaves 0.5-0.8 m, and the band waits
@@ -16,6 +16,6 @@ perceptions: [sim]
 params: ../table1_params.yaml
 variants:
   - {name: "off", params: {}}
-  - {name: "on", params: {mpteb: {priority_margin_within_walls: true}}}
-  - {name: give_way_off, params: {mpteb: {give_way: true}}}
-  - {name: give_way_on, params: {mpteb: {give_way: true, priority_margin_within_walls: true}}}
+  - {name: "on", params: {mpteb: {priority_side: {margin_within_walls: true}}}}
+  - {name: give_way_off, params: {mpteb: {give_way: {enabled: true}}}}
+  - {name: give_way_on, params: {mpteb: {give_way: {enabled: true}, priority_side: {margin_within_walls: true}}}}

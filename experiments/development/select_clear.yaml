@@ -1,4 +1,4 @@
-# Eighteenth session: mpteb.select_clear_of_predictions.  MP-TEB checks the
+# Eighteenth session: mpteb.selection.clear_of_predictions.  MP-TEB checks the
 # first poses of its band against every predicted sample and stops the
 # robot (kInfeasible) when they collide; traced on Table 1's multi_persons
 # seed 7, the check stopped the robot 14 times in 2 s in the crossing
@@ -16,7 +16,7 @@ predictors: [sgan]
 perceptions: [sim]
 params: ../table1_params.yaml
 variants:
-  - {name: "off", params: {mpteb: {select_clear_of_predictions: false}}}
-  - {name: "on", params: {mpteb: {select_clear_of_predictions: true}}}
-  - {name: give_way_off, params: {mpteb: {give_way: true, select_clear_of_predictions: false}}}
-  - {name: give_way_on, params: {mpteb: {give_way: true, select_clear_of_predictions: true}}}
+  - {name: "off", params: {mpteb: {selection: {clear_of_predictions: false}}}}
+  - {name: "on", params: {mpteb: {selection: {clear_of_predictions: true}}}}
+  - {name: give_way_off, params: {mpteb: {give_way: {enabled: true}, selection: {clear_of_predictions: false}}}}
+  - {name: give_way_on, params: {mpteb: {give_way: {enabled: true}, selection: {clear_of_predictions: true}}}}

@@ -1,4 +1,4 @@
-# Eighteenth session: mpteb.select_clear_of_predictions off and on beyond
+# Eighteenth session: mpteb.selection.clear_of_predictions off and on beyond
 # the paper's scenes (see select_clear.yaml), development seeds 101-120.
 # Run: mpteb experiment experiments/development/select_clear_other_scenes.yaml --out out/dev_select_clear_other_scenes --jobs 2
 name: select_clear_other_scenes
@@ -9,5 +9,5 @@ predictors: [sgan]
 perceptions: [sim]
 params: ../table1_params.yaml
 variants:
-  - {name: "off", params: {mpteb: {select_clear_of_predictions: false}}}
-  - {name: "on", params: {mpteb: {select_clear_of_predictions: true}}}
+  - {name: "off", params: {mpteb: {selection: {clear_of_predictions: false}}}}
+  - {name: "on", params: {mpteb: {selection: {clear_of_predictions: true}}}}

@@ -1,4 +1,4 @@
-# Eighteenth session: mpteb.select_clear_of_predictions on Table 1's own
+# Eighteenth session: mpteb.selection.clear_of_predictions on Table 1's own
 # seeds 1-10, alone and with giving way (see select_clear.yaml; the key is
 # off in Table 1, whose rows are the "off" cells here).
 # Run: mpteb experiment experiments/development/select_clear_table_seeds.yaml --out out/dev_select_clear_table_seeds --jobs 2
@@ -10,5 +10,5 @@ predictors: [sgan]
 perceptions: [sim]
 params: ../table1_params.yaml
 variants:
-  - {name: "on", params: {mpteb: {select_clear_of_predictions: true}}}
-  - {name: give_way_on, params: {mpteb: {give_way: true, select_clear_of_predictions: true}}}
+  - {name: "on", params: {mpteb: {selection: {clear_of_predictions: true}}}}
+  - {name: give_way_on, params: {mpteb: {give_way: {enabled: true}, selection: {clear_of_predictions: true}}}}

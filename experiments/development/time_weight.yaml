@@ -5,7 +5,9 @@
 # there wait in the person's way, and a band that pays more for time
 # waits less.  The weight is every planner's teb parameter, fixed before
 # the comparison, so this is a finding about the setting, not a change of
-# it (paper/README.md, "Why" point 2).
+# it (paper/README.md, "Why" point 2).  MP-TEB has its own time weight
+# since the nineteenth session (mpteb.weight_optimaltime, default 2): the
+# variants set it to teb's, as these runs had it.
 # Run: mpteb experiment experiments/development/time_weight.yaml --out out/dev_time_weight --jobs 2
 name: time_weight
 scenarios: [reverse_direction, multi_persons, corridor, turn_right]
@@ -15,6 +17,6 @@ predictors: [sgan]
 perceptions: [sim]
 params: ../table1_params.yaml
 variants:
-  - {name: ot2, params: {weight_optimaltime: 2}}
-  - {name: ot3, params: {weight_optimaltime: 3}}
-  - {name: ot5, params: {weight_optimaltime: 5}}
+  - {name: ot2, params: {weight_optimaltime: 2, mpteb: {weight_optimaltime: 2}}}
+  - {name: ot3, params: {weight_optimaltime: 3, mpteb: {weight_optimaltime: 3}}}
+  - {name: ot5, params: {weight_optimaltime: 5, mpteb: {weight_optimaltime: 5}}}

@@ -15,3 +15,13 @@ endif()
 if(TARGET mpteb::episode)
   mpteb_add_test(experiment_test SOURCES experiment_test.cc DEPS mpteb::episode)
 endif()
+
+if(TARGET mpteb::episode)
+  mpteb_add_test(params_files_test SOURCES params_files_test.cc
+                 DEPS mpteb::episode mpteb::planners)
+endif()
+
+mpteb_add_test(params_command_test SOURCES params_command_test.cc DEPS)
+target_compile_definitions(params_command_test PRIVATE
+  MPTEB_TOOL="$<TARGET_FILE:mpteb>")
+add_dependencies(params_command_test mpteb)

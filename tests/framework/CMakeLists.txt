@@ -9,6 +9,7 @@ mpteb_add_test(framework_test
     optimizer_test.cc
     options_test.cc
     polyline_test.cc
+    yaml_include_test.cc
     sparse_lm_test.cc
     vertex_test.cc
     yaml_util_test.cc
