@@ -9,6 +9,7 @@
 #include <limits>
 #include <map>
 #include <memory>
+#include <utility>
 
 #include "framework/input_error.h"
 #include "framework/yaml_util.h"
@@ -409,7 +410,10 @@ EpisodeResult RunEpisode(const EpisodeOptions& options) {
   // episode starts.
   sim::Scenario scenario = LoadEpisodeScenario(options);
   PlannerParams params =
-      ReadPlannerParams(options.params, options.params_source);
+      options.terms != nullptr
+          ? ReadPlannerParams(options.params, options.params_source,
+                              *options.terms)
+          : ReadPlannerParams(options.params, options.params_source);
   // The planner must know the robot it drives: the scenario's radius unless
   // the parameters give a footprint.
   if (!HasKeyAnywhere(options.params, "footprint_model")) {
@@ -557,7 +561,9 @@ EpisodeResult RunEpisode(const EpisodeOptions& options) {
     record.prediction_ms = prediction_ms;
     record.num_people = static_cast<int>(tracks.size());
     record.reason = plan.reason;
-    result.cycles.push_back(record);
+    record.edges_per_type = plan.edges_per_type;
+    record.cost_per_edge_type = plan.cost_per_edge_type;
+    result.cycles.push_back(std::move(record));
     if (bands != nullptr) {
       for (const TrajectoryPoint& q : plan.trajectory) {
         *bands << now << ",band,,," << q.t << "," << q.x << "," << q.y << ","

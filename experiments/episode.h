@@ -6,11 +6,13 @@
 // thin wrapper; `mpteb experiment` runs many of these.
 
 #include <cstdint>
+#include <map>
 #include <string>
 #include <utility>
 #include <vector>
 
 #include "planners/planner.h"
+#include "terms/term_registry.h"
 #include "yaml-cpp/yaml.h"
 
 namespace mpteb {
@@ -26,6 +28,10 @@ struct EpisodeOptions {
   std::string predictor = "cv";
   int num_samples = 3;  // K futures per person, equal weights
   YAML::Node params;    // ReadPlannerParams root; null: defaults
+  // Where MP-TEB's terms are looked up: a program's own registry (its own
+  // terms beside the built-in ones), which outlives the episode; null: the
+  // built-in terms.
+  const TermRegistry* terms = nullptr;
   // Merged into the scenario file's root before it is parsed (maps key by
   // key, framework/yaml_util.h MergeYaml), e.g. {social_force:
   // {react_to_robot: false}}; errors name the scenario file.
@@ -52,6 +58,12 @@ struct CycleRecord {
   double prediction_ms = 0.0;  // wall time of the predictor
   int num_people = 0;          // tracks given to the planner
   std::string reason;          // the planner's reason, when it gave one
+  // The optimiser's breakdown of the chosen band after its last solve
+  // (PlanResult): edge type -> edges, and -> cost; empty for dwa.  Shows
+  // which terms were in the bands, e.g. a program's own term switched on
+  // or off from YAML (examples/custom_term).
+  std::map<std::string, int> edges_per_type;
+  std::map<std::string, double> cost_per_edge_type;
 };
 
 struct EpisodeResult {

@@ -267,6 +267,40 @@ TEST(Episode, WritesCyclesAndBands) {
   EXPECT_TRUE(std::ifstream(plain.out_dir + "/cycles.csv").good());
 }
 
+// Each cycle keeps the optimiser's per-edge-type breakdown of its band: the
+// terms MP-TEB's config lists are in it, a term switched off is not, and
+// dwa (no optimiser) has none.
+TEST(Episode, CyclesHoldTheBandsEdgesPerType) {
+  // The edges of `type` summed over the cycles; every cycle's costs are of
+  // the types it counts.
+  const auto edges_of = [](const EpisodeResult& r, const std::string& type) {
+    int edges = 0;
+    for (const CycleRecord& c : r.cycles) {
+      EXPECT_EQ(c.edges_per_type.size(), c.cost_per_edge_type.size());
+      for (const auto& [name, count] : c.edges_per_type) {
+        EXPECT_EQ(c.cost_per_edge_type.count(name), 1u) << name;
+        EXPECT_GT(count, 0) << name;
+      }
+      const auto it = c.edges_per_type.find(type);
+      if (it != c.edges_per_type.end()) edges += it->second;
+    }
+    return edges;
+  };
+  EpisodeOptions on = Options("oncoming.yaml", "mpteb");
+  const EpisodeResult with = RunEpisode(on);
+  EXPECT_GT(edges_of(with, "predicted_human"), 0);
+  EXPECT_GT(edges_of(with, "velocity"), 0);
+  EXPECT_EQ(edges_of(with, "personal_space"), 0);  // not in mpteb.terms
+  EpisodeOptions off = on;
+  off.params = YAML::Load("mpteb: {predicted_human: {enabled: false}}");
+  const EpisodeResult without = RunEpisode(off);
+  EXPECT_EQ(edges_of(without, "predicted_human"), 0);
+  EXPECT_GT(edges_of(without, "velocity"), 0);
+  const EpisodeResult dwa = RunEpisode(Options("oncoming.yaml", "dwa"));
+  ASSERT_FALSE(dwa.cycles.empty());
+  for (const CycleRecord& c : dwa.cycles) EXPECT_TRUE(c.edges_per_type.empty());
+}
+
 std::string ReplayScenario() {
   return std::string(MPTEB_SOURCE_DIR) +
          "/experiments/scenarios/replay/zara1_120.yaml";
