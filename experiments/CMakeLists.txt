@@ -16,21 +16,31 @@ target_link_libraries(mpteb_experiments_lib
 if(TARGET mpteb::sim AND TARGET mpteb::predictors)
   # experiment.cc and table1.cc: grids of episodes (`mpteb experiment`,
   # `mpteb merge`, `mpteb table`).
+  # Installed and exported (mpteb::episode, experiments/episode.h), so that a
+  # program outside the tree runs episodes with its own terms.
   add_library(mpteb_episode episode.cc experiment.cc table1.cc)
   add_library(mpteb::episode ALIAS mpteb_episode)
+  set_target_properties(mpteb_episode PROPERTIES EXPORT_NAME episode
+                        POSITION_INDEPENDENT_CODE ON)
   target_compile_options(mpteb_episode PRIVATE ${MPTEB_WARNINGS})
   target_compile_definitions(mpteb_episode PRIVATE
     MPTEB_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
-  target_include_directories(mpteb_episode PUBLIC ${PROJECT_SOURCE_DIR})
+  target_include_directories(mpteb_episode PUBLIC
+    $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}>
+    $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}/mpteb>)
   target_link_libraries(mpteb_episode
     PUBLIC mpteb::planners mpteb::sim mpteb::predictors mpteb::framework
            yaml-cpp
     PRIVATE opencv_core opencv_imgproc opencv_imgcodecs)
+  install(TARGETS mpteb_episode EXPORT mptebTargets
+          ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
+          LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
+  install(FILES episode.h DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/mpteb/experiments)
 endif()
 
 # The tool and the benchmarks link every layer that is built.
 set(MPTEB_ALL_LIBS "")
-foreach(lib episode experiments_lib planners sim predictors edges vertices agents framework)
+foreach(lib episode experiments_lib planners terms sim predictors edges vertices agents framework)
   if(TARGET mpteb::${lib})
     list(APPEND MPTEB_ALL_LIBS mpteb::${lib})
   endif()

@@ -14,12 +14,22 @@ function(mpteb_add_test name)
                        WORKING_DIRECTORY ${PROJECT_BINARY_DIR})
 endfunction()
 
-# The edge test kit every edge test links.
+# The edge test kit every edge test links; installed and exported
+# (mpteb::edge_test_kit, header tests/edge_test_kit.h) so that edges and
+# terms written outside the tree are tested the same way.
 add_library(mpteb_edge_test_kit STATIC edge_test_kit.cc)
 add_library(mpteb::edge_test_kit ALIAS mpteb_edge_test_kit)
+set_target_properties(mpteb_edge_test_kit PROPERTIES EXPORT_NAME edge_test_kit
+                      POSITION_INDEPENDENT_CODE ON)
 target_compile_options(mpteb_edge_test_kit PRIVATE ${MPTEB_WARNINGS})
-target_include_directories(mpteb_edge_test_kit PUBLIC ${PROJECT_SOURCE_DIR})
+target_include_directories(mpteb_edge_test_kit PUBLIC
+  $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}>
+  $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}/mpteb>)
 target_link_libraries(mpteb_edge_test_kit PUBLIC mpteb::framework GTest::gtest)
+install(TARGETS mpteb_edge_test_kit EXPORT mptebTargets
+        ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
+        LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
+install(FILES edge_test_kit.h DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/mpteb/tests)
 
 foreach(folder framework agents edges terms predictors planners sim experiments)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${folder}/CMakeLists.txt
