@@ -47,3 +47,16 @@ add_test(NAME InstallAndFindPackage
                  -DWORK_DIR=${PROJECT_BINARY_DIR}/consumer_check
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/consumer/run_consumer.cmake)
 set_tests_properties(InstallAndFindPackage PROPERTIES TIMEOUT 600)
+
+# examples/custom_term, a project with a cost term of its own, built against
+# the installed tree: its test (the edge test kit) passes and its program
+# runs an episode with the term switched on and off from YAML.
+if(TARGET mpteb::episode)
+  add_test(NAME CustomTermExample
+           COMMAND ${CMAKE_COMMAND}
+                   -DMPTEB_BINARY_DIR=${PROJECT_BINARY_DIR}
+                   -DMPTEB_SOURCE_DIR=${PROJECT_SOURCE_DIR}
+                   -DWORK_DIR=${PROJECT_BINARY_DIR}/custom_term_check
+                   -P ${CMAKE_CURRENT_SOURCE_DIR}/consumer/run_custom_term.cmake)
+  set_tests_properties(CustomTermExample PROPERTIES TIMEOUT 900)
+endif()
