@@ -31,6 +31,9 @@ install(TARGETS mpteb_edge_test_kit EXPORT mptebTargets
         LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
 install(FILES edge_test_kit.h DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/mpteb/tests)
 
+# The README's tutorial code against the files it quotes.
+mpteb_add_test(readme_snippets_test SOURCES readme_snippets_test.cc)
+
 foreach(folder framework agents edges terms predictors planners sim experiments)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${folder}/CMakeLists.txt
      AND NOT folder IN_LIST MPTEB_SKIP_FOLDERS)
