@@ -19,6 +19,8 @@ target_link_libraries(mpteb_planners_cgal PRIVATE
 mpteb_add_library(planners
   SOURCES
     band_checks.cc
+    crowd_agent_config.cc
+    crowd_agent_planner.cc
     dwa_config.cc
     dwa_planner.cc
     give_way.cc
@@ -30,6 +32,8 @@ mpteb_add_library(planners
     mpteb_planner.cc
     planner.cc
     planner_factory.cc
+    stop_reason.cc
+    task_arena_pool.cc
     teb_band_optimizer.cc
     teb_config.cc
     teb_planner.cc
@@ -37,6 +41,8 @@ mpteb_add_library(planners
     $<TARGET_OBJECTS:mpteb_planners_cgal>
   HEADERS
     band_checks.h
+    crowd_agent_config.h
+    crowd_agent_planner.h
     dwa_config.h
     dwa_planner.h
     give_way.h
@@ -48,6 +54,8 @@ mpteb_add_library(planners
     mpteb_planner.h
     planner.h
     planner_factory.h
+    stop_reason.h
+    task_arena_pool.h
     teb_band_optimizer.h
     teb_config.h
     teb_planner.h
@@ -57,6 +65,7 @@ mpteb_add_library(planners
     mpteb::terms
     mpteb::edges
     mpteb::vertices
+    mpteb::agents
     mpteb::framework
   # hteb: TBB runs the bands in parallel; the GMP/MPFR libraries are those
   # of CGAL's number types (visibility_graph.cc, above), linked by name so

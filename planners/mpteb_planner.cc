@@ -19,7 +19,7 @@ constexpr char kCollidesWithPrediction[] =
 }  // namespace
 
 MptebPlanner::MptebPlanner(const TebConfig& teb, const MptebConfig& mpteb,
-                           const EdgeConfig* edges)
+                           const EdgeConfig* edges, int num_threads)
     : teb_(teb), mpteb_(mpteb), edges_(edges) {
   // MP-TEB's own time weight (MptebConfig::weight_optimaltime).
   teb_.weight_optimaltime = mpteb_.weight_optimaltime;
@@ -43,7 +43,8 @@ MptebPlanner::MptebPlanner(const TebConfig& teb, const MptebConfig& mpteb,
                        band->time_diffs(), multiplier);
   };
   if (mpteb_.base_planner == "hteb") {
-    auto homotopy = std::make_unique<HomotopyTebPlanner>(teb_, edges_);
+    auto homotopy = std::make_unique<HomotopyTebPlanner>(teb_, edges_,
+                                                         num_threads);
     homotopy->SetEdgeHook(hook);
     const MptebConfig::ClassSearch& search = mpteb_.class_search;
     homotopy->SetClassPersonInflation(search.person_inflation.enabled

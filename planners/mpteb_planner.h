@@ -32,8 +32,9 @@ namespace mpteb {
 // PlanResult::edges_per_type.
 class MptebPlanner : public LocalPlanner {
  public:
+  // num_threads: the hteb base's TBB threads (HomotopyTebPlanner).
   MptebPlanner(const TebConfig& teb, const MptebConfig& mpteb,
-               const EdgeConfig* edges = nullptr);
+               const EdgeConfig* edges = nullptr, int num_threads = 2);
   ~MptebPlanner() override;
 
   const char* Name() const override { return "mpteb"; }

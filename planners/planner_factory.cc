@@ -6,9 +6,11 @@
 #include "framework/input_error.h"
 #include "framework/yaml_include.h"
 #include "framework/yaml_util.h"
+#include "planners/crowd_agent_planner.h"
 #include "planners/dwa_planner.h"
 #include "planners/homotopy_planner.h"
 #include "planners/mpteb_planner.h"
+#include "planners/stop_reason.h"
 #include "planners/teb_planner.h"
 #include "terms/builtin_terms.h"
 
@@ -17,7 +19,8 @@ namespace {
 
 // Top-level keys that are sections, not teb keys.
 const std::set<std::string>& SectionKeys() {
-  static const std::set<std::string> keys = {"edges", "dwa", "mpteb"};
+  static const std::set<std::string> keys = {"edges", "dwa", "mpteb", "orca",
+                                             "sf"};
   return keys;
 }
 
@@ -54,6 +57,8 @@ PlannerParams ReadPlannerParams(const YAML::Node& node,
   }
   if (root.Has("dwa")) params.dwa.ApplyYaml(root.GetMap("dwa"));
   if (root.Has("mpteb")) params.mpteb.ApplyYaml(root.GetMap("mpteb"));
+  if (root.Has("orca")) params.orca.ApplyYaml(root.GetMap("orca"));
+  if (root.Has("sf")) params.sf.ApplyYaml(root.GetMap("sf"));
   return params;
 }
 
@@ -62,10 +67,14 @@ PlannerParams LoadPlannerParams(const std::string& path) {
   return ReadPlannerParams(LoadYamlFileWithIncludes(path), path);
 }
 
-std::vector<std::string> PlannerNames() { return {"dwa", "teb", "hteb", "mpteb"}; }
+std::vector<std::string> PlannerNames() {
+  return {"dwa", "teb", "hteb", "mpteb", "orca", "sf"};
+}
 
-std::unique_ptr<LocalPlanner> CreatePlanner(const std::string& name,
-                                            const PlannerParams& params) {
+namespace {
+
+std::unique_ptr<LocalPlanner> CreateBarePlanner(const std::string& name,
+                                                const PlannerParams& params) {
   if (name == "dwa") {
     return std::make_unique<DwaPlanner>(params.teb, params.dwa);
   }
@@ -73,17 +82,30 @@ std::unique_ptr<LocalPlanner> CreatePlanner(const std::string& name,
     return std::make_unique<TebPlanner>(params.teb, &params.edges);
   }
   if (name == "hteb") {
-    return std::make_unique<HomotopyTebPlanner>(params.teb, &params.edges);
+    return std::make_unique<HomotopyTebPlanner>(params.teb, &params.edges,
+                                                params.threads);
+  }
+  if (name == "orca")
+    return std::make_unique<OrcaPlanner>(params.teb, params.orca);
+  if (name == "sf") {
+    return std::make_unique<SocialForcePlanner>(params.teb, params.sf);
   }
   if (name == "mpteb") {
     return std::make_unique<MptebPlanner>(params.teb, params.mpteb,
-                                          &params.edges);
+                                          &params.edges, params.threads);
   }
   std::string known;
   for (const std::string& n : PlannerNames()) {
     known += (known.empty() ? "" : ", ") + n;
   }
   throw InputError("unknown planner '" + name + "' (known: " + known + ")");
+}
+
+}  // namespace
+
+std::unique_ptr<LocalPlanner> CreatePlanner(const std::string& name,
+                                            const PlannerParams& params) {
+  return WithStopReasons(CreateBarePlanner(name, params));
 }
 
 }  // namespace mpteb

@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "framework/edge_config.h"
+#include "planners/crowd_agent_config.h"
 #include "planners/dwa_config.h"
 #include "planners/mpteb_config.h"
 #include "planners/planner.h"
@@ -28,6 +29,11 @@ struct PlannerParams {
   EdgeConfig edges;
   DwaConfig dwa;      // the `dwa:` section
   MptebConfig mpteb;  // the `mpteb:` section
+  OrcaPlannerConfig orca;       // the `orca:` section
+  SocialForcePlannerConfig sf;  // the `sf:` section
+  // TBB threads of hteb (and of MP-TEB's hteb base): not a file key, the
+  // tool's --threads.
+  int threads = 2;
 };
 
 // Parses a parameter map (a file's root); InputError naming `source` and the
@@ -48,7 +54,8 @@ PlannerParams LoadPlannerParams(const std::string& path);
 std::vector<std::string> PlannerNames();
 
 // A planner by name (see PlannerNames()); InputError for an unknown name,
-// listing the known ones.  `params` must outlive the planner.
+// listing the known ones.  `params` must outlive the planner.  Its stops,
+// turns on the spot and reverses carry a reason (planners/stop_reason.h).
 std::unique_ptr<LocalPlanner> CreatePlanner(const std::string& name,
                                             const PlannerParams& params);
 

@@ -25,3 +25,14 @@ mpteb_add_test(params_command_test SOURCES params_command_test.cc DEPS)
 target_compile_definitions(params_command_test PRIVATE
   MPTEB_TOOL="$<TARGET_FILE:mpteb>")
 add_dependencies(params_command_test mpteb)
+
+# 300 hteb episodes in one process (about a minute on 2 cores): the
+# resident set stays bounded.  ctest -L long.
+if(TARGET mpteb::episode)
+  mpteb_add_test(long_run_test SOURCES long_run_test.cc DEPS mpteb::episode
+                 LABELS long)
+endif()
+
+if(TARGET mpteb::episode)
+  mpteb_add_test(sweep_test SOURCES sweep_test.cc DEPS mpteb::episode)
+endif()
