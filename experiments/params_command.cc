@@ -11,6 +11,7 @@
 #include "edges/builtin_edges.h"
 #include "experiments/command.h"
 #include "framework/options.h"
+#include "planners/crowd_agent_config.h"
 #include "planners/dwa_config.h"
 #include "planners/mpteb_config.h"
 #include "planners/planner_factory.h"
@@ -26,8 +27,9 @@ struct ParamsOptions {
   std::string section;
 };
 
-// The keys of a parameter file, section by section: the top-level teb
-// keys, `include`, `edges`, `dwa` and `mpteb`, for `planner` ("" for all).
+// The keys of a parameter file, section by section: `include`, the
+// top-level teb keys, `edges`, `dwa`, `mpteb`, `orca` and `sf`, for
+// `planner` ("" for all).
 std::vector<OptionDoc> EveryKey(const std::string& planner) {
   std::vector<OptionDoc> docs;
   docs.push_back({"include", "-", "", "file|list",
@@ -35,7 +37,9 @@ std::vector<OptionDoc> EveryKey(const std::string& planner) {
                   "then apply this file's keys"});
   const std::vector<OptionDoc> teb = TebConfig().Describe();
   docs.insert(docs.end(), teb.begin(), teb.end());
-  if (planner != "dwa") {
+  // The edges are the optimiser's: dwa, orca and sf have none.
+  if (planner.empty() || planner == "teb" || planner == "hteb" ||
+      planner == "mpteb") {
     docs.push_back({"edges.<type>.enabled", "true", "", "true|false",
                     "false: no edge of this type in any graph (types: " +
                         BuiltinEdgeRegistry().NamesList() + ")"});
@@ -48,6 +52,13 @@ std::vector<OptionDoc> EveryKey(const std::string& planner) {
   if (planner.empty() || planner == "mpteb") {
     const std::vector<OptionDoc> mpteb = MptebConfig().Describe("mpteb.");
     docs.insert(docs.end(), mpteb.begin(), mpteb.end());
+  }
+  if (planner.empty() || planner == "orca") {
+    OrcaPlannerConfig::Options().Describe(OrcaPlannerConfig(), "orca.", &docs);
+  }
+  if (planner.empty() || planner == "sf") {
+    SocialForcePlannerConfig::Options().Describe(SocialForcePlannerConfig(),
+                                                 "sf.", &docs);
   }
   return docs;
 }
@@ -67,9 +78,10 @@ int RunParams(const ParamsOptions& options) {
     }
   }
   if (docs.empty()) {
-    std::cerr << "mpteb params: no key '" << options.section
-              << "' (sections: edges, dwa, mpteb, mpteb.<group>; or a key)"
-              << std::endl;
+    std::cerr
+        << "mpteb params: no key '" << options.section
+        << "' (sections: edges, dwa, mpteb, mpteb.<group>, orca, sf; or a key)"
+        << std::endl;
     return 2;
   }
   std::cout << FormatOptionDocs(docs);

@@ -1,100 +1,102 @@
 #include "planners/crowd_agent_config.h"
 
-#include <variant>
-#include <vector>
-
 namespace mpteb {
 namespace {
 
-// One key of a section: where it goes and its range.
+// The keys both sections share, after each section's own.
 template <typename Config>
-struct Field {
-  const char* name;
-  std::variant<double Config::*, int Config::*, bool Config::*> member;
-  double min = 0.0;
-  double max = 0.0;
-};
-
-template <typename Config>
-std::vector<Field<Config>> WithTracking(std::vector<Field<Config>> fields) {
-  fields.push_back({"lookahead", &Config::lookahead, 0.0, 100.0});
-  fields.push_back({"heading_gain", &Config::heading_gain, 1e-3, 100.0});
-  fields.push_back({"control_period", &Config::control_period, 1e-3, 10.0});
-  return fields;
-}
-
-template <typename Config>
-std::set<std::string> Names(const std::vector<Field<Config>>& fields) {
-  std::set<std::string> names;
-  for (const auto& f : fields) names.insert(f.name);
-  return names;
-}
-
-template <typename Config>
-void Apply(const std::vector<Field<Config>>& fields, const YamlMap& map,
-           Config* config) {
-  map.CheckKeys(Names(fields));
-  for (const auto& f : fields) {
-    if (!map.Has(f.name)) continue;
-    if (auto d = std::get_if<double Config::*>(&f.member)) {
-      config->*(*d) = map.GetDouble(f.name, f.min, f.max);
-    } else if (auto i = std::get_if<int Config::*>(&f.member)) {
-      config->*(*i) =
-          map.GetInt(f.name, static_cast<int>(f.min), static_cast<int>(f.max));
-    } else if (auto b = std::get_if<bool Config::*>(&f.member)) {
-      config->*(*b) = map.GetBool(f.name);
-    }
-  }
-}
-
-using Orca = OrcaPlannerConfig;
-const std::vector<Field<Orca>>& OrcaFields() {
-  static const auto* fields = new std::vector<Field<Orca>>(WithTracking<Orca>({
-      {"neighbor_dist", &Orca::neighbor_dist, 0.0, 1e3},
-      {"max_neighbors", &Orca::max_neighbors, 0, 10000},
-      {"time_horizon", &Orca::time_horizon, 1e-3, 1e3},
-      {"time_horizon_obst", &Orca::time_horizon_obst, 1e-3, 1e3},
-      {"radius_margin", &Orca::radius_margin, 0.0, 10.0},
-      {"people_reciprocal", &Orca::people_reciprocal},
-  }));
-  return *fields;
-}
-
-using Sf = SocialForcePlannerConfig;
-const std::vector<Field<Sf>>& SocialForceFields() {
-  static const auto* fields = new std::vector<Field<Sf>>(WithTracking<Sf>({
-      {"tau", &Sf::tau, 1e-3, 100.0},
-      {"strength", &Sf::strength, 0.0, 1e3},
-      {"lambda", &Sf::lambda, 0.0, 100.0},
-      {"gamma", &Sf::gamma, 1e-3, 100.0},
-      {"n", &Sf::n, 0.0, 100.0},
-      {"n_prime", &Sf::n_prime, 0.0, 100.0},
-      {"reference_radius", &Sf::reference_radius, 0.0, 5.0},
-      {"fov_deg", &Sf::fov_deg, 0.0, 360.0},
-      {"behind_weight", &Sf::behind_weight, 0.0, 1.0},
-      {"wall_strength", &Sf::wall_strength, 0.0, 1e4},
-      {"wall_range", &Sf::wall_range, 1e-3, 10.0},
-      {"wall_cutoff", &Sf::wall_cutoff, 0.0, 100.0},
-      {"slow_for_bodies", &Sf::slow_for_bodies},
-      {"collision_time", &Sf::collision_time, 1e-3, 10.0},
-  }));
-  return *fields;
+OptionTable<Config>& WithTracking(OptionTable<Config>* table) {
+  return table
+      ->Double("lookahead", &Config::lookahead, "m", 0.0, 100.0,
+               "the model heads for the global plan's point this far along "
+               "it (no plan: the goal)")
+      .Double("heading_gain", &Config::heading_gain, "1/s", 1e-3, 100.0,
+              "omega = gain x heading error, within the limits; v = |u| "
+              "cos(heading error), 0 beyond 90 deg")
+      .Double("control_period", &Config::control_period, "s", 1e-3, 10.0,
+              "the command is held this long, accelerations limited over it "
+              "(an episode sets the scenario's control period)");
 }
 
 }  // namespace
 
+const OptionTable<OrcaPlannerConfig>& OrcaPlannerConfig::Options() {
+  using C = OrcaPlannerConfig;
+  static const OptionTable<C>* const table = [] {
+    auto* t = new OptionTable<C>();
+    t->Double("neighbor_dist", &C::neighbor_dist, "m", 0.0, 1e3,
+              "people within this centre distance are ORCA neighbours")
+        .Int("max_neighbors", &C::max_neighbors, "", 0, 10000,
+             "at most this many neighbours")
+        .Double("time_horizon", &C::time_horizon, "s", 1e-3, 1e3,
+                "ORCA's time horizon for people")
+        .Double("time_horizon_obst", &C::time_horizon_obst, "s", 1e-3, 1e3,
+                "ORCA's time horizon for obstacles")
+        .Double("radius_margin", &C::radius_margin, "m", 0.0, 10.0,
+                "added to the footprint's circumscribed radius (CrowdNav: "
+                "0.01)")
+        .Bool("people_reciprocal", &C::people_reciprocal,
+              "people take half of the avoidance (false: the robot takes "
+              "all of it)");
+    WithTracking(t);
+    return t;
+  }();
+  return *table;
+}
+
 std::set<std::string> OrcaPlannerConfig::KnownKeys() {
-  return Names(OrcaFields());
+  return Options().Keys();
 }
 void OrcaPlannerConfig::ApplyYaml(const YamlMap& map) {
-  Apply(OrcaFields(), map, this);
+  Options().Read(map, this);
+}
+
+const OptionTable<SocialForcePlannerConfig>&
+SocialForcePlannerConfig::Options() {
+  using C = SocialForcePlannerConfig;
+  static const OptionTable<C>* const table = [] {
+    auto* t = new OptionTable<C>();
+    t->Double("tau", &C::tau, "s", 1e-3, 100.0,
+              "relaxation time toward the wanted velocity (Helbing & "
+              "Molnar)")
+        .Double("strength", &C::strength, "m/s^2", 0.0, 1e3,
+                "A of Moussaid et al. 2009's interaction")
+        .Double("lambda", &C::lambda, "", 0.0, 100.0,
+                "lambda: weight of the relative velocity in D")
+        .Double("gamma", &C::gamma, "", 1e-3, 100.0,
+                "gamma: B = gamma |D|, the interaction's reach")
+        .Double("n", &C::n, "", 0.0, 100.0, "n: angular width, sideways part")
+        .Double("n_prime", &C::n_prime, "", 0.0, 100.0,
+                "n': angular width, decelerating part")
+        .Double("reference_radius", &C::reference_radius, "m", 0.0, 5.0,
+                "distances are taken as between bodies of this radius, "
+                "the fit's")
+        .Double("fov_deg", &C::fov_deg, "deg", 0.0, 360.0,
+                "field of view; others outside it count behind_weight")
+        .Double("behind_weight", &C::behind_weight, "", 0.0, 1.0,
+                "weight of the forces from outside the field of view")
+        .Double("wall_strength", &C::wall_strength, "m^2/s^2", 0.0, 1e4,
+                "U0 of the walls' repulsive potential")
+        .Double("wall_range", &C::wall_range, "m", 1e-3, 10.0,
+                "R of the walls' repulsive potential")
+        .Double("wall_cutoff", &C::wall_cutoff, "m", 0.0, 100.0,
+                "walls farther than this exert no force")
+        .Bool("slow_for_bodies", &C::slow_for_bodies,
+              "slow for bodies ahead (Moussaid et al. 2011), as the "
+              "simulator's people")
+        .Double("collision_time", &C::collision_time, "s", 1e-3, 10.0,
+                "the time kept before touching a body ahead");
+    WithTracking(t);
+    return t;
+  }();
+  return *table;
 }
 
 std::set<std::string> SocialForcePlannerConfig::KnownKeys() {
-  return Names(SocialForceFields());
+  return Options().Keys();
 }
 void SocialForcePlannerConfig::ApplyYaml(const YamlMap& map) {
-  Apply(SocialForceFields(), map, this);
+  Options().Read(map, this);
 }
 
 }  // namespace mpteb

@@ -12,6 +12,7 @@
 
 #include "agents/orca.h"
 #include "agents/social_force.h"
+#include "framework/options.h"
 #include "framework/yaml_util.h"
 
 namespace mpteb {
@@ -45,8 +46,12 @@ struct OrcaPlannerConfig : AgentTrackingConfig {
   agents::OrcaParams Orca() const {
     return {neighbor_dist, max_neighbors, time_horizon, time_horizon_obst};
   }
+  // InputError for an unknown key or a value out of range.
   void ApplyYaml(const YamlMap& map);
   static std::set<std::string> KnownKeys();
+  // The `orca:` section's keys, units, ranges and help (`mpteb params
+  // --list --section orca`).
+  static const OptionTable<OrcaPlannerConfig>& Options();
 };
 
 struct SocialForcePlannerConfig : AgentTrackingConfig {
@@ -73,6 +78,8 @@ struct SocialForcePlannerConfig : AgentTrackingConfig {
   }
   void ApplyYaml(const YamlMap& map);
   static std::set<std::string> KnownKeys();
+  // The `sf:` section's (`mpteb params --list --section sf`).
+  static const OptionTable<SocialForcePlannerConfig>& Options();
 };
 
 }  // namespace mpteb

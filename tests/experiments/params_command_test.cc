@@ -50,6 +50,12 @@ TEST(ParamsCommand, ListsEveryKeyWithDefaultUnitRangeAndHelp) {
   EXPECT_THAT(run.out, HasSubstr("\nedges.<type>.enabled "));
   EXPECT_THAT(run.out, HasSubstr("\nmpteb.give_way.fixed_width.enabled "));
   EXPECT_THAT(run.out, Not(HasSubstr("weight_optimaltime_factor")));
+  // The crowd baselines' sections.
+  EXPECT_THAT(run.out, MatchesRegex(".*\norca\\.time_horizon +5 +s +"
+                                    "\\[0\\.001, 1000\\] .*"));
+  EXPECT_THAT(run.out, HasSubstr("\norca.people_reciprocal "));
+  EXPECT_THAT(run.out, MatchesRegex(".*\nsf\\.tau +0\\.5 +s .*"));
+  EXPECT_THAT(run.out, HasSubstr("\nsf.lookahead "));
 }
 
 TEST(ParamsCommand, FiltersByPlannerAndSection) {
@@ -61,6 +67,17 @@ TEST(ParamsCommand, FiltersByPlannerAndSection) {
   ASSERT_EQ(give_way.exit_code, 0);
   EXPECT_THAT(give_way.out, HasSubstr("\nmpteb.give_way.enabled "));
   EXPECT_THAT(give_way.out, Not(HasSubstr("\nmpteb.people")));
+  const ToolRun orca = RunTool("params --list --planner orca");
+  ASSERT_EQ(orca.exit_code, 0);
+  EXPECT_THAT(orca.out, HasSubstr("\norca.neighbor_dist "));
+  EXPECT_THAT(orca.out, HasSubstr("\nmax_vel_x "));  // the robot's limits
+  EXPECT_THAT(orca.out, Not(HasSubstr("\nsf.")));
+  EXPECT_THAT(orca.out, Not(HasSubstr("\nedges.")));
+  EXPECT_THAT(orca.out, Not(HasSubstr("\nmpteb.")));
+  const ToolRun sf = RunTool("params --list --section sf");
+  ASSERT_EQ(sf.exit_code, 0);
+  EXPECT_THAT(sf.out, HasSubstr("\nsf.slow_for_bodies "));
+  EXPECT_THAT(sf.out, Not(HasSubstr("\norca.")));
   EXPECT_EQ(RunTool("params --list --section mpteb.nothing").exit_code, 2);
   EXPECT_EQ(RunTool("params --list --planner nothing").exit_code, 2);
   EXPECT_EQ(RunTool("params").exit_code, 2);
