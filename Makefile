@@ -33,7 +33,9 @@ test: build
 # that does not link libtorch.  -O1 -g1 (line tables, enough for the
 # sanitizers' stack traces) instead of RelWithDebInfo's -O2 -g: a test file
 # compiles in about half the time (edge_obstacle_test.cc: 19-26 s against
-# 35-50 s), and the sanitizer build was most of CI's time.
+# 35-50 s), and the sanitizer build was most of CI's time.  The two install
+# checks are left out: they build a project against the installed libraries
+# without the sanitizers' runtime.
 SANITIZE_FLAGS ?= -O1 -g1 -DNDEBUG
 test-sanitize: deps
 	cmake -S . -B $(SANITIZE_DIR) -DCMAKE_BUILD_TYPE=RelWithDebInfo \
@@ -43,7 +45,7 @@ test-sanitize: deps
 	cmake --build $(SANITIZE_DIR) -j$(JOBS)
 	cd $(SANITIZE_DIR) && ASAN_OPTIONS=detect_leaks=1 \
 	  UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
-	  ctest --output-on-failure -j$(JOBS) -E InstallAndFindPackage -LE 'long|slurm'
+	  ctest --output-on-failure -j$(JOBS) -E 'InstallAndFindPackage|CustomTermExample' -LE 'long|slurm'
 
 # libFuzzer targets of the readers of user files (scenario, params,
 # experiment, model file) under AddressSanitizer, each for FUZZ_SECONDS from
