@@ -11,7 +11,7 @@ planners: [mpteb]
 seeds: {first: 1, count: 10}
 predictors: [sgan]
 perceptions: [sim]
-params: ../table1_params.yaml
+params: {include: [../table1_params.yaml, ../presets/defaults.yaml]}
 variants:
-  - {name: w2_r4, params: {mpteb: {weight_priority_side: 2.0, priority_range: 4.0}}}
-  - {name: w10_r6, params: {mpteb: {weight_priority_side: 10.0, priority_range: 6.0}}}
+  - {name: w2_r4, params: {mpteb: {priority_side: {weight: 2.0, range: 4.0}}}}
+  - {name: w10_r6, params: {mpteb: {priority_side: {weight: 10.0, range: 6.0}}}}
