@@ -286,6 +286,15 @@ std::vector<OptionDoc> TebConfig::Describe() const {
 void TebConfig::ApplyYaml(const YamlMap& input) {
   YamlMap map = input;
   if (input.Has("TebLocalPlannerROS")) {
+    // Keys beside it would be ignored: the file is one or the other.
+    for (const auto& item : input.node()) {
+      const std::string key = item.first.as<std::string>();
+      if (key != "TebLocalPlannerROS") {
+        input.Fail(key,
+                   "a teb key beside TebLocalPlannerROS: put it under "
+                   "TebLocalPlannerROS or give every teb key at the top level");
+      }
+    }
     map = input.GetMap("TebLocalPlannerROS");
   }
   std::set<std::string> extra = IgnoredRosKeys();

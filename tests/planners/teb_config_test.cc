@@ -64,6 +64,15 @@ TebLocalPlannerROS:
   EXPECT_EQ(c.solver, "dogleg");
 }
 
+// A file is teb's ROS form or the flat one: a key beside
+// TebLocalPlannerROS would be ignored.
+TEST(TebConfig, KeysBesideTebLocalPlannerRosAreErrors) {
+  EXPECT_EQ(ErrorOf("{max_vel_x: 1, TebLocalPlannerROS: {max_vel_theta: 1}}"),
+            "teb.yaml: key 'max_vel_x': a teb key beside TebLocalPlannerROS: "
+            "put it under TebLocalPlannerROS or give every teb key at the top "
+            "level");
+}
+
 TEST(TebConfig, UnknownKeysSuggestTheNearest) {
   EXPECT_EQ(ErrorOf("{max_vel_xx: 1}"),
             "teb.yaml: key 'max_vel_xx': unknown key (did you mean "
