@@ -9,9 +9,11 @@
 #include <limits>
 #include <map>
 #include <memory>
+#include <optional>
 #include <utility>
 
 #include "framework/input_error.h"
+#include "framework/options.h"
 #include "framework/yaml_util.h"
 #include "glog/logging.h"
 #include "planners/planner_factory.h"
@@ -49,29 +51,47 @@ double Milliseconds(Clock::time_point since) {
       .count();
 }
 
+// Whether the parameters set teb key `key`: under TebLocalPlannerROS when
+// the file has it (TebConfig::ApplyYaml reads nothing else then), else at
+// the top level.
 bool HasKeyAnywhere(const YAML::Node& params, const std::string& key) {
   if (!params || !params.IsMap()) return false;
-  if (params[key]) return true;
   const YAML::Node ros = params["TebLocalPlannerROS"];
-  return ros && ros.IsMap() && ros[key];
+  if (ros) return ros.IsMap() && ros[key];
+  return static_cast<bool>(params[key]);
 }
 
-sim::Scenario LoadEpisodeScenario(const EpisodeOptions& options) {
+// The merged scenario, parsed and checked; *seed (optional) receives the
+// seed it was parsed with: options.seed, or the file's simulation.seed (0
+// when it has none, as the parser's).
+sim::Scenario LoadEpisodeScenario(const EpisodeOptions& options,
+                                  uint64_t* seed = nullptr) {
   constexpr uint64_t kMaxSeed = 2147483647;
-  if (options.seed > kMaxSeed) {
-    throw InputError("seed " + std::to_string(options.seed) +
+  if (options.seed && *options.seed > kMaxSeed) {
+    throw InputError("seed " + std::to_string(*options.seed) +
                      " out of range [0, 2147483647]");
   }
   YAML::Node root =
       MergeYaml(LoadYamlFile(options.scenario_file), options.scenario_overrides);
   // The seed goes in before parsing: a random crowd is placed while parsing.
-  if (root.IsMap() && (!root["simulation"] || root["simulation"].IsMap())) {
-    root["simulation"]["seed"] = static_cast<long long>(options.seed);
+  if (options.seed && root.IsMap() &&
+      (!root["simulation"] || root["simulation"].IsMap())) {
+    root["simulation"]["seed"] = static_cast<long long>(*options.seed);
   }
   const std::string base_dir =
       std::filesystem::path(options.scenario_file).parent_path().string();
   sim::Scenario scenario =
       sim::ParseScenario(root, options.scenario_file, base_dir);
+  if (seed != nullptr) {
+    // ParseScenario checked it: an integer in [0, kMaxSeed].
+    const YAML::Node file_seed =
+        root.IsMap() && root["simulation"] && root["simulation"].IsMap()
+            ? root["simulation"]["seed"]
+            : YAML::Node();
+    *seed = options.seed ? *options.seed
+            : file_seed  ? file_seed.as<uint64_t>()
+                         : 0;
+  }
   if (options.perception == "gt") {
     scenario.perception.mode = sim::PerceptionOptions::Mode::kGroundTruth;
   } else if (options.perception == "sim") {
@@ -281,11 +301,47 @@ std::string JsonNumber(double x) {
   return buffer;
 }
 
+// `text` as a JSON string, quotes included.
+std::string JsonString(const std::string& text) {
+  std::string out = "\"";
+  for (const char c : text) {
+    if (c == '"' || c == '\\') {
+      out += '\\';
+      out += c;
+    } else if (static_cast<unsigned char>(c) < 0x20) {
+      char buffer[8];
+      std::snprintf(buffer, sizeof(buffer), "\\u%04x", c);
+      out += buffer;
+    } else {
+      out += c;
+    }
+  }
+  return out + "\"";
+}
+
 void WriteMetricsJson(const EpisodeResult& result, const std::string& path) {
   std::ofstream out(path);
   if (!out) throw InputError(path + ": cannot write file");
-  out << "{\n  \"planner\": \"" << result.planner << "\",\n  \"scenario\": \""
-      << result.scenario << "\",\n  \"seed\": " << result.seed;
+  out << "{\n  \"planner\": " << JsonString(result.planner)
+      << ",\n  \"scenario\": " << JsonString(result.scenario)
+      << ",\n  \"seed\": " << result.seed;
+  // The robot the planner drove: each limit with its unit and where it
+  // came from, and where the parameters and the scenario disagree.
+  out << ",\n  \"robot_limits\": {";
+  const std::vector<RobotLimit>& limits = result.limits.limits;
+  for (size_t i = 0; i < limits.size(); ++i) {
+    out << (i == 0 ? "" : ",") << "\n    " << JsonString(limits[i].key)
+        << ": {\"value\": " << JsonNumber(limits[i].value)
+        << ", \"unit\": " << JsonString(limits[i].unit)
+        << ", \"from\": " << JsonString(limits[i].from) << "}";
+  }
+  out << (limits.empty() ? "}" : "\n  }");
+  out << ",\n  \"robot_limit_disagreements\": [";
+  const std::vector<std::string>& notes = result.limits.disagreements;
+  for (size_t i = 0; i < notes.size(); ++i) {
+    out << (i == 0 ? "" : ",") << "\n    " << JsonString(notes[i]);
+  }
+  out << (notes.empty() ? "]" : "\n  ]");
   for (const auto& [name, value] : result.metrics) {
     out << ",\n  \"" << name << "\": " << JsonNumber(value);
   }
@@ -475,50 +531,109 @@ void CheckRouteFound(bool found, const Eigen::Vector2d& start,
 
 }  // namespace
 
-void CheckEpisodeInput(const EpisodeOptions& options) {
-  if (options.num_samples < 1 || options.num_samples > 1000) {
-    throw InputError("num_samples " + std::to_string(options.num_samples) +
-                     " out of range [1, 1000]");
+namespace {
+
+// The scenario's robot as the planner's, limit by limit unless the
+// parameters set it; the parameters' value stays, and the disagreement is
+// said, where they differ.  InputError for a scenario value that cannot be
+// a planner's limit.
+RobotLimits ApplyScenarioRobot(const sim::Scenario& scenario,
+                               const EpisodeOptions& options, TebConfig* teb) {
+  const sim::RobotOptions& robot = scenario.robot;
+  const std::string& file = options.scenario_file;
+  RobotLimits out;
+  auto number = [](double x) { return FormatOptionValue(x); };
+  // key: teb's; value: the planner's field; wanted: the scenario's value
+  // (unset: it has none); min, max: teb's range.
+  auto limit = [&](const char* key, double* value, const char* unit,
+                   const char* scenario_key, std::optional<double> wanted,
+                   double min, double max) {
+    RobotLimit l;
+    l.key = key;
+    l.unit = unit;
+    if (HasKeyAnywhere(options.params, key)) {
+      l.from = "params";
+      if (wanted && std::abs(*wanted - *value) > 1e-9) {
+        out.disagreements.push_back(
+            file + ": " + scenario_key + " is " + number(*wanted) + " " + unit +
+            ", " + options.params_source + " sets " + key + " " +
+            number(*value) + ": the planner plans with " + number(*value));
+      }
+    } else if (wanted) {
+      if (!(*wanted >= min && *wanted <= max)) {
+        throw InputError(file + ": key '" + scenario_key +
+                         "': " + number(*wanted) + " " + unit +
+                         " cannot be the planner's " + key + " (range " +
+                         FormatOptionRange(min, max) + "); set " + key +
+                         " in the parameters");
+      }
+      *value = *wanted;
+      l.from = scenario_key;
+    } else {
+      l.from = "default";
+    }
+    l.value = *value;
+    out.limits.push_back(l);
+  };
+  limit("max_vel_x", &teb->max_vel_x, "m/s", "robot.max_v", robot.max_v, 1e-3,
+        100.0);
+  // A robot that cannot reverse (min_v >= 0) gives no backward limit: teb
+  // needs one > 0, and the robot clamps the planner's backward commands.
+  const bool reverses = robot.min_v < 0.0;
+  limit("max_vel_x_backwards", &teb->max_vel_x_backwards, "m/s", "robot.min_v",
+        reverses ? std::optional<double>(-robot.min_v) : std::nullopt, 1e-3,
+        100.0);
+  if (!reverses) {
+    out.disagreements.push_back(
+        file + ": robot.min_v is " + number(robot.min_v) +
+        " m/s (the robot does not reverse): the planner keeps "
+        "max_vel_x_backwards " +
+        number(teb->max_vel_x_backwards) +
+        " m/s, and its backward commands are clamped");
   }
-  const sim::Scenario scenario = LoadEpisodeScenario(options);
-  PlannerParams params =
-      ReadPlannerParams(options.params, options.params_source);
-  params.threads = options.planner_threads;
-  CreatePlanner(options.planner, params);
-  OraclePredictor* oracle = nullptr;
-  MakePredictor(options.predictor, &oracle);
-  const sim::World& world = scenario.world;
-  const Eigen::Vector2d start(scenario.robot_start.x, scenario.robot_start.y);
-  CheckGoalInWorld(world, *scenario.goal, options.scenario_file);
-  bool found = false;
-  GlobalRoute(world, start, *scenario.goal, scenario.robot.radius, &found);
-  CheckRouteFound(found, start, *scenario.goal, scenario.robot.radius,
-                  options.scenario_file);
+  limit("max_vel_theta", &teb->max_vel_theta, "rad/s", "robot.max_omega",
+        robot.max_omega, 1e-3, 100.0);
+  limit("acc_lim_x", &teb->acc_lim_x, "m/s^2", "robot.max_acc", robot.max_acc,
+        1e-3, 1000.0);
+  limit("acc_lim_theta", &teb->acc_lim_theta, "rad/s^2", "robot.max_acc_omega",
+        robot.max_acc_omega, 1e-3, 1000.0);
+  // The footprint: a circle of the scenario's radius unless the parameters
+  // give a footprint_model (compared by its circumscribed radius).
+  RobotLimit footprint;
+  footprint.key = "footprint_radius";
+  footprint.unit = "m";
+  if (HasKeyAnywhere(options.params, "footprint_model")) {
+    footprint.from = "params";
+    const double radius = teb->footprint.CircumscribedRadius();
+    if (std::abs(radius - robot.radius) > 1e-9) {
+      out.disagreements.push_back(
+          file + ": robot.radius is " + number(robot.radius) + " m, " +
+          options.params_source +
+          " sets a footprint_model of circumscribed radius " + number(radius) +
+          " m: the planner plans with that footprint");
+    }
+  } else {
+    teb->footprint = RobotFootprint::Circular(robot.radius);
+    footprint.from = "robot.radius";
+  }
+  footprint.value = teb->footprint.CircumscribedRadius();
+  out.limits.push_back(footprint);
+  return out;
 }
 
-EpisodeResult RunEpisode(const EpisodeOptions& options) {
-  if (options.num_samples < 1 || options.num_samples > 1000) {
-    throw InputError("num_samples " + std::to_string(options.num_samples) +
-                     " out of range [1, 1000]");
-  }
-  if (options.planner_threads < 1 || options.planner_threads > 256) {
-    throw InputError("threads " + std::to_string(options.planner_threads) +
-                     " out of range [1, 256]");
-  }
-  // Everything that can be wrong with the input is checked before the
-  // episode starts.
-  sim::Scenario scenario = LoadEpisodeScenario(options);
+// The planner's parameters for an episode: the file's (with the program's
+// own terms, if any), the scenario's robot (ApplyScenarioRobot, into
+// *limits) and control period where the parameters leave them open.
+PlannerParams EpisodePlannerParams(const EpisodeOptions& options,
+                                   const sim::Scenario& scenario,
+                                   RobotLimits* limits) {
   PlannerParams params =
       options.terms != nullptr
           ? ReadPlannerParams(options.params, options.params_source,
                               *options.terms)
           : ReadPlannerParams(options.params, options.params_source);
   params.threads = options.planner_threads;
-  // The planner must know the robot it drives: the scenario's radius unless
-  // the parameters give a footprint.
-  if (!HasKeyAnywhere(options.params, "footprint_model")) {
-    params.teb.footprint = RobotFootprint::Circular(scenario.robot.radius);
-  }
+  *limits = ApplyScenarioRobot(scenario, options, &params.teb);
   // DWA's dynamic window spans one control period.
   const YAML::Node dwa_section = options.params && options.params.IsMap()
                                      ? options.params["dwa"]
@@ -536,17 +651,69 @@ EpisodeResult RunEpisode(const EpisodeOptions& options) {
                                     : params.sf.control_period) =
         scenario.simulation.control_period;
   }
+  return params;
+}
+
+}  // namespace
+
+std::string RobotLimits::ToString() const {
+  std::string text;
+  for (const RobotLimit& l : limits) {
+    text += (text.empty() ? "" : ", ") + l.key + " " +
+            FormatOptionValue(l.value) + " " + l.unit + " (" + l.from + ")";
+  }
+  return text;
+}
+
+RobotLimits CheckEpisodeInput(const EpisodeOptions& options) {
+  if (options.num_samples < 1 || options.num_samples > 1000) {
+    throw InputError("num_samples " + std::to_string(options.num_samples) +
+                     " out of range [1, 1000]");
+  }
+  const sim::Scenario scenario = LoadEpisodeScenario(options);
+  RobotLimits limits;
+  const PlannerParams params = EpisodePlannerParams(options, scenario, &limits);
+  CreatePlanner(options.planner, params);
+  OraclePredictor* oracle = nullptr;
+  MakePredictor(options.predictor, &oracle);
+  const sim::World& world = scenario.world;
+  const Eigen::Vector2d start(scenario.robot_start.x, scenario.robot_start.y);
+  CheckGoalInWorld(world, *scenario.goal, options.scenario_file);
+  bool found = false;
+  GlobalRoute(world, start, *scenario.goal, scenario.robot.radius, &found);
+  CheckRouteFound(found, start, *scenario.goal, scenario.robot.radius,
+                  options.scenario_file);
+  return limits;
+}
+
+EpisodeResult RunEpisode(const EpisodeOptions& options) {
+  if (options.num_samples < 1 || options.num_samples > 1000) {
+    throw InputError("num_samples " + std::to_string(options.num_samples) +
+                     " out of range [1, 1000]");
+  }
+  if (options.planner_threads < 1 || options.planner_threads > 256) {
+    throw InputError("threads " + std::to_string(options.planner_threads) +
+                     " out of range [1, 256]");
+  }
+  // Everything that can be wrong with the input is checked before the
+  // episode starts.
+  uint64_t seed = 0;
+  sim::Scenario scenario = LoadEpisodeScenario(options, &seed);
+  // The planner drives the scenario's robot (its limits and radius, unless
+  // the parameters set them).
+  EpisodeResult result;
+  const PlannerParams params =
+      EpisodePlannerParams(options, scenario, &result.limits);
   std::unique_ptr<LocalPlanner> planner =
       CreatePlanner(options.planner, params);
   OraclePredictor* oracle = nullptr;
   std::unique_ptr<Predictor> predictor =
       MakePredictor(options.predictor, &oracle);
 
-  EpisodeResult result;
   result.planner = options.planner;
   result.scenario =
       std::filesystem::path(options.scenario_file).stem().string();
-  result.seed = options.seed;
+  result.seed = seed;
   result.max_vel_x = params.teb.max_vel_x;
   result.max_vel_x_backwards = params.teb.max_vel_x_backwards;
   result.max_vel_theta = params.teb.max_vel_theta;
@@ -628,8 +795,8 @@ EpisodeResult RunEpisode(const EpisodeOptions& options) {
       }
       oracle->SetFutures(futures);
     }
-    const PredictorOutput forecast = predictor->Predict(
-        input, options.num_samples, MixSeed(options.seed, cycle));
+    const PredictorOutput forecast =
+        predictor->Predict(input, options.num_samples, MixSeed(seed, cycle));
     const double prediction_ms = Milliseconds(prediction_start);
 
     PlanRequest request;

@@ -7,6 +7,7 @@
 
 #include <cstdint>
 #include <map>
+#include <optional>
 #include <string>
 #include <utility>
 #include <vector>
@@ -21,8 +22,9 @@ struct EpisodeOptions {
   std::string scenario_file;    // sim scenario YAML (sim/README.md)
   std::string planner = "teb";  // PlannerNames()
   // Replaces the scenario's simulation.seed (population, behaviour and
-  // sensor seeds derive from it; explicit ones in the file still win).
-  uint64_t seed = 0;
+  // sensor seeds derive from it; explicit ones in the file still win);
+  // unset: the file's seed.
+  std::optional<uint64_t> seed;
   std::string perception = "gt";  // gt | sim
   // cv | linear | sgan | oracle | path to a Social GAN model file.
   std::string predictor = "cv";
@@ -68,6 +70,29 @@ struct CycleRecord {
   std::map<std::string, double> cost_per_edge_type;
 };
 
+// One of the robot's limits as the planner got it (teb's name and unit):
+// from the parameters when they set the key, else from the scenario's robot
+// block (RunEpisode).
+struct RobotLimit {
+  std::string key;  // max_vel_x, ..., footprint_radius
+  double value = 0.0;
+  std::string unit;  // m/s, rad/s, m/s^2, rad/s^2, m
+  // "params", "default" (neither sets it), or the scenario key it came
+  // from ("robot.max_v").
+  std::string from;
+};
+
+// The planner's robot for an episode: the limits in a fixed order
+// (max_vel_x, max_vel_x_backwards, max_vel_theta, acc_lim_x, acc_lim_theta,
+// footprint_radius) and one line for each place where the parameters and
+// the scenario's robot disagree.
+struct RobotLimits {
+  std::vector<RobotLimit> limits;
+  std::vector<std::string> disagreements;
+  // "max_vel_x 1 m/s (robot.max_v), ...".
+  std::string ToString() const;
+};
+
 struct EpisodeResult {
   // Metric name -> value, in a fixed order (the columns of runs.csv and the
   // keys of metrics.json; experiments/README.md lists them with units).
@@ -75,13 +100,14 @@ struct EpisodeResult {
   std::vector<std::pair<std::string, double>> metrics;
   double Metric(const std::string& name) const;  // CHECK-fails on unknown
   std::string planner, scenario;                 // scenario = file stem
-  uint64_t seed = 0;
+  uint64_t seed = 0;  // the seed it ran with: the options' or the file's
   // Every control cycle, in order (for checks such as "every command was
   // within the limits"); the planner's limits are the three fields below.
   std::vector<CycleRecord> cycles;
-  double max_vel_x = 0.0;  // the planner's limits, from the params
+  double max_vel_x = 0.0;  // the planner's limits (as in `limits`)
   double max_vel_x_backwards = 0.0;
   double max_vel_theta = 0.0;
+  RobotLimits limits;  // also in metrics.json
 };
 
 // Metrics that measure wall time (they differ between runs of the same
@@ -95,7 +121,8 @@ EpisodeResult RunEpisode(const EpisodeOptions& options);
 // Every check RunEpisode makes before its first cycle, without running it
 // (out_dir and render unused): parses the merged scenario and parameters,
 // makes the planner and the predictor, checks the goal and its route.
-void CheckEpisodeInput(const EpisodeOptions& options);
+// Returns the robot the planner would get.
+RobotLimits CheckEpisodeInput(const EpisodeOptions& options);
 
 }  // namespace mpteb
 

@@ -415,7 +415,7 @@ std::string GridHash(const std::vector<RunSpec>& runs) {
 }
 
 void ValidateGrid(const ExperimentSpec& spec, const std::vector<RunSpec>& runs,
-                  int planner_threads) {
+                  int planner_threads, std::vector<std::string>* robot) {
   // The base parameters alone, so that their errors name their own file.
   ReadPlannerParams(spec.params, spec.params_source);
   auto variant_source = [&](int v) {
@@ -428,6 +428,28 @@ void ValidateGrid(const ExperimentSpec& spec, const std::vector<RunSpec>& runs,
                       variant_source(v) + ".params");
   }
   std::set<std::string> cells_checked;
+  // Limits text -> the scenario/variant cells with them, in grid order.
+  std::vector<std::pair<std::string, std::vector<std::string>>> limit_lines;
+  std::vector<std::string> notes;
+  auto add_limits = [&](const RobotLimits& limits, const RunSpec& run) {
+    const std::string text = limits.ToString();
+    const std::string cell = run.scenario + "/" + run.variant;
+    auto it = std::find_if(limit_lines.begin(), limit_lines.end(),
+                           [&](const auto& l) { return l.first == text; });
+    if (it == limit_lines.end()) {
+      limit_lines.push_back({text, {}});
+      it = limit_lines.end() - 1;
+    }
+    if (std::find(it->second.begin(), it->second.end(), cell) ==
+        it->second.end()) {
+      it->second.push_back(cell);
+    }
+    for (const std::string& note : limits.disagreements) {
+      if (std::find(notes.begin(), notes.end(), note) == notes.end()) {
+        notes.push_back(note);
+      }
+    }
+  };
   for (const RunSpec& run : runs) {
     const std::string cell = run.CellKey() + "|" + run.config_hash;
     if (!cells_checked.insert(cell).second) continue;
@@ -447,18 +469,28 @@ void ValidateGrid(const ExperimentSpec& spec, const std::vector<RunSpec>& runs,
             : spec.params_source;
     // Without the variant's overrides first: the scenario file's own errors
     // name it.
-    CheckEpisodeInput(options);
+    RobotLimits limits = CheckEpisodeInput(options);
     if (run.scenario_overrides && !run.scenario_overrides.IsNull()) {
       options.scenario_overrides = YAML::Clone(run.scenario_overrides);
       try {
-        CheckEpisodeInput(options);
+        limits = CheckEpisodeInput(options);
       } catch (const InputError& e) {
         throw InputError(variant_source(run.variant_index) +
                          ".scenario (merged into " + run.scenario_file +
                          "): " + e.what());
       }
     }
+    add_limits(limits, run);
   }
+  if (robot == nullptr) return;
+  for (const auto& [text, cells] : limit_lines) {
+    std::string which = cells.front();
+    if (cells.size() > 1) {
+      which = std::to_string(cells.size()) + " cells: " + which + ", ...";
+    }
+    robot->push_back("robot limits (" + which + "): " + text);
+  }
+  for (const std::string& note : notes) robot->push_back("note: " + note);
 }
 
 void WriteGridIdentity(const GridIdentity& identity, const std::string& path) {

@@ -126,9 +126,14 @@ struct RunTable {
 // alone and with each variant's overrides, the planner and predictor are
 // made and the goal's route is checked (CheckEpisodeInput).  An InputError
 // names the experiment file and the variant, e.g. "exp.yaml: variants[2]
-// (no_priority).params: key 'mpteb.foo': unknown key ...".
+// (no_priority).params: key 'mpteb.foo': unknown key ...".  *robot
+// (optional) receives the robot the planners get, for the tool to print:
+// one line per distinct set of limits (RobotLimits::ToString, with the
+// scenario/variant cells it holds for), then each distinct disagreement
+// between a scenario's robot and the parameters, "note: ...".
 void ValidateGrid(const ExperimentSpec& spec, const std::vector<RunSpec>& runs,
-                  int planner_threads = 2);
+                  int planner_threads = 2,
+                  std::vector<std::string>* robot = nullptr);
 
 // FNV-1a over every run of the full grid (index, cell, config_hash, seed):
 // equal for shards of the same grid, different for another grid.

@@ -207,8 +207,13 @@ int RunExperimentCommand(const ExperimentOptions& options) {
   }
   if (options.slurm) return WriteSlurmScript(options, spec, grid.size());
 
-  // Every cell checked before the first episode.
-  ValidateGrid(spec, grid, options.threads);
+  // Every cell checked before the first episode; the robot the planners
+  // get, and where the scenarios and the parameters disagree on it.
+  std::vector<std::string> robot;
+  ValidateGrid(spec, grid, options.threads, &robot);
+  for (const std::string& line : robot) {
+    std::fprintf(stderr, "%s\n", line.c_str());
+  }
   GridIdentity identity;
   identity.name = spec.name;
   identity.grid_hash = GridHash(grid);

@@ -1,12 +1,16 @@
-// `mpteb run --scenario FILE.yaml --planner NAME --seed N --out DIR
+// `mpteb run --scenario FILE.yaml --planner NAME [--seed N] --out DIR
 //            [--perception gt|sim] [--predictor cv|linear|sgan|oracle|FILE]
 //            [--samples K] [--params FILE.yaml] [--render] [--bands]`: one
-// closed-loop episode (experiments/episode.h).  Prints a summary and every
-// metric; writes DIR/metrics.json, DIR/trajectory.csv, DIR/cycles.csv,
-// with --render DIR/episode.png and with --bands DIR/bands.csv.  Exit code 0
-// when the episode ran, whatever its outcome (the outcome is in the metrics).
+// closed-loop episode (experiments/episode.h).  Prints the robot the
+// planner drives (its limits: the scenario's robot unless the parameters
+// set them; on stderr where the two disagree), a summary and every metric;
+// writes DIR/metrics.json, DIR/trajectory.csv, DIR/cycles.csv, with
+// --render DIR/episode.png and with --bands DIR/bands.csv.  Without --seed
+// the scenario file's simulation.seed.  Exit code 0 when the episode ran,
+// whatever its outcome (the outcome is in the metrics).
 
 #include <cmath>
+#include <cstdint>
 #include <cstdio>
 #include <memory>
 #include <string>
@@ -23,6 +27,8 @@ namespace {
 struct RunOptions {
   EpisodeOptions episode;
   std::string params_file;
+  uint64_t seed = 0;  // with seed_given
+  bool seed_given = false;
 };
 
 int RunRun(RunOptions options) {
@@ -30,6 +36,7 @@ int RunRun(RunOptions options) {
     options.episode.params = LoadYamlFileWithIncludes(options.params_file);
     options.episode.params_source = options.params_file;
   }
+  if (options.seed_given) options.episode.seed = options.seed;
   const EpisodeResult result = RunEpisode(options.episode);
   const auto& o = options.episode;
   const char* outcome = result.Metric("success") > 0.0      ? "success"
@@ -42,6 +49,10 @@ int RunRun(RunOptions options) {
       result.scenario.c_str(), result.planner.c_str(),
       static_cast<unsigned long long>(result.seed), o.perception.c_str(),
       o.predictor.c_str());
+  std::printf("robot limits: %s\n", result.limits.ToString().c_str());
+  for (const std::string& note : result.limits.disagreements) {
+    std::fprintf(stderr, "note: %s\n", note.c_str());
+  }
   std::printf(
       "outcome: %s after %.2f s, path %.2f m, min H-R distance "
       "%.3f m centre / %.3f m surface, planning %.2f ms mean\n",
@@ -74,8 +85,10 @@ void AddRunCommand(CLI::App& app, CommandAction* selected) {
       ->required();
   sub->add_option("--planner", e.planner, "Planner")
       ->check(CLI::IsMember(PlannerNames()));
-  sub->add_option("--seed", e.seed, "Seed (replaces simulation.seed)")
-      ->check(CLI::Range(0ull, 2147483647ull));
+  CLI::Option* seed =
+      sub->add_option("--seed", options->seed,
+                      "Seed (replaces simulation.seed; default: the file's)")
+          ->check(CLI::Range(0ull, 2147483647ull));
   sub->add_option("--out", e.out_dir,
                   "Output directory (metrics.json, trajectory.csv, "
                   "episode.png)")
@@ -95,7 +108,8 @@ void AddRunCommand(CLI::App& app, CommandAction* selected) {
   sub->add_flag("--render", e.render, "Also write episode.png");
   sub->add_flag("--bands", e.write_bands,
                 "Also write bands.csv (every cycle's plan and predictions)");
-  sub->callback([options, selected] {
+  sub->callback([options, selected, seed] {
+    options->seed_given = seed->count() > 0;
     *selected = [options] { return RunRun(*options); };
   });
 }

@@ -3,6 +3,7 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <array>
 #include <cstdio>
 #include <string>
@@ -192,6 +193,39 @@ TEST(MptebTool, RunWritesMetricsAndExitsZero) {
   ASSERT_NE(fgets(header, sizeof(header), csv), nullptr);
   fclose(csv);
   EXPECT_STREQ(header, "t,x,y,theta,v,omega\n");
+}
+
+// The new user: reverse_direction with MP-TEB and no parameters
+// plans with the scenario's robot (1 m/s, 0.5 rad/s), not teb's 0.4 m/s
+// and 0.3 rad/s, prints it, and without --seed runs the file's seed.
+TEST(MptebTool, RunWithoutParamsDrivesTheScenariosRobot) {
+  const std::string out =
+      ::testing::TempDir() + "/mpteb_run_robot_" + std::to_string(getpid());
+  const ToolRun run =
+      RunTool("run --scenario " + std::string(MPTEB_SOURCE_DIR) +
+              "/experiments/scenarios/reverse_direction.yaml "
+              "--planner mpteb --out " +
+              out);
+  ASSERT_EQ(run.exit_code, 0) << run.err;
+  EXPECT_THAT(run.out, HasSubstr("seed 1,"));  // the file's
+  EXPECT_THAT(run.out,
+              HasSubstr("robot limits: max_vel_x 1 m/s (robot.max_v), "
+                        "max_vel_x_backwards 0.2 m/s (robot.min_v), "
+                        "max_vel_theta 0.5 rad/s (robot.max_omega), "));
+  EXPECT_EQ(run.err, "");  // nothing disagrees
+  FILE* csv = fopen((out + "/trajectory.csv").c_str(), "r");
+  ASSERT_NE(csv, nullptr);
+  char line[4096];
+  ASSERT_NE(fgets(line, sizeof(line), csv), nullptr);  // t,x,y,theta,v,...
+  double top = 0.0;
+  while (fgets(line, sizeof(line), csv) != nullptr) {
+    double t, x, y, theta, v;
+    if (sscanf(line, "%lf,%lf,%lf,%lf,%lf", &t, &x, &y, &theta, &v) == 5) {
+      top = std::max(top, v);
+    }
+  }
+  fclose(csv);
+  EXPECT_GT(top, 0.6);
 }
 
 TEST(MptebTool, RunWrongArgumentsAreExitCodeTwo) {

@@ -455,6 +455,137 @@ TEST(Episode, TheOraclesFutureOfAReplayedPersonIsTheRecording) {
   EXPECT_GT(compared, 100);
 }
 
+// The limit `key` of `r`'s robot; fails the test when it has none.
+RobotLimit LimitOf(const EpisodeResult& r, const std::string& key) {
+  for (const RobotLimit& l : r.limits.limits) {
+    if (l.key == key) return l;
+  }
+  ADD_FAILURE() << "no limit " << key;
+  return RobotLimit();
+}
+
+// With no parameters the planner drives the scenario's robot: its limits
+// and radius, all from the robot block, and commands beyond teb's default
+// 0.4 m/s.
+TEST(Episode, ThePlannerDrivesTheScenariosRobot) {
+  for (const std::string planner : {"teb", "dwa"}) {
+    SCOPED_TRACE(planner);
+    EpisodeOptions o = Options("empty_world.yaml", planner);
+    o.scenario_overrides = YAML::Load(
+        "{robot: {max_v: 0.7, min_v: -0.1, max_omega: 0.4, "
+        "max_acc: 0.8, max_acc_omega: 0.9, radius: 0.25}}");
+    const EpisodeResult r = RunEpisode(o);
+    EXPECT_EQ(r.Metric("success"), 1.0);
+    EXPECT_TRUE(r.limits.disagreements.empty())
+        << r.limits.disagreements.front();
+    const std::vector<std::pair<std::string, double>> want = {
+        {"max_vel_x", 0.7},     {"max_vel_x_backwards", 0.1},
+        {"max_vel_theta", 0.4}, {"acc_lim_x", 0.8},
+        {"acc_lim_theta", 0.9}, {"footprint_radius", 0.25}};
+    ASSERT_EQ(r.limits.limits.size(), want.size());
+    for (size_t i = 0; i < want.size(); ++i) {
+      EXPECT_EQ(r.limits.limits[i].key, want[i].first);
+      EXPECT_DOUBLE_EQ(r.limits.limits[i].value, want[i].second)
+          << want[i].first;
+      EXPECT_EQ(r.limits.limits[i].from.compare(0, 6, "robot."), 0)
+          << want[i].first << ": " << r.limits.limits[i].from;
+    }
+    EXPECT_EQ(LimitOf(r, "max_vel_x").from, "robot.max_v");
+    EXPECT_EQ(LimitOf(r, "max_vel_x_backwards").from, "robot.min_v");
+    EXPECT_DOUBLE_EQ(r.max_vel_x, 0.7);
+    ExpectCommandsWithinLimits(r);
+    double top = 0.0;
+    for (const CycleRecord& c : r.cycles) top = std::max(top, c.cmd_v);
+    EXPECT_GT(top, 0.5);
+    // CheckEpisodeInput (the grid check) gives the planner the same robot.
+    EXPECT_EQ(CheckEpisodeInput(o).ToString(), r.limits.ToString());
+  }
+}
+
+// A limit the parameters set stays theirs (flat, or under
+// TebLocalPlannerROS in teb's ROS form), and the episode says where it differs
+// from the scenario's robot; so for a robot that cannot reverse.
+TEST(Episode, ParametersThatSetALimitKeepItAndSayWhereItDisagrees) {
+  EpisodeOptions o = Options("empty_world.yaml", "teb");
+  o.params = YAML::Load(
+      "{max_vel_x: 0.4, acc_lim_theta: 0.5, "
+      "footprint_model: {type: circular, radius: 0.3}}");
+  o.params_source = "slow.yaml";
+  const EpisodeResult r = RunEpisode(o);
+  EXPECT_DOUBLE_EQ(LimitOf(r, "max_vel_x").value, 0.4);
+  EXPECT_EQ(LimitOf(r, "max_vel_x").from, "params");
+  EXPECT_EQ(LimitOf(r, "acc_lim_theta").from, "params");
+  EXPECT_DOUBLE_EQ(LimitOf(r, "footprint_radius").value, 0.3);
+  EXPECT_EQ(LimitOf(r, "max_vel_theta").from, "robot.max_omega");
+  // empty_world's robot: the defaults (1 m/s, 0.5 rad/s^2, r 0.2 m, no
+  // reversing); acc_lim_theta agrees.
+  EXPECT_EQ(LimitOf(r, "max_vel_x_backwards").from, "default");
+  ASSERT_EQ(r.limits.disagreements.size(), 3u)
+      << ::testing::PrintToString(r.limits.disagreements);
+  EXPECT_THAT(r.limits.disagreements[0],
+              HasSubstr("empty_world.yaml: robot.max_v is 1 m/s, slow.yaml "
+                        "sets max_vel_x 0.4: the planner plans with 0.4"));
+  EXPECT_THAT(r.limits.disagreements[1],
+              HasSubstr("robot.min_v is 0 m/s (the robot does not reverse)"));
+  EXPECT_THAT(r.limits.disagreements[2],
+              HasSubstr("robot.radius is 0.2 m, slow.yaml sets a "
+                        "footprint_model of circumscribed radius 0.3 m"));
+  for (const CycleRecord& c : r.cycles) EXPECT_LE(c.cmd_v, 0.4 + 1e-9);
+  // teb's ROS form: the keys under TebLocalPlannerROS.
+  o.params = YAML::Load("{TebLocalPlannerROS: {max_vel_x: 0.3}}");
+  const EpisodeResult ros = RunEpisode(o);
+  EXPECT_DOUBLE_EQ(LimitOf(ros, "max_vel_x").value, 0.3);
+  EXPECT_EQ(LimitOf(ros, "max_vel_x").from, "params");
+  EXPECT_EQ(LimitOf(ros, "footprint_radius").from, "robot.radius");
+  EXPECT_DOUBLE_EQ(LimitOf(ros, "footprint_radius").value, 0.2);
+}
+
+TEST(Episode, AScenarioLimitNoPlannerCanTakeIsAnInputError) {
+  EpisodeOptions o = Options("empty_world.yaml", "teb");
+  o.scenario_overrides = YAML::Load("{robot: {max_v: 0}}");
+  EXPECT_THAT(ErrorOf(o),
+              HasSubstr("empty_world.yaml: key 'robot.max_v': 0 m/s cannot be "
+                        "the planner's max_vel_x (range [0.001, 100]); set "
+                        "max_vel_x in the parameters"));
+  // Which the parameters may do.
+  o.params = YAML::Load("{max_vel_x: 0.3}");
+  EXPECT_EQ(ErrorOf(o), "");
+}
+
+// Without a seed the episode runs with the scenario file's
+// simulation.seed, and says so.
+TEST(Episode, WithoutASeedTheFilesSeed) {
+  EpisodeOptions unset = Options("crowd.yaml", "dwa");
+  unset.seed.reset();
+  const EpisodeResult a = RunEpisode(unset);
+  EXPECT_EQ(a.seed, 1u);  // crowd.yaml's simulation.seed
+  const EpisodeResult b = RunEpisode(Options("crowd.yaml", "dwa", 1));
+  EXPECT_EQ(NonTiming(a), NonTiming(b));
+  const EpisodeResult c = RunEpisode(Options("crowd.yaml", "dwa", 2));
+  EXPECT_EQ(c.seed, 2u);
+  EXPECT_NE(NonTiming(a), NonTiming(c));
+}
+
+TEST(Episode, MetricsJsonHoldsTheRobotsLimits) {
+  EpisodeOptions o = Options("empty_world.yaml", "teb");
+  o.params = YAML::Load("{max_vel_x: 0.4}");
+  o.out_dir = ::testing::TempDir() + "/episode_test_limits";
+  RunEpisode(o);
+  std::ifstream json(o.out_dir + "/metrics.json");
+  ASSERT_TRUE(json.good());
+  std::stringstream text;
+  text << json.rdbuf();
+  EXPECT_THAT(text.str(),
+              HasSubstr("\"max_vel_x\": {\"value\": 0.4, \"unit\": \"m/s\", "
+                        "\"from\": \"params\"}"));
+  EXPECT_THAT(text.str(),
+              HasSubstr("\"max_vel_theta\": {\"value\": 0.5, \"unit\": "
+                        "\"rad/s\", \"from\": \"robot.max_omega\"}"));
+  EXPECT_THAT(text.str(),
+              HasSubstr("\"robot_limit_disagreements\": [\n    \""));
+  EXPECT_THAT(text.str(), HasSubstr("robot.max_v is 1 m/s"));
+}
+
 TEST(Episode, BadInputIsAnInputError) {
   EXPECT_THAT(ErrorOf(Options("empty_world.yaml", "nosuch")),
               HasSubstr("unknown planner 'nosuch'"));

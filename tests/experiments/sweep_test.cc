@@ -186,6 +186,40 @@ TEST(Sweep, MergedSummaryEqualsTheUnshardedOneByteForByte) {
   fs::remove_all(dir);
 }
 
+// The grid check tells the tool the robot the planners get: one line per
+// distinct set of limits with the cells it holds for, then each
+// disagreement between a scenario's robot and the parameters once.
+TEST(Sweep, ValidateGridSaysWhichRobotThePlannersDrive) {
+  const ExperimentSpec spec = SmallGrid(
+      "  - {name: slow, params: {max_vel_x: 0.4}}\n"
+      "  - {name: slower, params: {max_vel_x: 0.3}}\n");
+  std::vector<std::string> robot;
+  ValidateGrid(spec, ExpandGrid(spec), 2, &robot);
+  ASSERT_EQ(robot.size(), 6u) << ::testing::PrintToString(robot);
+  EXPECT_EQ(robot[0].rfind("robot limits (empty_world/short): max_vel_x 1 "
+                           "m/s (robot.max_v), ",
+                           0),
+            0u)
+      << robot[0];
+  EXPECT_EQ(robot[1].rfind("robot limits (empty_world/slow): max_vel_x 0.4 "
+                           "m/s (params), ",
+                           0),
+            0u)
+      << robot[1];
+  EXPECT_EQ(robot[2].rfind("robot limits (empty_world/slower): max_vel_x "
+                           "0.3 m/s (params), ",
+                           0),
+            0u)
+      << robot[2];
+  // empty_world's robot does not reverse; the slow variants disagree with
+  // its 1 m/s (dwa and teb share the note).
+  EXPECT_NE(robot[3].find("note: "), std::string::npos) << robot[3];
+  EXPECT_NE(robot[3].find("robot.min_v is 0 m/s"), std::string::npos)
+      << robot[3];
+  EXPECT_NE(robot[4].find("sets max_vel_x 0.4"), std::string::npos) << robot[4];
+  EXPECT_NE(robot[5].find("sets max_vel_x 0.3"), std::string::npos) << robot[5];
+}
+
 TEST(Sweep, ValidateGridNamesTheExperimentFileAndTheVariant) {
   const ExperimentSpec good = SmallGrid();
   EXPECT_EQ(ErrorOf([&] { ValidateGrid(good, ExpandGrid(good)); }), "no error");
