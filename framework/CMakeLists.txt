@@ -1,5 +1,6 @@
 mpteb_add_library(framework
   SOURCES
+    band_cholesky.cc
     edge.cc
     edge_config.cc
     edge_registry.cc
@@ -15,6 +16,8 @@ mpteb_add_library(framework
     yaml_include.cc
     yaml_util.cc
   HEADERS
+    band_cholesky.h
+    band_structure_cache.h
     edge.h
     edge_config.h
     edge_registry.h

@@ -1,5 +1,7 @@
 mpteb_add_test(framework_test
   SOURCES
+    band_cholesky_test.cc
+    band_structure_cache_test.cc
     edge_config_test.cc
     edge_evaluate_test.cc
     edge_registry_test.cc
@@ -13,4 +15,4 @@ mpteb_add_test(framework_test
     sparse_lm_test.cc
     vertex_test.cc
     yaml_util_test.cc
-  DEPS mpteb::edge_test_kit mpteb::experiments_lib mpteb::edges mpteb::vertices mpteb::framework)
+  DEPS mpteb::edge_test_kit mpteb::edges mpteb::vertices mpteb::framework)
