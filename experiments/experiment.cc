@@ -16,6 +16,7 @@
 
 #include "experiments/episode.h"
 #include "framework/input_error.h"
+#include "framework/yaml_include.h"
 #include "framework/yaml_util.h"
 #include "glog/logging.h"
 #include "planners/planner_factory.h"
@@ -54,12 +55,14 @@ YAML::Node ReadParams(const YamlMap& map, const std::string& key,
   *source = map.source() + ": " + map.KeyPath(key);
   if (!map.Has(key)) return YAML::Node();
   const YAML::Node node = map.node()[key];
-  if (node.IsMap()) return YAML::Clone(node);
+  if (node.IsMap()) {
+    return ResolveYamlIncludes(YAML::Clone(node), base, map.source());
+  }
   if (node.IsScalar()) {
     fs::path file = node.as<std::string>();
     if (file.is_relative()) file = fs::path(base) / file;
     *source = file.lexically_normal().string();
-    return LoadYamlFile(file.string());
+    return LoadYamlFileWithIncludes(file.string());
   }
   map.Fail(key, "expected a map of planner parameters or a file name");
 }
@@ -412,7 +415,7 @@ std::string GridHash(const std::vector<RunSpec>& runs) {
 }
 
 void ValidateGrid(const ExperimentSpec& spec, const std::vector<RunSpec>& runs,
-                  int planner_threads) {
+                  int planner_threads, std::vector<std::string>* robot) {
   // The base parameters alone, so that their errors name their own file.
   ReadPlannerParams(spec.params, spec.params_source);
   auto variant_source = [&](int v) {
@@ -425,6 +428,28 @@ void ValidateGrid(const ExperimentSpec& spec, const std::vector<RunSpec>& runs,
                       variant_source(v) + ".params");
   }
   std::set<std::string> cells_checked;
+  // Limits text -> the scenario/variant cells with them, in grid order.
+  std::vector<std::pair<std::string, std::vector<std::string>>> limit_lines;
+  std::vector<std::string> notes;
+  auto add_limits = [&](const RobotLimits& limits, const RunSpec& run) {
+    const std::string text = limits.ToString();
+    const std::string cell = run.scenario + "/" + run.variant;
+    auto it = std::find_if(limit_lines.begin(), limit_lines.end(),
+                           [&](const auto& l) { return l.first == text; });
+    if (it == limit_lines.end()) {
+      limit_lines.push_back({text, {}});
+      it = limit_lines.end() - 1;
+    }
+    if (std::find(it->second.begin(), it->second.end(), cell) ==
+        it->second.end()) {
+      it->second.push_back(cell);
+    }
+    for (const std::string& note : limits.disagreements) {
+      if (std::find(notes.begin(), notes.end(), note) == notes.end()) {
+        notes.push_back(note);
+      }
+    }
+  };
   for (const RunSpec& run : runs) {
     const std::string cell = run.CellKey() + "|" + run.config_hash;
     if (!cells_checked.insert(cell).second) continue;
@@ -444,18 +469,28 @@ void ValidateGrid(const ExperimentSpec& spec, const std::vector<RunSpec>& runs,
             : spec.params_source;
     // Without the variant's overrides first: the scenario file's own errors
     // name it.
-    CheckEpisodeInput(options);
+    RobotLimits limits = CheckEpisodeInput(options);
     if (run.scenario_overrides && !run.scenario_overrides.IsNull()) {
       options.scenario_overrides = YAML::Clone(run.scenario_overrides);
       try {
-        CheckEpisodeInput(options);
+        limits = CheckEpisodeInput(options);
       } catch (const InputError& e) {
         throw InputError(variant_source(run.variant_index) +
                          ".scenario (merged into " + run.scenario_file +
                          "): " + e.what());
       }
     }
+    add_limits(limits, run);
   }
+  if (robot == nullptr) return;
+  for (const auto& [text, cells] : limit_lines) {
+    std::string which = cells.front();
+    if (cells.size() > 1) {
+      which = std::to_string(cells.size()) + " cells: " + which + ", ...";
+    }
+    robot->push_back("robot limits (" + which + "): " + text);
+  }
+  for (const std::string& note : notes) robot->push_back("note: " + note);
 }
 
 void WriteGridIdentity(const GridIdentity& identity, const std::string& path) {

@@ -32,7 +32,6 @@ mpteb_add_library(planners
     mpteb_planner.cc
     planner.cc
     planner_factory.cc
-    polyline.cc
     stop_reason.cc
     task_arena_pool.cc
     teb_band_optimizer.cc
@@ -55,7 +54,6 @@ mpteb_add_library(planners
     mpteb_planner.h
     planner.h
     planner_factory.h
-    polyline.h
     stop_reason.h
     task_arena_pool.h
     teb_band_optimizer.h
@@ -64,6 +62,7 @@ mpteb_add_library(planners
     timed_elastic_band.h
     visibility_graph.h
   PUBLIC_DEPS
+    mpteb::terms
     mpteb::edges
     mpteb::vertices
     mpteb::agents
