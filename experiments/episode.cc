@@ -686,239 +686,313 @@ RobotLimits CheckEpisodeInput(const EpisodeOptions& options) {
   return limits;
 }
 
-EpisodeResult RunEpisode(const EpisodeOptions& options) {
-  if (options.num_samples < 1 || options.num_samples > 1000) {
-    throw InputError("num_samples " + std::to_string(options.num_samples) +
-                     " out of range [1, 1000]");
+namespace {
+
+// One closed-loop episode, as RunEpisode takes its steps: Load (everything
+// that can be wrong with the input is checked before the first cycle), the
+// loop (one Cycle() per control period: perceive, predict, plan, record,
+// step), the metrics, the output files.
+class Episode {
+ public:
+  explicit Episode(const EpisodeOptions& options) : options_(options) {
+    Load();
   }
-  if (options.planner_threads < 1 || options.planner_threads > 256) {
-    throw InputError("threads " + std::to_string(options.planner_threads) +
-                     " out of range [1, 256]");
+
+  void Loop() {
+    while (!sim_->done()) Cycle();
   }
-  // Everything that can be wrong with the input is checked before the
-  // episode starts.
-  uint64_t seed = 0;
-  sim::Scenario scenario = LoadEpisodeScenario(options, &seed);
-  // The planner drives the scenario's robot (its limits and radius, unless
-  // the parameters set them).
-  EpisodeResult result;
-  const PlannerParams params =
-      EpisodePlannerParams(options, scenario, &result.limits);
-  std::unique_ptr<LocalPlanner> planner =
-      CreatePlanner(options.planner, params);
-  OraclePredictor* oracle = nullptr;
-  std::unique_ptr<Predictor> predictor =
-      MakePredictor(options.predictor, &oracle);
 
-  result.planner = options.planner;
-  result.scenario =
-      std::filesystem::path(options.scenario_file).stem().string();
-  result.seed = seed;
-  result.max_vel_x = params.teb.max_vel_x;
-  result.max_vel_x_backwards = params.teb.max_vel_x_backwards;
-  result.max_vel_theta = params.teb.max_vel_theta;
+  void ComputeMetrics();
+  void WriteOutput() const;
 
-  const Eigen::Vector2d goal = *scenario.goal;
-  const Eigen::Vector2d start(scenario.robot_start.x, scenario.robot_start.y);
-  // The scenario's goal has no yaw: arrive facing along start -> goal.
-  const double goal_theta =
-      (goal - start).norm() > 1e-9
-          ? std::atan2(goal.y() - start.y(), goal.x() - start.x())
-          : scenario.robot_start.theta;
-  const double sensor_range = scenario.lidar.range_max;
-  const double history_period = scenario.perception.tracker.history_period;
-  const double person_radius = scenario.perception.lidar.person_radius;
-  const bool ground_truth =
-      scenario.perception.mode == sim::PerceptionOptions::Mode::kGroundTruth;
+  EpisodeResult TakeResult() { return std::move(result_); }
 
-  sim::Simulator sim(std::move(scenario));
-  planner->Reset();
-  CrowdOracle crowd_oracle(&sim);
-  std::map<int, double> true_radius;
-  for (const sim::Person& p : sim.people()) true_radius[p.id] = p.radius;
+ private:
+  void Load();
+  void Cycle();
+  PredictorOutput Predict(const std::vector<sim::Track>& tracks);
+  PlanRequest Request(const sim::RobotState& robot,
+                      const std::vector<sim::Track>& tracks,
+                      const PredictorOutput& forecast, double now);
+  void WriteBands(const PlanRequest& request, const PlanResult& plan,
+                  double now);
+  void KeepShown(const PlanRequest& request, const PlanResult& plan,
+                 const sim::RobotState& robot);
+  void CountFreezing(const sim::RobotState& robot, const PlanResult& plan);
+
+  const EpisodeOptions& options_;
+  EpisodeResult result_;
+  uint64_t seed_ = 0;
+  // The planner's parameters, which must outlive it.
+  PlannerParams params_;
+  std::unique_ptr<LocalPlanner> planner_;
+  OraclePredictor* oracle_ = nullptr;  // owned by predictor_
+  std::unique_ptr<Predictor> predictor_;
+
+  Eigen::Vector2d goal_ = Eigen::Vector2d::Zero();
+  double goal_theta_ = 0.0;
+  double sensor_range_ = 0.0;
+  double history_period_ = 0.0;
+  double person_radius_ = 0.0;
+  bool ground_truth_ = true;
+
+  std::unique_ptr<sim::Simulator> sim_;
+  std::unique_ptr<CrowdOracle> crowd_oracle_;
+  std::map<int, double> true_radius_;
+  std::vector<Eigen::Vector2d> route_;
+  size_t route_next_ = 0;
 
   // What episode.png shows dashed: the plan and predictions of the cycle of
   // closest approach to anyone (the last cycle without people).
-  std::vector<sim::PredictedPath> shown;
-  double closest = std::numeric_limits<double>::infinity();
-
-  CheckGoalInWorld(sim.world(), goal, options.scenario_file);
-  bool route_found = false;
-  const std::vector<Eigen::Vector2d> route = GlobalRoute(
-      sim.world(), start, goal, sim.scenario().robot.radius, &route_found);
-  CheckRouteFound(route_found, start, goal, sim.scenario().robot.radius,
-                  options.scenario_file);
-  size_t route_next = 0;
-
+  std::vector<sim::PredictedPath> shown_;
+  double closest_ = std::numeric_limits<double>::infinity();
   // bands.csv, kept in memory until the output directory is written.
-  std::unique_ptr<std::ostringstream> bands;
-  if (options.write_bands && !options.out_dir.empty()) {
-    bands = std::make_unique<std::ostringstream>();
-    bands->precision(6);
-    *bands << "cycle_t,kind,id,sample,t,x,y,theta,v,omega\n";
+  std::unique_ptr<std::ostringstream> bands_;
+
+  int cycle_ = 0;
+  double freezing_ = 0.0;  // s
+};
+
+void Episode::Load() {
+  if (options_.num_samples < 1 || options_.num_samples > 1000) {
+    throw InputError("num_samples " + std::to_string(options_.num_samples) +
+                     " out of range [1, 1000]");
   }
+  if (options_.planner_threads < 1 || options_.planner_threads > 256) {
+    throw InputError("threads " + std::to_string(options_.planner_threads) +
+                     " out of range [1, 256]");
+  }
+  sim::Scenario scenario = LoadEpisodeScenario(options_, &seed_);
+  // The planner drives the scenario's robot (its limits and radius, unless
+  // the parameters set them).
+  params_ = EpisodePlannerParams(options_, scenario, &result_.limits);
+  planner_ = CreatePlanner(options_.planner, params_);
+  predictor_ = MakePredictor(options_.predictor, &oracle_);
 
-  int cycle = 0;
-  double freezing = 0.0;  // s
-  while (!sim.done()) {
-    const double now = sim.time();
-    const sim::RobotState robot = sim.robot();
-    const std::vector<sim::Track>& tracks = sim.tracks();
+  result_.planner = options_.planner;
+  result_.scenario =
+      std::filesystem::path(options_.scenario_file).stem().string();
+  result_.seed = seed_;
+  result_.max_vel_x = params_.teb.max_vel_x;
+  result_.max_vel_x_backwards = params_.teb.max_vel_x_backwards;
+  result_.max_vel_theta = params_.teb.max_vel_theta;
 
-    PredictorInput input;
+  goal_ = *scenario.goal;
+  const Eigen::Vector2d start(scenario.robot_start.x, scenario.robot_start.y);
+  // The scenario's goal has no yaw: arrive facing along start -> goal.
+  goal_theta_ = (goal_ - start).norm() > 1e-9
+                    ? std::atan2(goal_.y() - start.y(), goal_.x() - start.x())
+                    : scenario.robot_start.theta;
+  sensor_range_ = scenario.lidar.range_max;
+  history_period_ = scenario.perception.tracker.history_period;
+  person_radius_ = scenario.perception.lidar.person_radius;
+  ground_truth_ =
+      scenario.perception.mode == sim::PerceptionOptions::Mode::kGroundTruth;
+
+  sim_ = std::make_unique<sim::Simulator>(std::move(scenario));
+  planner_->Reset();
+  crowd_oracle_ = std::make_unique<CrowdOracle>(sim_.get());
+  for (const sim::Person& p : sim_->people()) true_radius_[p.id] = p.radius;
+
+  CheckGoalInWorld(sim_->world(), goal_, options_.scenario_file);
+  bool route_found = false;
+  route_ = GlobalRoute(sim_->world(), start, goal_,
+                       sim_->scenario().robot.radius, &route_found);
+  CheckRouteFound(route_found, start, goal_, sim_->scenario().robot.radius,
+                  options_.scenario_file);
+
+  if (options_.write_bands && !options_.out_dir.empty()) {
+    bands_ = std::make_unique<std::ostringstream>();
+    bands_->precision(6);
+    *bands_ << "cycle_t,kind,id,sample,t,x,y,theta,v,omega\n";
+  }
+}
+
+// The tracks' histories (and the robot's own) forecast by the predictor;
+// the oracle is first given the true futures of the people behind the
+// tracks.
+PredictorOutput Episode::Predict(const std::vector<sim::Track>& tracks) {
+  PredictorInput input;
+  for (const sim::Track& t : tracks) {
+    input.people.push_back(TrackHistory(t, history_period_));
+  }
+  input.robot = RobotHistory(sim_->log(), sim_->scenario().simulation.dt);
+  if (oracle_ != nullptr) {
+    const std::map<int, std::vector<Eigen::Vector2d>> truth =
+        crowd_oracle_->Futures();
+    std::map<int, std::vector<Eigen::Vector2d>> futures;
     for (const sim::Track& t : tracks) {
-      input.people.push_back(TrackHistory(t, history_period));
-    }
-    input.robot = RobotHistory(sim.log(), sim.scenario().simulation.dt);
-    const auto prediction_start = Clock::now();
-    if (oracle != nullptr) {
-      const std::map<int, std::vector<Eigen::Vector2d>> truth =
-          crowd_oracle.Futures();
-      std::map<int, std::vector<Eigen::Vector2d>> futures;
-      for (const sim::Track& t : tracks) {
-        int person = t.id;
-        if (!ground_truth) {
-          // Simulated perception: the nearest true person.
-          person = -1;
-          double best = kOracleMatchDistance;
-          for (const sim::Person& p : sim.people()) {
-            if (!p.active) continue;
-            const double d = (p.position - t.position).norm();
-            if (d < best) {
-              best = d;
-              person = p.id;
-            }
-          }
-        }
-        const auto it = truth.find(person);
-        if (it != truth.end()) futures[t.id] = it->second;
-      }
-      oracle->SetFutures(futures);
-    }
-    const PredictorOutput forecast =
-        predictor->Predict(input, options.num_samples, MixSeed(seed, cycle));
-    const double prediction_ms = Milliseconds(prediction_start);
-
-    PlanRequest request;
-    request.start = {robot.x, robot.y, robot.theta};
-    request.start_v = robot.v;
-    request.start_omega = robot.omega;
-    request.goal = {goal.x(), goal.y(), goal_theta};
-    request.global_plan = RemainingRoute(route, request.start, &route_next);
-    request.global_plan.back() = request.goal;
-    for (const Obstacle& o : sim.world().obstacles()) {
-      if (o.Distance(robot.position()) <= sensor_range) {
-        request.obstacles.push_back(o);
-      }
-    }
-    for (size_t i = 0; i < tracks.size(); ++i) {
-      const sim::Track& t = tracks[i];
-      const auto r = true_radius.find(t.id);
-      const double radius =
-          ground_truth && r != true_radius.end() ? r->second : person_radius;
-      request.people.push_back(ToPredictedPerson(
-          forecast.people[i], t.id, t.position, t.velocity, radius, now));
-    }
-    if (forecast.robot) {
-      request.robot_prediction =
-          ToPredictedPerson(*forecast.robot, kRobotAgentId, robot.position(),
-                            robot.velocity(), sim.scenario().robot.radius, now);
-    }
-
-    const auto planning_start = Clock::now();
-    const PlanResult plan = planner->Plan(request);
-    const double planning_ms = Milliseconds(planning_start);
-    CHECK(std::isfinite(plan.v) && std::isfinite(plan.omega))
-        << planner->Name() << " gave a non-finite command";
-
-    CycleRecord record;
-    record.t = now;
-    record.pose = request.start;
-    record.v = robot.v;
-    record.omega = robot.omega;
-    record.status = plan.status;
-    record.cmd_v = plan.v;
-    record.cmd_omega = plan.omega;
-    record.planning_ms = planning_ms;
-    record.prediction_ms = prediction_ms;
-    record.num_people = static_cast<int>(tracks.size());
-    record.reason = plan.reason;
-    record.edges_per_type = plan.edges_per_type;
-    record.cost_per_edge_type = plan.cost_per_edge_type;
-    result.cycles.push_back(std::move(record));
-    if (bands != nullptr) {
-      for (const TrajectoryPoint& q : plan.trajectory) {
-        *bands << now << ",band,,," << q.t << "," << q.x << "," << q.y << ","
-               << q.theta << "," << q.v << "," << q.omega << "\n";
-      }
-      for (const PredictedPerson& p : request.people) {
-        for (int k = 0; k < p.NumSamples(); ++k) {
-          for (size_t j = 0; j < p.times.size(); ++j) {
-            *bands << now << ",person," << p.id << "," << k << "," << p.times[j]
-                   << "," << p.samples[k][j].x() << "," << p.samples[k][j].y()
-                   << ",,,\n";
+      int person = t.id;
+      if (!ground_truth_) {
+        // Simulated perception: the nearest true person.
+        person = -1;
+        double best = kOracleMatchDistance;
+        for (const sim::Person& p : sim_->people()) {
+          if (!p.active) continue;
+          const double d = (p.position - t.position).norm();
+          if (d < best) {
+            best = d;
+            person = p.id;
           }
         }
       }
+      const auto it = truth.find(person);
+      if (it != truth.end()) futures[t.id] = it->second;
     }
-
-    if (options.render && !options.out_dir.empty()) {
-      double nearest = std::numeric_limits<double>::infinity();
-      for (const sim::Person& p : sim.people()) {
-        if (!p.active) continue;
-        nearest = std::min(nearest, (p.position - robot.position()).norm());
-      }
-      if (nearest <= closest || sim.people().empty()) {
-        closest = nearest;
-        shown.clear();
-        sim::PredictedPath path;
-        for (const TrajectoryPoint& q : plan.trajectory) {
-          path.points.emplace_back(q.x, q.y);
-        }
-        shown.push_back(std::move(path));
-        for (const PredictedPerson& p : request.people) {
-          if (p.samples.empty()) continue;
-          sim::PredictedPath predicted;
-          predicted.id = p.id;
-          predicted.points.push_back(p.position);
-          for (const Eigen::Vector2d& q : p.samples[0])
-            predicted.points.push_back(q);
-          shown.push_back(std::move(predicted));
-        }
-      }
-    }
-
-    // Freezing: standing still, and told to stay, with nobody near the plan.
-    if (std::abs(robot.v) < sim::kStillSpeed && std::abs(robot.omega) < 0.01 &&
-        std::abs(plan.v) < sim::kStillSpeed && std::abs(plan.omega) < 0.01 &&
-        plan.status != PlanStatus::kGoalReached) {
-      double nearest = std::numeric_limits<double>::infinity();
-      for (const sim::Person& p : sim.people()) {
-        if (!p.active) continue;
-        nearest = std::min(nearest, (p.position - robot.position()).norm());
-        for (const TrajectoryPoint& q : plan.trajectory) {
-          nearest = std::min(nearest, (p.position - Eigen::Vector2d(q.x, q.y)).norm());
-        }
-      }
-      if (nearest > kFreezingDistance) {
-        freezing += sim.scenario().simulation.control_period;
-      }
-    }
-
-    sim.Step(plan.v, plan.omega);
-    ++cycle;
+    oracle_->SetFutures(futures);
   }
+  return predictor_->Predict(input, options_.num_samples,
+                             MixSeed(seed_, cycle_));
+}
 
-  // Metrics.
-  const sim::EpisodeMetrics m = sim.Metrics();
-  const sim::EpisodeLog& log = sim.log();
+PlanRequest Episode::Request(const sim::RobotState& robot,
+                             const std::vector<sim::Track>& tracks,
+                             const PredictorOutput& forecast, double now) {
+  PlanRequest request;
+  request.start = {robot.x, robot.y, robot.theta};
+  request.start_v = robot.v;
+  request.start_omega = robot.omega;
+  request.goal = {goal_.x(), goal_.y(), goal_theta_};
+  request.global_plan = RemainingRoute(route_, request.start, &route_next_);
+  request.global_plan.back() = request.goal;
+  for (const Obstacle& o : sim_->world().obstacles()) {
+    if (o.Distance(robot.position()) <= sensor_range_) {
+      request.obstacles.push_back(o);
+    }
+  }
+  for (size_t i = 0; i < tracks.size(); ++i) {
+    const sim::Track& t = tracks[i];
+    const auto r = true_radius_.find(t.id);
+    const double radius =
+        ground_truth_ && r != true_radius_.end() ? r->second : person_radius_;
+    request.people.push_back(ToPredictedPerson(
+        forecast.people[i], t.id, t.position, t.velocity, radius, now));
+  }
+  if (forecast.robot) {
+    request.robot_prediction =
+        ToPredictedPerson(*forecast.robot, kRobotAgentId, robot.position(),
+                          robot.velocity(), sim_->scenario().robot.radius, now);
+  }
+  return request;
+}
+
+void Episode::Cycle() {
+  const double now = sim_->time();
+  const sim::RobotState robot = sim_->robot();
+  const std::vector<sim::Track>& tracks = sim_->tracks();
+
+  const auto prediction_start = Clock::now();
+  const PredictorOutput forecast = Predict(tracks);
+  const double prediction_ms = Milliseconds(prediction_start);
+  const PlanRequest request = Request(robot, tracks, forecast, now);
+
+  const auto planning_start = Clock::now();
+  const PlanResult plan = planner_->Plan(request);
+  const double planning_ms = Milliseconds(planning_start);
+  CHECK(std::isfinite(plan.v) && std::isfinite(plan.omega))
+      << planner_->Name() << " gave a non-finite command";
+
+  CycleRecord record;
+  record.t = now;
+  record.pose = request.start;
+  record.v = robot.v;
+  record.omega = robot.omega;
+  record.status = plan.status;
+  record.cmd_v = plan.v;
+  record.cmd_omega = plan.omega;
+  record.planning_ms = planning_ms;
+  record.prediction_ms = prediction_ms;
+  record.num_people = static_cast<int>(tracks.size());
+  record.reason = plan.reason;
+  record.edges_per_type = plan.edges_per_type;
+  record.cost_per_edge_type = plan.cost_per_edge_type;
+  result_.cycles.push_back(std::move(record));
+  if (bands_ != nullptr) WriteBands(request, plan, now);
+  if (options_.render && !options_.out_dir.empty()) {
+    KeepShown(request, plan, robot);
+  }
+  CountFreezing(robot, plan);
+
+  sim_->Step(plan.v, plan.omega);
+  ++cycle_;
+}
+
+void Episode::WriteBands(const PlanRequest& request, const PlanResult& plan,
+                         double now) {
+  for (const TrajectoryPoint& q : plan.trajectory) {
+    *bands_ << now << ",band,,," << q.t << "," << q.x << "," << q.y << ","
+            << q.theta << "," << q.v << "," << q.omega << "\n";
+  }
+  for (const PredictedPerson& p : request.people) {
+    for (int k = 0; k < p.NumSamples(); ++k) {
+      for (size_t j = 0; j < p.times.size(); ++j) {
+        *bands_ << now << ",person," << p.id << "," << k << "," << p.times[j]
+                << "," << p.samples[k][j].x() << "," << p.samples[k][j].y()
+                << ",,,\n";
+      }
+    }
+  }
+}
+
+void Episode::KeepShown(const PlanRequest& request, const PlanResult& plan,
+                        const sim::RobotState& robot) {
+  double nearest = std::numeric_limits<double>::infinity();
+  for (const sim::Person& p : sim_->people()) {
+    if (!p.active) continue;
+    nearest = std::min(nearest, (p.position - robot.position()).norm());
+  }
+  if (!(nearest <= closest_ || sim_->people().empty())) return;
+  closest_ = nearest;
+  shown_.clear();
+  sim::PredictedPath path;
+  for (const TrajectoryPoint& q : plan.trajectory) {
+    path.points.emplace_back(q.x, q.y);
+  }
+  shown_.push_back(std::move(path));
+  for (const PredictedPerson& p : request.people) {
+    if (p.samples.empty()) continue;
+    sim::PredictedPath predicted;
+    predicted.id = p.id;
+    predicted.points.push_back(p.position);
+    for (const Eigen::Vector2d& q : p.samples[0]) {
+      predicted.points.push_back(q);
+    }
+    shown_.push_back(std::move(predicted));
+  }
+}
+
+// Freezing: standing still, and told to stay, with nobody near the plan.
+void Episode::CountFreezing(const sim::RobotState& robot,
+                            const PlanResult& plan) {
+  if (!(std::abs(robot.v) < sim::kStillSpeed && std::abs(robot.omega) < 0.01 &&
+        std::abs(plan.v) < sim::kStillSpeed && std::abs(plan.omega) < 0.01 &&
+        plan.status != PlanStatus::kGoalReached)) {
+    return;
+  }
+  double nearest = std::numeric_limits<double>::infinity();
+  for (const sim::Person& p : sim_->people()) {
+    if (!p.active) continue;
+    nearest = std::min(nearest, (p.position - robot.position()).norm());
+    for (const TrajectoryPoint& q : plan.trajectory) {
+      nearest =
+          std::min(nearest, (p.position - Eigen::Vector2d(q.x, q.y)).norm());
+    }
+  }
+  if (nearest > kFreezingDistance) {
+    freezing_ += sim_->scenario().simulation.control_period;
+  }
+}
+
+void Episode::ComputeMetrics() {
+  const sim::EpisodeMetrics m = sim_->Metrics();
+  const sim::EpisodeLog& log = sim_->log();
   // People present at some step (a replay's slots include people who never
   // appeared before the episode ended).
   const bool people = m.people_present > 0;
   int ok = 0, goal_reached = 0, infeasible = 0, failed = 0;
   double planning_sum = 0.0, planning_max = 0.0;
   double prediction_sum = 0.0, prediction_max = 0.0;
-  for (const CycleRecord& c : result.cycles) {
+  for (const CycleRecord& c : result_.cycles) {
     ok += c.status == PlanStatus::kOk;
     goal_reached += c.status == PlanStatus::kGoalReached;
     infeasible += c.status == PlanStatus::kInfeasible;
@@ -928,7 +1002,7 @@ EpisodeResult RunEpisode(const EpisodeOptions& options) {
     prediction_sum += c.prediction_ms;
     prediction_max = std::max(prediction_max, c.prediction_ms);
   }
-  const double cycles = static_cast<double>(result.cycles.size());
+  const double cycles = static_cast<double>(result_.cycles.size());
   double radius_sum = 0.0;
   for (int i = 0; i < log.num_people(); ++i) {
     for (int k = 0; k < log.num_steps(); ++k) {
@@ -938,7 +1012,7 @@ EpisodeResult RunEpisode(const EpisodeOptions& options) {
       }
     }
   }
-  result.metrics = {
+  result_.metrics = {
       {"success", m.success ? 1.0 : 0.0},
       {"reached_goal", m.reached_goal ? 1.0 : 0.0},
       {"timeout", m.timeout ? 1.0 : 0.0},
@@ -967,7 +1041,7 @@ EpisodeResult RunEpisode(const EpisodeOptions& options) {
       {"angular_jerk", m.mean_angular_jerk},
       {"time_not_moving_s", m.time_not_moving},
       {"time_reversing_s", m.time_reversing},
-      {"freezing_s", freezing},
+      {"freezing_s", freezing_},
       {"robot_radius_m", log.robot_radius},
       {"person_radius_m", people ? radius_sum / m.people_present : kNaN},
       {"num_people", static_cast<double>(m.people_present)},
@@ -981,44 +1055,54 @@ EpisodeResult RunEpisode(const EpisodeOptions& options) {
       {"mean_prediction_ms", cycles > 0 ? prediction_sum / cycles : 0.0},
       {"max_prediction_ms", prediction_max},
   };
+}
 
-  if (!options.out_dir.empty()) {
-    // Written into a temporary folder beside out_dir and moved into place
-    // at the end, so that the files appear together or not at all (a
-    // failure, e.g. writing episode.png, leaves nothing behind).
-    namespace fs = std::filesystem;
-    const fs::path out = options.out_dir;
-    const fs::path temporary = out.string() + ".partial";
-    std::error_code error;
-    fs::remove_all(temporary, error);
-    fs::create_directories(temporary, error);
-    if (error) {
-      throw InputError(temporary.string() + ": cannot create directory (" +
-                       error.message() + ")");
-    }
-    try {
-      const std::string dir = temporary.string();
-      WriteMetricsJson(result, dir + "/metrics.json");
-      WriteTrajectoryCsv(log, dir + "/trajectory.csv");
-      WriteCyclesCsv(result.cycles, dir + "/cycles.csv");
-      if (bands != nullptr) {
-        const std::string path = dir + "/bands.csv";
-        std::ofstream out_file(path);
-        if (!out_file) throw InputError(path + ": cannot write file");
-        out_file << bands->str();
-        if (!out_file) throw InputError(path + ": write failed");
-      }
-      if (options.render) {
-        sim::WritePng(dir + "/episode.png",
-                      sim::RenderEpisode(sim.world(), log, shown));
-      }
-      PublishDirectory(temporary, out);
-    } catch (...) {
-      fs::remove_all(temporary, error);
-      throw;
-    }
+void Episode::WriteOutput() const {
+  if (options_.out_dir.empty()) return;
+  // Written into a temporary folder beside out_dir and moved into place
+  // at the end, so that the files appear together or not at all (a
+  // failure, e.g. writing episode.png, leaves nothing behind).
+  namespace fs = std::filesystem;
+  const fs::path out = options_.out_dir;
+  const fs::path temporary = out.string() + ".partial";
+  std::error_code error;
+  fs::remove_all(temporary, error);
+  fs::create_directories(temporary, error);
+  if (error) {
+    throw InputError(temporary.string() + ": cannot create directory (" +
+                     error.message() + ")");
   }
-  return result;
+  try {
+    const std::string dir = temporary.string();
+    WriteMetricsJson(result_, dir + "/metrics.json");
+    WriteTrajectoryCsv(sim_->log(), dir + "/trajectory.csv");
+    WriteCyclesCsv(result_.cycles, dir + "/cycles.csv");
+    if (bands_ != nullptr) {
+      const std::string path = dir + "/bands.csv";
+      std::ofstream out_file(path);
+      if (!out_file) throw InputError(path + ": cannot write file");
+      out_file << bands_->str();
+      if (!out_file) throw InputError(path + ": write failed");
+    }
+    if (options_.render) {
+      sim::WritePng(dir + "/episode.png",
+                    sim::RenderEpisode(sim_->world(), sim_->log(), shown_));
+    }
+    PublishDirectory(temporary, out);
+  } catch (...) {
+    fs::remove_all(temporary, error);
+    throw;
+  }
+}
+
+}  // namespace
+
+EpisodeResult RunEpisode(const EpisodeOptions& options) {
+  Episode episode(options);
+  episode.Loop();
+  episode.ComputeMetrics();
+  episode.WriteOutput();
+  return episode.TakeResult();
 }
 
 }  // namespace mpteb
