@@ -1,4 +1,4 @@
-// MP-TEB benchmarks.  BM_MptebCycle is issue 7's: one planning cycle of the
+// MP-TEB benchmarks.  BM_MptebCycle: one planning cycle of the
 // mpteb planner in the TEB standard scene with 5 predicted people, 3
 // sampled futures each.  A cycle in the closed loop warm-starts from the
 // previous band, so BM_MptebCycle times warm cycles (the planner has planned
@@ -19,15 +19,16 @@
 namespace mpteb {
 namespace {
 
-// Five people around the standard scene's corridor, walking at 0.6-1.2 m/s,
-// each with 3 futures of 12 positions 0.4 s apart whose headings fan out by
-// +-10 degrees (as a sampling predictor gives them).
-std::vector<PredictedPerson> FivePeople() {
+// `count` people around the standard scene's corridor, walking at 0.6-1.2
+// m/s, each with 3 futures of 12 positions 0.4 s apart whose headings fan
+// out by +-10 degrees (as a sampling predictor gives them).  The first five
+// are the same for every count.
+std::vector<PredictedPerson> People(int count) {
   std::mt19937 rng(11);
   std::uniform_real_distribution<double> x(2.0, 9.0), y(-2.5, 2.5),
       heading(-3.14159, 3.14159), speed(0.6, 1.2);
   std::vector<PredictedPerson> people;
-  for (int i = 0; i < 5; ++i) {
+  for (int i = 0; i < count; ++i) {
     PredictedPerson p;
     p.id = i;
     p.position = {x(rng), y(rng)};
@@ -50,9 +51,9 @@ std::vector<PredictedPerson> FivePeople() {
   return people;
 }
 
-PlanRequest CrowdedStandardScene(const Scene& scene) {
+PlanRequest CrowdedStandardScene(const Scene& scene, int people = 5) {
   PlanRequest request = scene.request;
-  request.people = FivePeople();
+  request.people = People(people);
   return request;
 }
 
@@ -69,10 +70,10 @@ void ReportResult(benchmark::State& state, const PlanResult& result) {
 }
 
 void RunWarmCycles(benchmark::State& state, const MptebConfig& config,
-                   bool skip_zero_hinges = true) {
+                   bool skip_zero_hinges = true, int people = 5) {
   Scene scene = StandardScene();
   scene.config.skip_zero_hinges = skip_zero_hinges;
-  const PlanRequest request = CrowdedStandardScene(scene);
+  const PlanRequest request = CrowdedStandardScene(scene, people);
   MptebPlanner planner(scene.config, config);
   PlanResult result = planner.Plan(request);  // the previous cycle
   for (auto _ : state) {
@@ -87,6 +88,14 @@ void BM_MptebCycle(benchmark::State& state) {
   RunWarmCycles(state, MptebConfig());
 }
 BENCHMARK(BM_MptebCycle)->Unit(benchmark::kMillisecond);
+
+// The same cycle with 20 tracked people (3 samples each) in the scene, a
+// crowd as crowd_20 gives it.
+void BM_MptebCycleCrowd20(benchmark::State& state) {
+  RunWarmCycles(state, MptebConfig(), /*skip_zero_hinges=*/true,
+                /*people=*/20);
+}
+BENCHMARK(BM_MptebCycleCrowd20)->Unit(benchmark::kMillisecond);
 
 // Ages the process as 1000 episodes of `mpteb experiment` do, once: each
 // episode a new MP-TEB planner making 139 planning calls (the mean number
