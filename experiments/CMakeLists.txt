@@ -1,7 +1,6 @@
 # Pieces of the experiments layer that the tool, tests and benchmarks share.
 add_library(mpteb_experiments_lib
   plan_render.cc
-  scene.cc
 )
 add_library(mpteb::experiments_lib ALIAS mpteb_experiments_lib)
 target_compile_options(mpteb_experiments_lib PRIVATE ${MPTEB_WARNINGS})

@@ -16,7 +16,7 @@
 
 #include "experiments/command.h"
 #include "experiments/plan_render.h"
-#include "experiments/scene.h"
+#include "planners/scene.h"
 #include "framework/input_error.h"
 #include "framework/yaml_util.h"
 #include "planners/band_checks.h"

@@ -32,6 +32,7 @@ mpteb_add_library(planners
     mpteb_planner.cc
     planner.cc
     planner_factory.cc
+    scene.cc
     stop_reason.cc
     task_arena_pool.cc
     teb_band_optimizer.cc
@@ -54,6 +55,7 @@ mpteb_add_library(planners
     mpteb_planner.h
     planner.h
     planner_factory.h
+    scene.h
     stop_reason.h
     task_arena_pool.h
     teb_band_optimizer.h

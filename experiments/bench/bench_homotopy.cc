@@ -1,5 +1,5 @@
 // hteb (homotopy-class TEB) benchmarks.  BM_HomotopyStandardScene is the
-// built-in standard scene (StandardScene(), experiments/scene.h) with up to
+// built-in standard scene (StandardScene(), planners/scene.h) with up to
 // max_number_classes (5) bands, one cold planning call per iteration,
 // range(0) threads for the bands; compare with BM_TebStandardScene
 // (bench_teb.cc) in the same run.  The visibility-graph series times class
@@ -12,7 +12,7 @@
 #include <string>
 
 #include "benchmark/benchmark.h"
-#include "experiments/scene.h"
+#include "planners/scene.h"
 #include "planners/band_checks.h"
 #include "planners/h_signature.h"
 #include "planners/homotopy_planner.h"

@@ -11,7 +11,7 @@
 #include <random>
 
 #include "benchmark/benchmark.h"
-#include "experiments/scene.h"
+#include "planners/scene.h"
 #include "planners/mpteb_planner.h"
 #include "planners/planner_factory.h"
 #include "planners/teb_planner.h"

@@ -1,5 +1,5 @@
 // TEB planner benchmarks.  BM_TebStandardScene is the built-in standard
-// scene (StandardScene(), experiments/scene.h; one cold planning call); the
+// scene (StandardScene(), planners/scene.h; one cold planning call); the
 // scaling series vary the number of poses and of obstacles.
 
 #include <algorithm>
@@ -7,7 +7,7 @@
 #include <random>
 
 #include "benchmark/benchmark.h"
-#include "experiments/scene.h"
+#include "planners/scene.h"
 #include "planners/band_checks.h"
 #include "planners/teb_planner.h"
 

@@ -1,4 +1,4 @@
-#include "experiments/scene.h"
+#include "planners/scene.h"
 
 #include <filesystem>
 #include <fstream>

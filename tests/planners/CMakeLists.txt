@@ -4,7 +4,7 @@ mpteb_add_test(planners_test
     teb_config_test.cc
     teb_planner_test.cc
     timed_elastic_band_test.cc
-  DEPS mpteb::experiments_lib mpteb::planners)
+  DEPS mpteb::planners)
 
 mpteb_add_test(dwa_test SOURCES dwa_planner_test.cc DEPS mpteb::planners)
 
@@ -22,7 +22,7 @@ mpteb_add_test(homotopy_test
     initial_path_test.cc
     task_arena_pool_test.cc
     visibility_graph_test.cc
-  DEPS mpteb::experiments_lib mpteb::planners TBB::tbb)
+  DEPS mpteb::planners TBB::tbb)
 
 # The crowd baselines (orca, sf).
 mpteb_add_test(crowd_agent_test SOURCES crowd_agent_planner_test.cc DEPS mpteb::planners)

@@ -11,7 +11,7 @@
 #include <thread>
 #include <utility>
 
-#include "experiments/scene.h"
+#include "planners/scene.h"
 #include "framework/geometry.h"
 #include "gtest/gtest.h"
 #include "planners/band_checks.h"

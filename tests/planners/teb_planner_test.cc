@@ -4,7 +4,7 @@
 #include <random>
 #include <utility>
 
-#include "experiments/scene.h"
+#include "planners/scene.h"
 #include "framework/geometry.h"
 #include "gtest/gtest.h"
 #include "tests/planners/trajectory_checks.h"

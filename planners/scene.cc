@@ -1,4 +1,4 @@
-#include "experiments/scene.h"
+#include "planners/scene.h"
 
 #include "framework/input_error.h"
 #include "framework/yaml_util.h"

@@ -1,5 +1,5 @@
-#ifndef MPTEB_EXPERIMENTS_SCENE_H_
-#define MPTEB_EXPERIMENTS_SCENE_H_
+#ifndef MPTEB_PLANNERS_SCENE_H_
+#define MPTEB_PLANNERS_SCENE_H_
 
 #include <string>
 
@@ -44,4 +44,4 @@ Scene StandardScene();
 
 }  // namespace mpteb
 
-#endif  // MPTEB_EXPERIMENTS_SCENE_H_
+#endif  // MPTEB_PLANNERS_SCENE_H_
