@@ -597,6 +597,10 @@ RunTable RunExperiment(const std::vector<RunSpec>& runs, int num_samples,
       }
       try {
         results[i] = RunEpisode(options);
+        // Only the metrics are kept: an episode's cycles (each with its
+        // band's edge counts and costs per type) would grow a long sweep
+        // by ~0.25 MB per episode (LongRunTest).
+        results[i].cycles = std::vector<CycleRecord>();
       } catch (...) {
         std::lock_guard<std::mutex> lock(mutex);
         if (!error) error = std::current_exception();
