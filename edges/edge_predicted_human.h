@@ -47,7 +47,8 @@ struct PredictedHumanParams {
 // This is the time-indexed prediction teb_local_planner's users have asked
 // for for years: teb's dynamic obstacles are extrapolated with a constant
 // velocity only (teb PR #54, 2017) and requests to feed it a predicted
-// trajectory (x, y, t) per obstacle (e.g. teb issue #376, "How to setup
+// trajectory (x, y, t) per obstacle (e.g.
+// https://github.com/rst-tud/teb_local_planner/issues/376, "How to setup
 // trajectory for obstacles") remain open.  Here the caller evaluates any
 // predictor at the pose's time t_i (the sum of the dT before pose i) when
 // the graph is built and holds it during the solve, as EdgeDynamicObstacle

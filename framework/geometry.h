@@ -18,10 +18,11 @@ namespace mpteb {
 inline constexpr double kSafeNormEpsilon = 1e-9;
 
 // sqrt(x^2 + y^2) with a finite derivative at the origin.  sqrt has an
-// infinite derivative at 0 (Ceres issue #447: NaN Jacobians for coincident
-// poses); below kSafeNormEpsilon the norm is replaced by the C1-continuous
-// quadratic 0.5 * (n^2 / eps + eps), which matches sqrt's value and slope at
-// n = eps and has zero slope at n = 0.
+// infinite derivative at 0
+// (https://github.com/ceres-solver/ceres-solver/issues/447: NaN Jacobians for
+// coincident poses); below kSafeNormEpsilon the norm is replaced by the
+// C1-continuous quadratic 0.5 * (n^2 / eps + eps), which matches sqrt's value
+// and slope at n = eps and has zero slope at n = 0.
 template <typename T>
 T SafeNorm(const T& x, const T& y) {
   using std::sqrt;

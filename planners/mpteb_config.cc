@@ -91,7 +91,7 @@ const OptionTable<MptebConfig::Selection>& SelectionOptions() {
   return *table;
 }
 
-// Where the keys of the nineteenth session's flat section went.
+// Where the keys of the flat `mpteb:` section of 2026-12-22 went.
 const std::vector<std::pair<const char*, const char*>>& RenamedKeys() {
   static const auto* const renamed =
       new std::vector<std::pair<const char*, const char*>>{

@@ -1,6 +1,5 @@
 # Where MP-TEB's homotopy classes go around a person: where the robot would
-# meet them (mpteb.class_search.meeting_points 6 s, an option since the ninth
-# session) or where they are now (0, the default), in Table 1's setting
+# meet them (mpteb.class_search.meeting_points 6 s, an option since 2026-12-17) or where they are now (0, the default), in Table 1's setting
 # (simulated perception, Social GAN 20VP-20 zara1, 3 samples) on the
 # paper's four scenarios and four of ours.  The option looked good on
 # development seeds 101-106; this file runs the table's seeds 1-10

@@ -140,8 +140,8 @@ void BM_MptebCycleNoHingeSkip(benchmark::State& state) {
 }
 BENCHMARK(BM_MptebCycleNoHingeSkip)->Unit(benchmark::kMillisecond);
 
-// The eighteenth session's MP-TEB (its defaults, before the nineteenth
-// session's): no giving way, bands selected on obstacles alone, the full
+// MP-TEB with the defaults before 2026-12-22 (presets/paper_eq8.yaml):
+// no giving way, bands selected on obstacles alone, the full
 // priority margin, the predicted-human weight 50 over the predictor's
 // samples alone, teb's time weight.  The baseline for what the new
 // defaults cost, same run.
@@ -159,11 +159,11 @@ void BM_MptebCycleBefore(benchmark::State& state) {
 }
 BENCHMARK(BM_MptebCycleBefore)->Unit(benchmark::kMillisecond);
 
-// The eighteenth session's options, each on: hteb's selection checks every
+// Two options added on 2026-12-22, each on: hteb's selection checks every
 // band's first poses against the predictions (select_clear_of_predictions),
 // and the priority side's margin is limited by the walls
-// (priority_margin_within_walls).  Both are on by default since the
-// nineteenth session, so these two now run BM_MptebCycle's configuration
+// (priority_margin_within_walls).  Both are on by default since
+// 2026-12-22, so these two now run BM_MptebCycle's configuration
 // (kept under their names, which earlier reports quote).
 void BM_MptebCycleSelectClear(benchmark::State& state) {
   MptebConfig config;

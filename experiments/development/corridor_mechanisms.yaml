@@ -1,4 +1,4 @@
-# Fourteenth session: mechanisms tried against MP-TEB's corridor
+# 2026-12-18: mechanisms tried against MP-TEB's corridor
 # collisions, each on 40 development seeds (101-140) in Table 1's setting,
 # with multi_persons beside it (the scenario where a change that gives the
 # band more room near people shows its cost).  Traced first (corridor, seeds

@@ -1,5 +1,5 @@
-# Nineteenth session: how MP-TEB's defaults were chosen.  The options of
-# the fifteenth to eighteenth sessions (give_way, selection.clear_of_predictions,
+# 2026-12-22: how MP-TEB's defaults were chosen.  The options added from
+# 2026-12-18 to 2026-12-22 (give_way, selection.clear_of_predictions,
 # priority_side.margin_within_walls, predicted_human.weight 100,
 # predicted_human.constant_velocity_sample 0.5), each measured alone before and none
 # adopted, and a time weight for MP-TEB of its own (then a factor of teb's,
@@ -9,8 +9,8 @@
 # the planners of the same seeds' seeds40.yaml (teb, DWA at their
 # defaults): the largest minimum distance in all four scenes, every run a
 # success, no slower than teb in three.  The variants are written against
-# the nineteenth session's defaults (the last but one is them); `before` is
-# the eighteenth session's defaults (experiments/presets/paper_eq8.yaml).
+# the defaults chosen here (the last but one is them); `before` is the
+# defaults before them (experiments/presets/paper_eq8.yaml).
 # paper/README.md, "New defaults".
 # The control at one time weight for every planner is defaults_control.yaml.
 # Run: mpteb experiment experiments/development/defaults.yaml --out out/dev_defaults --jobs 2

@@ -1,4 +1,4 @@
-# Nineteenth session: the control for defaults.yaml.  MP-TEB's time weight
+# 2026-12-22: the control for defaults.yaml.  MP-TEB's time weight
 # is now its own, twice teb's default (mpteb.weight_optimaltime 2); here
 # teb and hteb run at that weight too (weight_optimaltime 2; MP-TEB is not
 # run: its rows at time weight 2 are seeds40.yaml's), on the same 40

@@ -1,5 +1,5 @@
-# Nineteenth session: MP-TEB's new defaults (defaults.yaml) beyond the
-# paper's four scenes, against the eighteenth session's defaults
+# 2026-12-22: MP-TEB's new defaults (defaults.yaml) beyond the
+# paper's four scenes, against the defaults before them
 # (`before`), on development seeds 101-120 in Table 1's setting.
 # paper/README.md, "New defaults".
 # Run: mpteb experiment experiments/development/defaults_other_scenes.yaml --out out/dev_defaults_other_scenes --jobs 2

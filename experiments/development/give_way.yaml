@@ -1,4 +1,4 @@
-# Fifteenth session: giving way in narrow passages (mpteb.give_way,
+# 2026-12-18: giving way in narrow passages (mpteb.give_way,
 # planners/give_way.h) on 40 development seeds (101-140) in Table 1's
 # setting, all four paper scenarios.  Traced before (corridor, seeds 3,
 # 104, 105): the band brakes in the corridor's middle when the person comes
@@ -8,8 +8,8 @@
 # its side and waits there.  Variants:
 #   a1, a2, a3, a4  mpteb.give_way with the spot 1, 2, 3 or 4 m along the
 #                   plan (give_way.advance; 1 was the first guess)
-#   a3_w100         a3 and predicted_human.weight 100 (the eleventh
-#                   session's weight that closed the multi_persons gap but
+#   a3_w100         a3 and predicted_human.weight 100 (the 2026-12-17
+#                   weight that closed the multi_persons gap but
 #                   cost the corridor its successes, human_weight.yaml)
 # The default MP-TEB and hteb on these seeds are in seeds40.yaml.
 # Run: mpteb experiment experiments/development/give_way.yaml --out out/dev_give_way --jobs 2

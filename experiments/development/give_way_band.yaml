@@ -1,4 +1,4 @@
-# Fifteenth session: giving way with a band that ignores the people while
+# 2026-12-18: giving way with a band that ignores the people while
 # it gives way (mpteb.give_way.band_ignores_people; the collision check of
 # its first poses against the predictions stays), on the table's seeds
 # 1-10 and the development seeds 101-140 in Table 1's setting.  Traced on

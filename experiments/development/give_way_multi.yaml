@@ -1,6 +1,6 @@
-# Fifteenth session: with giving way taking care of the corridor, can the
+# 2026-12-18: with giving way taking care of the corridor, can the
 # clearance from Social GAN's samples be made stronger (what closed the
-# multi_persons gap in the eleventh session but cost the corridor its
+# multi_persons gap on 2026-12-17 but cost the corridor its
 # successes)?  40 development seeds (101-140) in Table 1's setting,
 # multi_persons and corridor, every variant with mpteb.give_way:
 #   w100             predicted_human.weight 100 (50 in Table 1)

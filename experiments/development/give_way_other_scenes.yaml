@@ -1,4 +1,4 @@
-# Fifteenth session: does giving way (mpteb.give_way) change the scenarios
+# 2026-12-18: does giving way (mpteb.give_way) change the scenarios
 # beyond the paper?  MP-TEB with and without it, development seeds
 # 101-120, Table 1's setting otherwise.  paper/README.md, "Giving way".
 # Run: mpteb experiment experiments/development/give_way_other_scenes.yaml --out out/dev_give_way_other_scenes --jobs 2

@@ -1,4 +1,4 @@
-# Fifteenth session: MP-TEB with giving way (mpteb.give_way, the spot 3 m
+# 2026-12-18: MP-TEB with giving way (mpteb.give_way, the spot 3 m
 # ahead, the best of experiments/development/give_way.yaml on development
 # seeds 101-140) on the table's own seeds 1-10, in Table 1's setting, run
 # once after the choice was made.  The other planners' rows on these seeds

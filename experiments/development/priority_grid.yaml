@@ -1,8 +1,8 @@
 # Development grid for MP-TEB's priority-side term (eq. 7): weights 2, 5, 10
 # by ranges 4 and 6 m, in Table 1's setting (Social GAN 20VP-20 zara1, 3
 # samples, simulated perception) on development seeds 101-110, which no
-# table or ablation uses.  The ninth session chose the priority side's
-# default (w10_r6) from this grid; paper/README.md tells how.
+# table or ablation uses.  On 2026-12-17 the priority side's
+# default (w10_r6) was chosen from this grid; paper/README.md tells how.
 # Run: mpteb experiment experiments/development/priority_grid.yaml --out out/dev_priority
 name: priority_grid
 scenarios: [reverse_direction, multi_persons, corridor, turn_right, crossing_90, overtaking]

@@ -1,5 +1,5 @@
 # Development runs for the lateral offset MP-TEB's priority-side term asks
-# for (mpteb.priority_side.margin, default 0.8 m; the ninth session's grid varied
+# for (mpteb.priority_side.margin, default 0.8 m; the 2026-12-17 grid varied
 # only the weight and range).  In multi_persons MP-TEB passes the oncoming
 # person at y = -0.2 with the person 0.85 m to its left, so the term is
 # already satisfied and pushes no further (paper/README.md, "Why" point 5);

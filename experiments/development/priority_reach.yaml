@@ -1,5 +1,5 @@
 # Development runs for how early and how strongly MP-TEB's priority-side
-# term acts beyond the ninth session's grid (weights 2, 5, 10 x ranges 4,
+# term acts beyond the 2026-12-17 grid (weights 2, 5, 10 x ranges 4,
 # 6 m; default 10 within 6 m): range 8 m (the LiDAR's) and weight 15.  The
 # hypothesis under test: in the corridor the robot has not reached its side
 # of the corridor when the person arrives (paper/README.md, "Why" point 2),

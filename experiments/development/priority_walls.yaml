@@ -1,4 +1,4 @@
-# Eighteenth session: mpteb.priority_side.margin_within_walls.  Traced in
+# 2026-12-22: mpteb.priority_side.margin_within_walls.  Traced in
 # turn_right's slowest development seeds: the priority side asks for 0.8 m
 # between the oncoming person and the robot across its heading, a 2.4 m
 # arm with teb's 0.5 m from the walls leaves 0.5-0.8 m, and the band waits

@@ -1,4 +1,4 @@
-# Eighteenth session: mpteb.selection.clear_of_predictions.  MP-TEB checks the
+# 2026-12-22: mpteb.selection.clear_of_predictions.  MP-TEB checks the
 # first poses of its band against every predicted sample and stops the
 # robot (kInfeasible) when they collide; traced on Table 1's multi_persons
 # seed 7, the check stopped the robot 14 times in 2 s in the crossing

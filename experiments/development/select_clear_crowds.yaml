@@ -1,4 +1,4 @@
-# Eighteenth session: mpteb.selection.clear_of_predictions off and on in the
+# 2026-12-22: mpteb.selection.clear_of_predictions off and on in the
 # two smaller crowds on 40 more development seeds, 121-160 (see
 # select_clear.yaml; select_clear_other_scenes.yaml has seeds 101-120).
 # Run: mpteb experiment experiments/development/select_clear_crowds.yaml --out out/dev_select_clear_crowds --jobs 2

@@ -1,4 +1,4 @@
-# Eighteenth session: the stronger clearances of give_way_multi.yaml (with
+# 2026-12-22: the stronger clearances of give_way_multi.yaml (with
 # giving way), which each cost multi_persons one collision of 40 (a person
 # walking into a robot stopped by the check of its first poses), now with
 # mpteb.selection.clear_of_predictions, which takes the next band clear of

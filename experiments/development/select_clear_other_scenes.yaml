@@ -1,4 +1,4 @@
-# Eighteenth session: mpteb.selection.clear_of_predictions off and on beyond
+# 2026-12-22: mpteb.selection.clear_of_predictions off and on beyond
 # the paper's scenes (see select_clear.yaml), development seeds 101-120.
 # Run: mpteb experiment experiments/development/select_clear_other_scenes.yaml --out out/dev_select_clear_other_scenes --jobs 2
 name: select_clear_other_scenes

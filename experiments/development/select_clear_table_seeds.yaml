@@ -1,4 +1,4 @@
-# Eighteenth session: mpteb.selection.clear_of_predictions on Table 1's own
+# 2026-12-22: mpteb.selection.clear_of_predictions on Table 1's own
 # seeds 1-10, alone and with giving way (see select_clear.yaml; the key is
 # off in Table 1, whose rows are the "off" cells here).
 # Run: mpteb experiment experiments/development/select_clear_table_seeds.yaml --out out/dev_select_clear_table_seeds --jobs 2

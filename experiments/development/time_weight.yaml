@@ -1,4 +1,4 @@
-# Fourteenth session: teb's time term (weight_optimaltime, teb's default 1,
+# 2026-12-18: teb's time term (weight_optimaltime, teb's default 1,
 # Table 1's value) at 2, 3 and 5 for the three TEB planners, in Table 1's
 # setting on 40 development seeds (101-140); the weight-1 rows are
 # seeds40.yaml's.  Found while tracing the corridor: the robots that fail
@@ -6,7 +6,7 @@
 # waits less.  The weight is every planner's teb parameter, fixed before
 # the comparison, so this is a finding about the setting, not a change of
 # it (paper/README.md, "Why" point 2).  MP-TEB has its own time weight
-# since the nineteenth session (mpteb.weight_optimaltime, default 2): the
+# since 2026-12-22 (mpteb.weight_optimaltime, default 2): the
 # variants set it to teb's, as these runs had it.
 # Run: mpteb experiment experiments/development/time_weight.yaml --out out/dev_time_weight --jobs 2
 name: time_weight

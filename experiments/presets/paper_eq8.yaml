@@ -3,8 +3,7 @@
 # nothing of mpteb's own beyond them: teb's time weight, no giving way, the
 # selection on obstacles alone, the full priority margin, the predictor's
 # samples alone.  The paper gives no weights; these are the ones measured
-# before the nineteenth session's defaults (the eighteenth session's
-# MP-TEB; paper/README.md, "New defaults", variant `before`).
+# before the defaults of 2026-12-22 (MP-TEB as it was then; paper/README.md, "New defaults", variant `before`).
 #   params: {include: [../table1_params.yaml, ../presets/paper_eq8.yaml]}
 mpteb:
   base_planner: hteb

@@ -223,8 +223,8 @@ TEST(Episode, WritesMetricsTrajectoryAndPicture) {
 // traffic) and keeps more distance than TEB without the social edges, on
 // the same seeds, with people who do not yield (so that the robot has to).
 // Over three seeds: one episode's closest approach moves by 0.1-0.3 m
-// with small changes of the weights (seed 1: 0.80 m with the eighteenth
-// session's defaults, 0.71 m with the nineteenth's).
+// with small changes of the weights (seed 1: 0.80 m with the defaults
+// before 2026-12-22, 0.71 m with those of 2026-12-22).
 TEST(Episode, ClosedLoopHeadOnKeepsMoreDistance) {
   auto run = [](const std::string& planner, uint64_t seed) {
     EpisodeOptions o = Options("oncoming.yaml", planner, seed);

@@ -92,7 +92,7 @@ TEST(MptebPlanner, PassesAnOncomingPersonOnThePrioritySide) {
 // as a constant-velocity obstacle (the teb planner, which now starts its
 // band around the person, keeps ~0.80 m here; mpteb more than hteb).
 // Measured after these 5 cycles: hteb 0.57 m, mpteb 0.63 m (0.80 m with
-// the eighth session's priority weight 2 and range 4 m; the band's lateral
+// the priority weight 2 and range 4 m of before 2026-12-17; the band's lateral
 // move is slow to converge, see PassesAnOncomingPersonOnThePrioritySide,
 // the closed loop keeps replanning: ClosedLoopHeadOnKeepsMoreDistance).
 TEST(MptebPlanner, KeepsMoreDistanceThanTebWithoutSocialEdges) {
