@@ -18,6 +18,7 @@ mpteb_add_library(framework
   HEADERS
     band_cholesky.h
     band_structure_cache.h
+    ceres_internal_adapter.h
     edge.h
     edge_config.h
     edge_registry.h

@@ -13,6 +13,7 @@
 #include "ceres/autodiff_cost_function.h"
 #include "ceres/cost_function.h"
 #include "ceres/loss_function.h"
+#include "framework/ceres_internal_adapter.h"
 #include "framework/vertex.h"
 #include "glog/logging.h"
 
@@ -322,13 +323,11 @@ class Edge
   bool EvaluateWeighted(const double* sqrt_weights,
                         double const* const* parameters, double* residuals,
                         double** jacobians) const override {
-    using Dims =
-        ceres::internal::StaticParameterDims<VertexTypes::kDimension...>;
+    using Dims = ceres_adapter::ParameterDims<VertexTypes::kDimension...>;
     const internal::BorrowedWeightedFunctor<Functor, kNumResiduals> weighted(
         &functor_, sqrt_weights);
     if (jacobians == nullptr) {
-      return ceres::internal::VariadicEvaluate<Dims>(weighted, parameters,
-                                                     residuals);
+      return ceres_adapter::Evaluate<Dims>(weighted, parameters, residuals);
     }
     if constexpr (internal::HasAnalyticJacobian<Functor>::value) {
       if (functor_.AnalyticJacobianApplies()) {
@@ -350,8 +349,8 @@ class Edge
         return true;
       }
     }
-    return ceres::internal::AutoDifferentiate<kNumResiduals, Dims>(
-        weighted, parameters, kNumResiduals, residuals, jacobians);
+    return ceres_adapter::AutoDifferentiate<kNumResiduals, Dims>(
+        weighted, parameters, residuals, jacobians);
   }
 
   bool HasAnalyticJacobian() const override {
