@@ -6,7 +6,7 @@
 // (planners/mpteb_planner.h) is TEB plus the terms its config lists; a term
 // knows nothing of the planner.  One term is one header (its edge, if new,
 // and a SocialTerm that adds it), one registration line (term_registry.h)
-// and one test.  See README.md, "Adding a new cost term".
+// and one test.  See terms/README.md.
 
 #include <algorithm>
 #include <optional>

@@ -1,4 +1,4 @@
-// The README's tutorial code is quoted from files that are compiled and
+// The cost-term tutorial (terms/README.md) quotes files that are compiled and
 // tested (examples/custom_term/, built by the ctest CustomTermExample).
 // Each quote is a fenced block right after a marker line
 //
@@ -62,14 +62,14 @@ std::vector<Snippet> Snippets(const std::string& readme) {
     s.path = spec.substr(0, space);
     if (space != std::string::npos) s.name = spec.substr(space + 1);
     if (i + 1 >= lines.size() || lines[i + 1].compare(0, 3, "```") != 0) {
-      ADD_FAILURE() << "README.md:" << s.line << ": no ``` block after it";
+      ADD_FAILURE() << "terms/README.md:" << s.line << ": no ``` block after it";
       continue;
     }
     size_t j = i + 2;
     for (; j < lines.size() && lines[j] != "```"; ++j) {
       s.code += lines[j] + "\n";
     }
-    EXPECT_LT(j, lines.size()) << "README.md:" << s.line << ": unclosed block";
+    EXPECT_LT(j, lines.size()) << "terms/README.md:" << s.line << ": unclosed block";
     snippets.push_back(s);
     i = j;
   }
@@ -105,7 +105,7 @@ std::string Region(const std::string& text, const std::string& name,
 }
 
 TEST(ReadmeSnippets, EveryQuoteEqualsItsSource) {
-  const std::string readme = ReadFile(kSourceDir + "/README.md");
+  const std::string readme = ReadFile(kSourceDir + "/terms/README.md");
   ASSERT_FALSE(readme.empty());
   const std::vector<Snippet> snippets = Snippets(readme);
   // The cost-term tutorial: the edge, the term, its registration, its
@@ -114,16 +114,16 @@ TEST(ReadmeSnippets, EveryQuoteEqualsItsSource) {
   for (const Snippet& s : snippets) {
     const std::string text = ReadFile(kSourceDir + "/" + s.path);
     ASSERT_FALSE(text.empty())
-        << "README.md:" << s.line << ": no file " << s.path;
+        << "terms/README.md:" << s.line << ": no file " << s.path;
     std::string source = text;
     if (!s.name.empty()) {
       bool found = false;
       source = Region(text, s.name, &found);
-      ASSERT_TRUE(found) << "README.md:" << s.line << ": " << s.path
+      ASSERT_TRUE(found) << "terms/README.md:" << s.line << ": " << s.path
                          << " has not exactly two [" << s.name << "] lines";
     }
     EXPECT_EQ(s.code, source)
-        << "README.md:" << s.line << ": the quote of " << s.path << " "
+        << "terms/README.md:" << s.line << ": the quote of " << s.path << " "
         << s.name << " differs from the file";
   }
 }

@@ -46,8 +46,8 @@ TEST(LongRunTest, ResidentSetStaysBoundedOver300HtebEpisodes) {
   std::printf("resident set: %.1f MB after 50 episodes, %.1f MB after 300\n",
               at_50, at_300);
   ASSERT_GT(at_50, 0.0);
-  // Measured growth from episode 50 to 300 (see the README's
-  // "Performance"): ~240 MB with an arena per planning call, a few MB
+  // Measured growth from episode 50 to 300 (see
+  // paper/notes/performance.md): ~240 MB with an arena per planning call, a few MB
   // with the pooled arenas (allocator noise).  30 MB is far from both.
   EXPECT_LT(at_300 - at_50, 30.0);
 }

@@ -59,7 +59,7 @@ TEST(TebPlanner, StandardSceneIsCollisionFreeAndWithinLimits) {
   EXPECT_LE(f.max_omega, 1.05 * c.max_vel_theta);
   EXPECT_LE(f.max_acc, 1.10 * c.acc_lim_x);
   EXPECT_LE(f.max_alpha, 1.10 * c.acc_lim_theta);
-  // Collision-free.  Known gap (README, "Performance"): the band passes the
+  // Collision-free.  Known gap (paper/notes/performance.md): the band passes the
   // staggered points at about 0.26-0.29 m, not min_obstacle_dist (0.5): the
   // straight initialisation runs between them and the local solve does not
   // leave that slalom; the homotopy planner is the remedy.
