@@ -36,8 +36,15 @@ install(TARGETS mpteb_edge_test_kit EXPORT mptebTargets
         LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
 install(FILES edge_test_kit.h DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/mpteb/tests)
 
-# The README's tutorial code against the files it quotes.
+# terms/README.md's tutorial code against the files it quotes.
 mpteb_add_test(readme_snippets_test SOURCES readme_snippets_test.cc)
+
+# No tracked text file speaks of the workplace: its working periods, its
+# tracker numbers or the machine's paths (skipped outside a git checkout).
+add_test(NAME NoWorkplaceWords
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/workplace_words_test.sh
+                 ${PROJECT_SOURCE_DIR})
+set_tests_properties(NoWorkplaceWords PROPERTIES SKIP_RETURN_CODE 77)
 
 foreach(folder framework agents edges terms predictors planners sim experiments)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${folder}/CMakeLists.txt
