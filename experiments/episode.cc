@@ -127,7 +127,8 @@ std::unique_ptr<Predictor> MakePredictor(const std::string& spec,
     }
     path = DefaultSganModelDirectory() + "/" + kDefaultSganModel;
   }
-  if (!std::filesystem::is_regular_file(path)) {
+  std::error_code error;  // a path that cannot be looked at is no file
+  if (!std::filesystem::is_regular_file(path, error)) {
     throw InputError(path +
                      ": no such predictor model file (predictors: cv, linear, "
                      "sgan, oracle or a Social GAN model file)");

@@ -67,6 +67,14 @@ YAML::Node ReadParams(const YamlMap& map, const std::string& key,
   map.Fail(key, "expected a map of planner parameters or a file name");
 }
 
+// fs::is_regular_file that answers false where the path cannot be looked
+// at (a name too long, a component that is a file): the caller's message
+// then names the key, instead of a std::filesystem_error escaping.
+bool IsRegularFile(const fs::path& path) {
+  std::error_code error;
+  return fs::is_regular_file(path, error);
+}
+
 std::string ResolveScenario(const YamlMap& map, const std::string& name,
                             const std::string& base) {
   std::vector<fs::path> tries;
@@ -84,7 +92,7 @@ std::string ResolveScenario(const YamlMap& map, const std::string& name,
     }
   }
   for (const fs::path& p : tries) {
-    if (fs::is_regular_file(p)) return p.lexically_normal().string();
+    if (IsRegularFile(p)) return p.lexically_normal().string();
   }
   map.Fail("scenarios", "no scenario file '" + name + "' (looked in " + base +
                             " and " + DefaultScenarioDirectory() + ")");
@@ -194,9 +202,9 @@ std::string ResolvePredictor(const YamlMap& map, const std::string& key,
     return name;
   }
   CheckName(map, key, name);
-  if (fs::is_regular_file(name)) return name;
+  if (IsRegularFile(name)) return name;
   const fs::path beside = fs::path(base) / name;
-  if (fs::is_regular_file(beside)) return beside.lexically_normal().string();
+  if (IsRegularFile(beside)) return beside.lexically_normal().string();
   map.Fail(key, "unknown predictor '" + name +
                     "' (cv, linear, sgan, oracle or a Social GAN model file; "
                     "no such file here or in " + base + ")");
@@ -504,7 +512,7 @@ void WriteGridIdentity(const GridIdentity& identity, const std::string& path) {
 }
 
 GridIdentity ReadGridIdentity(const std::string& path) {
-  if (!fs::is_regular_file(path)) {
+  if (!IsRegularFile(path)) {
     throw InputError(path +
                      ": no such file (every `mpteb experiment` folder has "
                      "one; is this an experiment's output folder?)");

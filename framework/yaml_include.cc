@@ -56,7 +56,8 @@ YAML::Node Resolve(const YAML::Node& node, const std::string& base_directory,
   for (const std::string& file : files) {
     fs::path path = file;
     if (path.is_relative()) path = fs::path(base_directory) / path;
-    if (!fs::is_regular_file(path)) {
+    std::error_code error;  // a path that cannot be looked at is no file
+    if (!fs::is_regular_file(path, error)) {
       throw InputError(source + ": key '" + kIncludeKey + "': no file '" +
                        path.lexically_normal().string() + "'");
     }

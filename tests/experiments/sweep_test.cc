@@ -4,6 +4,7 @@
 
 #include <filesystem>
 #include <fstream>
+#include <sstream>
 #include <string>
 #include <vector>
 
@@ -336,6 +337,37 @@ TEST(Sweep, FuzzFindingComplexKeyIsAnInputError) {
               ParseYaml("? [a, b]\n: 1\n", "f.yaml");
             }).find("f.yaml: line 1: a key of the document is a map"),
             std::string::npos);
+}
+
+// Found by tests/fuzz/fuzz_experiment.cc: a scenario name longer than the
+// file system allows made std::filesystem::is_regular_file throw
+// (ENAMETOOLONG) instead of the reader's InputError naming the key.
+TEST(Sweep, FuzzFindingNameTooLongIsAnInputError) {
+  const std::string file = std::string(MPTEB_SOURCE_DIR) +
+                           "/tests/fuzz/regressions/experiment_long_name.yaml";
+  std::ifstream in(file, std::ios::binary);
+  std::ostringstream text;
+  text << in.rdbuf();
+  ASSERT_FALSE(text.str().empty());
+  const std::string ablations =
+      std::string(MPTEB_SOURCE_DIR) + "/experiments/ablations";
+  EXPECT_NE(ErrorOf([&] {
+              ParseExperiment(ParseYaml(text.str(), "fuzz.yaml"), "fuzz.yaml",
+                              ablations);
+            }).find("fuzz.yaml"),
+            std::string::npos);
+  const std::string long_name(5000, 'x');
+  for (const std::string& key : {std::string("scenarios: [") + long_name + "]",
+                                 std::string("scenarios: [corridor]\n"
+                                             "predictors: [") +
+                                     long_name + "]"}) {
+    const std::string message = ErrorOf([&] {
+      ParseExperiment(
+          ParseYaml(key + "\nplanners: [teb]\nseeds: [1]\n", "e.yaml"),
+          "e.yaml", ablations);
+    });
+    EXPECT_NE(message.find("e.yaml: key '"), std::string::npos) << message;
+  }
 }
 
 TEST(Sweep, EpisodeFilesAppearTogether) {
