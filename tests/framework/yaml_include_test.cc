@@ -69,6 +69,13 @@ TEST(YamlInclude, ErrorsNameTheFileAndTheKey) {
       << missing;
   EXPECT_NE(message("bad.yaml").find("expected a file name"),
             std::string::npos);
+  // Found by tests/fuzz/fuzz_params.cc: a name too long for the file
+  // system made std::filesystem::is_regular_file throw.
+  Write(dir / "long.yaml", "include: [" + std::string(5000, 'x') + "]\n");
+  const std::string long_name = message("long.yaml");
+  EXPECT_NE(long_name.find("long.yaml: key 'include': no file"),
+            std::string::npos)
+      << long_name.substr(0, 200);
 }
 
 }  // namespace
