@@ -14,7 +14,7 @@ git rev-parse --is-inside-work-tree > /dev/null 2>&1 || {
 }
 # The patterns are split so that this file does not match itself.
 words='\bsess''ions?\b|\biss''ue #?[0-9]+'
-paths='/wo''rk/|/tmp/tmp\.'
+paths='/wo''rk/|/t''mp/tmp\.'
 hits=$(git grep -I -n -i -E "$words|$paths" -- . ':!*.csv' ':!*.json' \
   ':!tests/fuzz/corpus' | head -20)
 if [ -n "$hits" ]; then
