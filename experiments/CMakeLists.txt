@@ -1,13 +1,16 @@
 # Pieces of the experiments layer that the tool, tests and benchmarks share.
-add_library(mpteb_experiments_lib
-  plan_render.cc
-)
-add_library(mpteb::experiments_lib ALIAS mpteb_experiments_lib)
-target_compile_options(mpteb_experiments_lib PRIVATE ${MPTEB_WARNINGS})
-target_include_directories(mpteb_experiments_lib PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(mpteb_experiments_lib
-  PUBLIC mpteb::planners mpteb::edges mpteb::vertices mpteb::framework
-  PRIVATE opencv_core opencv_imgproc opencv_imgcodecs)
+# plan.png (`mpteb plan`), drawn with the simulator's figures
+# (sim/figure.h); a build without sim/ plans and writes trajectory.csv only.
+if(TARGET mpteb::sim)
+  add_library(mpteb_experiments_lib plan_render.cc)
+  add_library(mpteb::experiments_lib ALIAS mpteb_experiments_lib)
+  target_compile_options(mpteb_experiments_lib PRIVATE ${MPTEB_WARNINGS})
+  target_include_directories(mpteb_experiments_lib PUBLIC ${PROJECT_SOURCE_DIR})
+  target_link_libraries(mpteb_experiments_lib
+    PUBLIC mpteb::planners mpteb::edges mpteb::vertices mpteb::framework
+    PRIVATE mpteb::sim opencv_core opencv_imgproc opencv_imgcodecs)
+  target_compile_definitions(mpteb_experiments_lib PUBLIC MPTEB_HAVE_PLAN_RENDER)
+endif()
 
 # One closed-loop episode (episode.h): simulator, predictors and planners
 # wired together, for `mpteb run`, `mpteb experiment` and the tests.

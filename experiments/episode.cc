@@ -71,8 +71,8 @@ sim::Scenario LoadEpisodeScenario(const EpisodeOptions& options,
     throw InputError("seed " + std::to_string(*options.seed) +
                      " out of range [0, 2147483647]");
   }
-  YAML::Node root =
-      MergeYaml(LoadYamlFile(options.scenario_file), options.scenario_overrides);
+  YAML::Node root = MergeYaml(LoadYamlFile(options.scenario_file),
+                              options.scenario_overrides);
   // The seed goes in before parsing: a random crowd is placed while parsing.
   if (options.seed && root.IsMap() &&
       (!root["simulation"] || root["simulation"].IsMap())) {
@@ -414,8 +414,10 @@ void PublishDirectory(const std::filesystem::path& from,
     if (!error) fs::remove_all(from, error);
   }
   if (error) {
-    throw InputError(to.string() + ": cannot move the episode's files into "
-                     "place (" + error.message() + ")");
+    throw InputError(to.string() +
+                     ": cannot move the episode's files into "
+                     "place (" +
+                     error.message() + ")");
   }
 }
 
@@ -718,8 +720,12 @@ class Episode {
   void WriteBands(const PlanRequest& request, const PlanResult& plan,
                   double now);
   void KeepShown(const PlanRequest& request, const PlanResult& plan,
-                 const sim::RobotState& robot);
+                 const sim::RobotState& robot, double now);
   void CountFreezing(const sim::RobotState& robot, const PlanResult& plan);
+  // The plan and the first sample of every prediction, as drawn.
+  std::vector<sim::PredictedPath> ShownPaths(const PlanRequest& request,
+                                             const PlanResult& plan) const;
+  void WriteVideo(const std::string& path) const;
 
   const EpisodeOptions& options_;
   EpisodeResult result_;
@@ -747,6 +753,14 @@ class Episode {
   // closest approach to anyone (the last cycle without people).
   std::vector<sim::PredictedPath> shown_;
   double closest_ = std::numeric_limits<double>::infinity();
+  double shown_time_ = -1.0;  // s, the cycle shown_ is of
+  // episode.mp4's frames: a log row, what is drawn dashed, the status line.
+  struct VideoFrame {
+    int step = 0;
+    std::vector<sim::PredictedPath> shown;
+    std::string status;
+  };
+  std::vector<VideoFrame> video_;
   // bands.csv, kept in memory until the output directory is written.
   std::unique_ptr<std::ostringstream> bands_;
 
@@ -910,12 +924,24 @@ void Episode::Cycle() {
   result_.cycles.push_back(std::move(record));
   if (bands_ != nullptr) WriteBands(request, plan, now);
   if (options_.render && !options_.out_dir.empty()) {
-    KeepShown(request, plan, robot);
+    KeepShown(request, plan, robot, now);
+  }
+  if (options_.write_video && !options_.out_dir.empty()) {
+    char status[160];
+    std::snprintf(status, sizeof(status),
+                  "cycle %d: %s, v %.2f m/s, omega %.2f rad/s%s%s", cycle_,
+                  ToString(plan.status), plan.v, plan.omega,
+                  plan.reason.empty() ? "" : "; ", plan.reason.c_str());
+    video_.push_back(
+        {sim_->log().num_steps() - 1, ShownPaths(request, plan), status});
   }
   CountFreezing(robot, plan);
 
   sim_->Step(plan.v, plan.omega);
   ++cycle_;
+  if (options_.progress) {
+    options_.progress(sim_->time(), sim_->scenario().simulation.duration);
+  }
 }
 
 void Episode::WriteBands(const PlanRequest& request, const PlanResult& plan,
@@ -935,8 +961,11 @@ void Episode::WriteBands(const PlanRequest& request, const PlanResult& plan,
   }
 }
 
+// m: a track this far from every person is drawn as nobody's.
+constexpr double kTrackMatchRadius = 1.0;
+
 void Episode::KeepShown(const PlanRequest& request, const PlanResult& plan,
-                        const sim::RobotState& robot) {
+                        const sim::RobotState& robot, double now) {
   double nearest = std::numeric_limits<double>::infinity();
   for (const sim::Person& p : sim_->people()) {
     if (!p.active) continue;
@@ -944,22 +973,39 @@ void Episode::KeepShown(const PlanRequest& request, const PlanResult& plan,
   }
   if (!(nearest <= closest_ || sim_->people().empty())) return;
   closest_ = nearest;
-  shown_.clear();
+  shown_time_ = now;
+  shown_ = ShownPaths(request, plan);
+}
+
+std::vector<sim::PredictedPath> Episode::ShownPaths(
+    const PlanRequest& request, const PlanResult& plan) const {
+  std::vector<sim::PredictedPath> shown;
   sim::PredictedPath path;
   for (const TrajectoryPoint& q : plan.trajectory) {
     path.points.emplace_back(q.x, q.y);
   }
-  shown_.push_back(std::move(path));
+  shown.push_back(std::move(path));
   for (const PredictedPerson& p : request.people) {
     if (p.samples.empty()) continue;
     sim::PredictedPath predicted;
-    predicted.id = p.id;
+    // In the person's colour: the person present nearest to the track
+    // (track ids are the tracker's, not the people's, with perception sim).
+    predicted.id = -2;
+    double best = kTrackMatchRadius;
+    for (const sim::Person& person : sim_->people()) {
+      const double d = (person.position - p.position).norm();
+      if (person.active && d < best) {
+        best = d;
+        predicted.id = person.id;
+      }
+    }
     predicted.points.push_back(p.position);
     for (const Eigen::Vector2d& q : p.samples[0]) {
       predicted.points.push_back(q);
     }
-    shown_.push_back(std::move(predicted));
+    shown.push_back(std::move(predicted));
   }
+  return shown;
 }
 
 // Freezing: standing still, and told to stay, with nobody near the plan.
@@ -984,9 +1030,45 @@ void Episode::CountFreezing(const sim::RobotState& robot,
   }
 }
 
+std::string DescribeOutcome(const sim::EpisodeMetrics& m,
+                            const sim::EpisodeLog& log,
+                            const Eigen::Vector2d& goal) {
+  char buffer[192];
+  std::string text;
+  if (!log.collisions.empty()) {
+    const sim::Collision& c = log.collisions.front();
+    const std::string who = c.person_id >= 0
+                                ? "person " + std::to_string(c.person_id) + ", "
+                                : std::string();
+    std::snprintf(
+        buffer, sizeof(buffer), "collided at %.2f s (%s%s%s)", c.time,
+        who.c_str(), sim::FaultName(c.fault).c_str(),
+        log.collisions.size() > 1
+            ? (", " + std::to_string(log.collisions.size()) + " contacts")
+                  .c_str()
+            : "");
+    text = std::string(buffer) + ", then ";
+  }
+  const double left =
+      log.robot.empty() ? 0.0 : (log.robot.back().position() - goal).norm();
+  if (m.reached_goal) {
+    std::snprintf(buffer, sizeof(buffer), "reached the goal at %.2f s",
+                  m.time_to_goal);
+  } else if (m.timeout) {
+    std::snprintf(buffer, sizeof(buffer),
+                  "timed out at %.2f s, %.2f m from the goal", m.duration,
+                  left);
+  } else {
+    std::snprintf(buffer, sizeof(buffer),
+                  "ended at %.2f s, %.2f m from the goal", m.duration, left);
+  }
+  return text + buffer;
+}
+
 void Episode::ComputeMetrics() {
   const sim::EpisodeMetrics m = sim_->Metrics();
   const sim::EpisodeLog& log = sim_->log();
+  result_.outcome = DescribeOutcome(m, log, goal_);
   // People present at some step (a replay's slots include people who never
   // appeared before the episode ended).
   const bool people = m.people_present > 0;
@@ -1058,6 +1140,22 @@ void Episode::ComputeMetrics() {
   };
 }
 
+void Episode::WriteVideo(const std::string& path) const {
+  const sim::EpisodeLog& log = sim_->log();
+  sim::Bounds bounds = sim::EpisodeBounds(sim_->world(), log);
+  bounds.Extend(goal_ - Eigen::Vector2d::Constant(0.5));
+  bounds.Extend(goal_ + Eigen::Vector2d::Constant(0.5));
+  sim::RenderOptions options;
+  options.max_size_px = 1000;
+  // Real time: one frame per control cycle.
+  sim::VideoRecorder recorder(
+      path, bounds, 1.0 / sim_->scenario().simulation.control_period, options);
+  for (const VideoFrame& frame : video_) {
+    recorder.AddFrame(sim_->world(), log, frame.step, {}, frame.shown,
+                      frame.status);
+  }
+}
+
 void Episode::WriteOutput() const {
   if (options_.out_dir.empty()) return;
   // Written into a temporary folder beside out_dir and moved into place
@@ -1085,9 +1183,28 @@ void Episode::WriteOutput() const {
       out_file << bands_->str();
       if (!out_file) throw InputError(path + ": write failed");
     }
+    if (options_.write_video) WriteVideo(dir + "/episode.mp4");
     if (options_.render) {
-      sim::WritePng(dir + "/episode.png",
-                    sim::RenderEpisode(sim_->world(), sim_->log(), shown_));
+      sim::EpisodeNotes notes;
+      char line[256];
+      std::snprintf(line, sizeof(line), "%s, planner %s, seed %llu: %s",
+                    result_.scenario.c_str(), result_.planner.c_str(),
+                    static_cast<unsigned long long>(result_.seed),
+                    result_.outcome.c_str());
+      notes.caption.push_back(line);
+      std::snprintf(line, sizeof(line),
+                    "perception %s, predictor %s (%d samples); min distance "
+                    "%.2f m surface, path %.2f m",
+                    options_.perception.c_str(), options_.predictor.c_str(),
+                    options_.num_samples, result_.Metric("min_hr_surface_m"),
+                    result_.Metric("path_length_m"));
+      notes.caption.push_back(line);
+      notes.goal = goal_;
+      notes.goal_tolerance = sim_->scenario().goal_tolerance;
+      notes.shown_time = shown_time_;
+      sim::WritePng(
+          dir + "/episode.png",
+          sim::RenderEpisode(sim_->world(), sim_->log(), shown_, notes));
     }
     PublishDirectory(temporary, out);
   } catch (...) {

@@ -6,6 +6,7 @@
 // thin wrapper; `mpteb experiment` runs many of these.
 
 #include <cstdint>
+#include <functional>
 #include <map>
 #include <optional>
 #include <string>
@@ -40,6 +41,9 @@ struct EpisodeOptions {
   YAML::Node scenario_overrides;
   std::string params_source = "params";  // file name for messages
   bool render = false;                   // write out_dir/episode.png
+  // Write out_dir/episode.mp4: a frame per control cycle at real time, with
+  // the clock, the cycle's status and command, its plan and predictions.
+  bool write_video = false;
   // Write out_dir/bands.csv: every cycle's planned trajectory and the
   // people's predictions it was planned against (large: one row per band
   // pose and predicted position of every cycle).
@@ -47,6 +51,9 @@ struct EpisodeOptions {
   std::string out_dir;  // empty: write nothing
   // TBB threads of hteb and MP-TEB (PlannerParams::threads), in [1, 256].
   int planner_threads = 2;
+  // Called after every control cycle with the simulation time and the
+  // episode's time limit (s), e.g. for a progress line; may be empty.
+  std::function<void(double t, double duration)> progress;
 };
 
 // What one control cycle did (EpisodeResult::cycles).
@@ -108,6 +115,10 @@ struct EpisodeResult {
   double max_vel_x_backwards = 0.0;
   double max_vel_theta = 0.0;
   RobotLimits limits;  // also in metrics.json
+  // One line: "reached the goal at 14.20 s", "collided at 5.30 s (person 2,
+  // robot_on_person), then reached the goal at 14.20 s", "timed out at
+  // 60.00 s, 2.31 m from the goal", "ended at 20.00 s, 0.52 m from the goal".
+  std::string outcome;
 };
 
 // Metrics that measure wall time (they differ between runs of the same

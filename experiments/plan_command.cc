@@ -16,11 +16,11 @@
 
 #include "experiments/command.h"
 #include "experiments/plan_render.h"
-#include "planners/scene.h"
 #include "framework/input_error.h"
 #include "framework/yaml_util.h"
 #include "planners/band_checks.h"
 #include "planners/homotopy_planner.h"
+#include "planners/scene.h"
 #include "planners/teb_planner.h"
 
 namespace mpteb {
@@ -88,15 +88,15 @@ int RunPlan(const PlanOptions& options) {
     max_v = std::max(max_v, std::abs(p.v));
     max_omega = std::max(max_omega, std::abs(p.omega));
   }
-  std::printf("band max |v|: %.4f m/s (limit %.3f), max |omega|: %.4f rad/s "
-              "(limit %.3f)\n",
-              max_v, scene.config.max_vel_x, max_omega,
-              scene.config.max_vel_theta);
+  std::printf(
+      "band max |v|: %.4f m/s (limit %.3f), max |omega|: %.4f rad/s "
+      "(limit %.3f)\n",
+      max_v, scene.config.max_vel_x, max_omega, scene.config.max_vel_theta);
   if (!band.IsEmpty()) {
-    std::printf("min obstacle distance: %.4f m (min_obstacle_dist %.3f)\n",
-                MinClearance(band, scene.config.footprint,
-                             scene.request.obstacles),
-                scene.config.min_obstacle_dist);
+    std::printf(
+        "min obstacle distance: %.4f m (min_obstacle_dist %.3f)\n",
+        MinClearance(band, scene.config.footprint, scene.request.obstacles),
+        scene.config.min_obstacle_dist);
   }
   std::printf("cost per edge type:\n");
   for (const auto& [name, cost] : result.cost_per_edge_type) {
@@ -142,10 +142,14 @@ int RunPlan(const PlanOptions& options) {
   const std::string csv = options.out + "/trajectory.csv";
   const std::string png = options.out + "/plan.png";
   WriteTrajectory(result.trajectory, csv);
+#ifdef MPTEB_HAVE_PLAN_RENDER
   if (!RenderPlan(scene.request, scene.config.footprint, rendered, png)) {
     throw InputError(png + ": cannot write image");
   }
   std::printf("wrote: %s %s\n", csv.c_str(), png.c_str());
+#else
+  std::printf("wrote: %s (no plan.png: this build has no sim/)\n", csv.c_str());
+#endif
   return result.status == PlanStatus::kOk ||
                  result.status == PlanStatus::kGoalReached
              ? 0
@@ -156,8 +160,8 @@ int RunPlan(const PlanOptions& options) {
 
 void AddPlanCommand(CLI::App& app, CommandAction* selected) {
   auto options = std::make_shared<PlanOptions>();
-  CLI::App* sub = app.add_subcommand(
-      "plan", "Plan once on a scene and print the result");
+  CLI::App* sub =
+      app.add_subcommand("plan", "Plan once on a scene and print the result");
   sub->add_option("--scene", options->scene,
                   "Scene YAML file (default: the built-in standard scene)");
   sub->add_option("--planner", options->planner,

@@ -2,69 +2,52 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <limits>
 
 #include "opencv2/core.hpp"
 #include "opencv2/imgcodecs.hpp"
 #include "opencv2/imgproc.hpp"
+#include "sim/figure.h"
 
 namespace mpteb {
 namespace {
 
-// World-to-image transform with a margin, y up.
-class View {
- public:
-  View(double min_x, double min_y, double max_x, double max_y, int width)
-      : min_x_(min_x), max_y_(max_y) {
-    scale_ = width / std::max(max_x - min_x, 1e-3);
-    height_ = static_cast<int>(std::ceil((max_y - min_y) * scale_));
-    width_ = width;
-  }
-  cv::Point operator()(double x, double y) const {
-    return cv::Point(static_cast<int>(std::lround((x - min_x_) * scale_)),
-                     static_cast<int>(std::lround((max_y_ - y) * scale_)));
-  }
-  int Pixels(double metres) const {
-    return std::max(1, static_cast<int>(std::lround(metres * scale_)));
-  }
-  int width() const { return width_; }
-  int height() const { return height_; }
+using sim::Canvas;
+using sim::LegendEntry;
 
- private:
-  double min_x_, max_y_, scale_;
-  int width_, height_;
-};
+const cv::Scalar kBandColours[] = {{200, 90, 30},  {40, 160, 40},
+                                   {30, 30, 200},  {160, 40, 160},
+                                   {20, 150, 190}, {120, 120, 0}};
+const cv::Scalar kDynamicColour(0, 120, 255);
+const cv::Scalar kFootprintColour(200, 200, 200);
 
-const cv::Scalar kBandColours[] = {
-    {200, 90, 30}, {40, 160, 40}, {30, 30, 200}, {160, 40, 160},
-    {20, 150, 190}, {120, 120, 0}};
-
-void DrawFootprint(cv::Mat& image, const View& view,
-                   const RobotFootprint& footprint, double x, double y,
-                   double theta, const cv::Scalar& colour) {
+void DrawFootprint(Canvas* canvas, const RobotFootprint& footprint, double x,
+                   double y, double theta, const cv::Scalar& colour) {
   const double c = std::cos(theta), s = std::sin(theta);
+  cv::Mat& image = canvas->image();
   switch (footprint.type) {
     case RobotFootprint::Type::kPoint:
       break;
     case RobotFootprint::Type::kCircular:
-      cv::circle(image, view(x, y), view.Pixels(footprint.radius), colour, 1,
-                 cv::LINE_AA);
+      cv::circle(image, canvas->Px({x, y}), canvas->Len(footprint.radius),
+                 colour, 1, cv::LINE_AA);
       break;
     case RobotFootprint::Type::kTwoCircles:
       cv::circle(image,
-                 view(x + c * footprint.front_offset,
-                      y + s * footprint.front_offset),
-                 view.Pixels(footprint.front_radius), colour, 1, cv::LINE_AA);
+                 canvas->Px({x + c * footprint.front_offset,
+                             y + s * footprint.front_offset}),
+                 canvas->Len(footprint.front_radius), colour, 1, cv::LINE_AA);
       cv::circle(image,
-                 view(x - c * footprint.rear_offset,
-                      y - s * footprint.rear_offset),
-                 view.Pixels(footprint.rear_radius), colour, 1, cv::LINE_AA);
+                 canvas->Px({x - c * footprint.rear_offset,
+                             y - s * footprint.rear_offset}),
+                 canvas->Len(footprint.rear_radius), colour, 1, cv::LINE_AA);
       break;
     case RobotFootprint::Type::kPolygon: {
       std::vector<cv::Point> points;
       for (const Eigen::Vector2d& v : footprint.vertices) {
         points.push_back(
-            view(x + c * v.x() - s * v.y(), y + s * v.x() + c * v.y()));
+            canvas->Px({x + c * v.x() - s * v.y(), y + s * v.x() + c * v.y()}));
       }
       cv::polylines(image, points, true, colour, 1, cv::LINE_AA);
       break;
@@ -77,76 +60,49 @@ void DrawFootprint(cv::Mat& image, const View& view,
 bool RenderPlan(const PlanRequest& request, const RobotFootprint& footprint,
                 const std::vector<RenderedBand>& bands,
                 const std::string& path) {
-  double min_x = std::min(request.start.x, request.goal.x);
-  double max_x = std::max(request.start.x, request.goal.x);
-  double min_y = std::min(request.start.y, request.goal.y);
-  double max_y = std::max(request.start.y, request.goal.y);
-  auto extend = [&](double x, double y) {
-    min_x = std::min(min_x, x);
-    max_x = std::max(max_x, x);
-    min_y = std::min(min_y, y);
-    max_y = std::max(max_y, y);
+  sim::Bounds bounds;
+  auto extend = [&](const Eigen::Vector2d& p, double pad) {
+    bounds.Extend(p - Eigen::Vector2d::Constant(pad));
+    bounds.Extend(p + Eigen::Vector2d::Constant(pad));
   };
+  extend(Eigen::Vector2d(request.start.x, request.start.y), 1.0);
+  extend(Eigen::Vector2d(request.goal.x, request.goal.y), 1.0);
   for (const Obstacle& o : request.obstacles) {
-    for (const Eigen::Vector2d& p : o.points) extend(p.x(), p.y());
+    for (const Eigen::Vector2d& p : o.points) extend(p, o.radius);
   }
   for (const RenderedBand& band : bands) {
-    for (const TrajectoryPoint& p : band.points) extend(p.x, p.y);
+    for (const TrajectoryPoint& p : band.points) extend({p.x, p.y}, 0.5);
   }
-  const double margin = 1.0;
-  const View view(min_x - margin, min_y - margin, max_x + margin,
-                  max_y + margin, 1200);
-  cv::Mat image(view.height(), view.width(), CV_8UC3,
-                cv::Scalar(255, 255, 255));
+  for (const PredictedPerson& p : request.people) extend(p.position, 0.5);
+  sim::RenderOptions options;
+  options.pixels_per_meter = 100.0;
+  options.max_size_px = 1200;
+  Canvas canvas(bounds, options);
 
-  // 1 m grid.
-  for (double gx = std::floor(min_x - margin); gx <= max_x + margin; gx += 1) {
-    cv::line(image, view(gx, min_y - margin), view(gx, max_y + margin),
-             cv::Scalar(235, 235, 235), 1);
-  }
-  for (double gy = std::floor(min_y - margin); gy <= max_y + margin; gy += 1) {
-    cv::line(image, view(min_x - margin, gy), view(max_x + margin, gy),
-             cv::Scalar(235, 235, 235), 1);
-  }
-
-  const cv::Scalar obstacle_colour(60, 60, 60);
+  canvas.Obstacles(request.obstacles);
+  bool any_dynamic = false;
   for (const Obstacle& o : request.obstacles) {
-    const cv::Scalar colour =
-        o.IsDynamic() ? cv::Scalar(0, 120, 255) : obstacle_colour;
-    switch (o.type) {
-      case Obstacle::Type::kPoint:
-        cv::circle(image, view(o.points[0].x(), o.points[0].y()), 4, colour,
-                   cv::FILLED, cv::LINE_AA);
-        break;
-      case Obstacle::Type::kCircle:
-        cv::circle(image, view(o.points[0].x(), o.points[0].y()),
-                   view.Pixels(o.radius), colour, cv::FILLED, cv::LINE_AA);
-        break;
-      case Obstacle::Type::kSegment:
-        cv::line(image, view(o.points[0].x(), o.points[0].y()),
-                 view(o.points[1].x(), o.points[1].y()), colour, 3,
-                 cv::LINE_AA);
-        break;
-      case Obstacle::Type::kPolygon: {
-        std::vector<cv::Point> points;
-        for (const Eigen::Vector2d& p : o.points) {
-          points.push_back(view(p.x(), p.y()));
-        }
-        cv::fillPoly(image, std::vector<std::vector<cv::Point>>{points},
-                     colour, cv::LINE_AA);
-        break;
-      }
+    if (!o.IsDynamic()) continue;
+    any_dynamic = true;
+    const Eigen::Vector2d c = o.Centroid();
+    canvas.Arrow(c, c + o.velocity, kDynamicColour, 2);
+  }
+  // People: where they are, their id, every predicted sample dashed.
+  for (const PredictedPerson& p : request.people) {
+    const cv::Scalar c = sim::PersonColour(p.id);
+    for (const std::vector<Eigen::Vector2d>& sample : p.samples) {
+      std::vector<Eigen::Vector2d> points = {p.position};
+      points.insert(points.end(), sample.begin(), sample.end());
+      canvas.Dashed(points, c, options.dash_length, 1);
     }
-    if (o.IsDynamic()) {
-      const Eigen::Vector2d c = o.Centroid();
-      cv::arrowedLine(image, view(c.x(), c.y()),
-                      view(c.x() + o.velocity.x(), c.y() + o.velocity.y()),
-                      colour, 2, cv::LINE_AA, 0, 0.2);
-    }
+    canvas.Dot(p.position, canvas.Len(p.radius), c);
+    canvas.Text(std::to_string(p.id),
+                canvas.Px(p.position) + cv::Point(canvas.Len(p.radius) + 2, -4),
+                c, 0.45);
   }
 
   // The chosen band last, so that the alternatives never hide it; colours
-  // and label rows stay by index.
+  // stay by index.
   std::vector<size_t> order;
   for (size_t b = 0; b < bands.size(); ++b) {
     if (!bands[b].chosen) order.push_back(b);
@@ -158,37 +114,75 @@ bool RenderPlan(const PlanRequest& request, const RobotFootprint& footprint,
     const RenderedBand& band = bands[b];
     const cv::Scalar colour = kBandColours[b % 6];
     const int thickness = band.chosen ? 3 : 1;
+    // Time marks on the chosen band: every second, or every 5 s on a long
+    // band.
+    const double duration = band.points.empty() ? 0.0 : band.points.back().t;
+    const double mark_period = duration > 12.0 ? 5.0 : 1.0;
+    double next_mark = mark_period;
     for (size_t i = 0; i < band.points.size(); ++i) {
       const TrajectoryPoint& p = band.points[i];
       if (band.chosen) {
-        DrawFootprint(image, view, footprint, p.x, p.y, p.theta,
-                      cv::Scalar(200, 200, 200));
+        DrawFootprint(&canvas, footprint, p.x, p.y, p.theta, kFootprintColour);
       }
       if (i + 1 < band.points.size()) {
-        cv::line(image, view(p.x, p.y),
-                 view(band.points[i + 1].x, band.points[i + 1].y), colour,
-                 thickness, cv::LINE_AA);
+        canvas.Line({p.x, p.y}, {band.points[i + 1].x, band.points[i + 1].y},
+                    colour, thickness);
       }
-      cv::circle(image, view(p.x, p.y), band.chosen ? 3 : 2, colour,
-                 cv::FILLED, cv::LINE_AA);
-    }
-    if (!band.label.empty()) {
-      cv::putText(image, band.label, cv::Point(10, 25 + 22 * static_cast<int>(b)),
-                  cv::FONT_HERSHEY_SIMPLEX, 0.55, colour, band.chosen ? 2 : 1,
-                  cv::LINE_AA);
+      canvas.Dot({p.x, p.y}, band.chosen ? 3 : 2, colour);
+      if (band.chosen && p.t >= next_mark - 1e-9) {
+        char label[16];
+        std::snprintf(label, sizeof(label), "%.0fs", p.t);
+        canvas.Text(label, canvas.Px({p.x, p.y}) + cv::Point(5, -8), colour,
+                    0.4);
+        next_mark = (std::floor(p.t / mark_period + 1e-9) + 1.0) * mark_period;
+      }
     }
   }
 
-  auto draw_pose = [&](const Pose2d& p, const cv::Scalar& colour) {
-    cv::circle(image, view(p.x, p.y), 7, colour, 2, cv::LINE_AA);
-    cv::arrowedLine(image, view(p.x, p.y),
-                    view(p.x + 0.5 * std::cos(p.theta),
-                         p.y + 0.5 * std::sin(p.theta)),
-                    colour, 2, cv::LINE_AA, 0, 0.3);
+  const Eigen::Vector2d start(request.start.x, request.start.y);
+  const Eigen::Vector2d goal(request.goal.x, request.goal.y);
+  canvas.Footprint(start, request.start.theta, 0.2, sim::kRobotColour);
+  canvas.Text("start", canvas.Px(start) + cv::Point(-20, canvas.Len(0.2) + 14),
+              sim::kRobotColour);
+  cv::drawMarker(canvas.image(), canvas.Px(goal), sim::kGoalColour,
+                 cv::MARKER_TILTED_CROSS, 14, 2);
+  canvas.Arrow(goal,
+               goal + 0.5 * Eigen::Vector2d(std::cos(request.goal.theta),
+                                            std::sin(request.goal.theta)),
+               sim::kGoalColour, 2);
+  canvas.Text("goal", canvas.Px(goal) + cv::Point(8, -8), sim::kGoalColour);
+
+  using Mark = LegendEntry::Mark;
+  std::vector<LegendEntry> legend = {
+      {Mark::kRobotStart, sim::kRobotColour, "start (heading)"},
+      {Mark::kGoal, sim::kGoalColour, "goal (arrow: heading)"},
   };
-  draw_pose(request.start, cv::Scalar(0, 160, 0));
-  draw_pose(request.goal, cv::Scalar(0, 0, 200));
-  return cv::imwrite(path, image);
+  for (size_t b = 0; b < bands.size(); ++b) {
+    std::string text = bands[b].label.empty() ? "planned band" : bands[b].label;
+    if (bands[b].chosen) text += " (the chosen band: bold, with time marks)";
+    legend.push_back({Mark::kRobotPath, kBandColours[b % 6], text});
+  }
+  if (!request.people.empty()) {
+    legend.push_back({Mark::kDashed, sim::PersonColour(1),
+                      "person (id) and each predicted sample"});
+  }
+  if (any_dynamic) {
+    legend.push_back({Mark::kPersonPath, kDynamicColour,
+                      "moving obstacle (arrow: 1 s of its velocity)"});
+  }
+  char caption[160];
+  std::snprintf(caption, sizeof(caption),
+                "plan from (%.2f, %.2f) to (%.2f, %.2f): %zu band(s), %zu "
+                "obstacles, %zu people",
+                request.start.x, request.start.y, request.goal.x,
+                request.goal.y, bands.size(), request.obstacles.size(),
+                request.people.size());
+  const cv::Mat figure = sim::FrameFigure(canvas, {caption}, legend);
+  try {
+    return cv::imwrite(path, figure);
+  } catch (const cv::Exception&) {
+    return false;
+  }
 }
 
 }  // namespace mpteb

@@ -21,9 +21,8 @@ namespace {
 namespace fs = std::filesystem;
 
 const std::vector<std::string>& PaperScenarios() {
-  static const std::vector<std::string> s = {"reverse_direction",
-                                             "multi_persons", "corridor",
-                                             "turn_right"};
+  static const std::vector<std::string> s = {
+      "reverse_direction", "multi_persons", "corridor", "turn_right"};
   return s;
 }
 
@@ -114,8 +113,8 @@ std::vector<Cell> Cells(const RunTable& table) {
 
 // NaN when the metric is not reported.
 double Statistic(const RunTable& table, const Cell& cell, const Column& c) {
-  const auto it = std::find(table.metric_names.begin(),
-                            table.metric_names.end(), c.metric);
+  const auto it =
+      std::find(table.metric_names.begin(), table.metric_names.end(), c.metric);
   if (it == table.metric_names.end() || cell.rows.empty()) return NAN;
   const size_t m = it - table.metric_names.begin();
   double sum = 0.0;
@@ -176,6 +175,8 @@ std::string MarkdownTable(const RunTable& table) {
 
 }  // namespace
 
+std::string DefaultTable1Predictor() { return HaveSocialGan() ? "sgan" : "cv"; }
+
 ExperimentSpec Table1Spec(const Table1Options& options) {
   ExperimentSpec spec;
   spec.name = "table1";
@@ -186,9 +187,8 @@ ExperimentSpec Table1Spec(const Table1Options& options) {
   }
   spec.planners = PaperPlanners();
   for (int i = 1; i <= options.num_seeds; ++i) spec.seeds.push_back(i);
-  spec.predictors = {options.predictor.empty()
-                         ? (HaveSocialGan() ? "sgan" : "cv")
-                         : options.predictor};
+  spec.predictors = {options.predictor.empty() ? DefaultTable1Predictor()
+                                               : options.predictor};
   spec.perceptions = {options.perception};
   const std::string params =
       (fs::path(DefaultScenarioDirectory()).parent_path() /
@@ -252,6 +252,7 @@ void PrintTable1(const RunTable& table) {
 std::vector<std::string> ComposeTable1Figures(const RunTable& table,
                                               const std::string& runs_directory,
                                               const std::string& directory) {
+  constexpr int kPanelWidth = 800;  // px
   std::vector<std::string> written;
   std::map<std::string, std::vector<const RunRow*>> first_of;  // scenario
   std::map<std::string, uint64_t> first_seed;
@@ -270,20 +271,43 @@ std::vector<std::string> ComposeTable1Figures(const RunTable& table,
       }
       cv::Mat image = cv::imread((fs::path(dir) / "episode.png").string());
       if (image.empty()) continue;
-      cv::Mat panel;
-      const double scale = 480.0 / image.rows;
-      cv::resize(image, panel, cv::Size(), scale, scale, cv::INTER_AREA);
-      cv::Mat framed(panel.rows + 36, panel.cols, CV_8UC3,
-                     cv::Scalar(255, 255, 255));
-      panel.copyTo(framed(cv::Rect(0, 36, panel.cols, panel.rows)));
-      cv::putText(framed, r->planner, cv::Point(10, 26),
-                  cv::FONT_HERSHEY_SIMPLEX, 0.8, cv::Scalar(0, 0, 0), 2,
-                  cv::LINE_AA);
-      panels.push_back(framed);
+      // Each panel is its episode.png (axes, caption with the planner and
+      // the outcome, legend) at most kPanelWidth wide.
+      if (image.cols > kPanelWidth) {
+        const double scale = static_cast<double>(kPanelWidth) / image.cols;
+        cv::resize(image, image, cv::Size(), scale, scale, cv::INTER_AREA);
+      }
+      panels.push_back(image);
     }
     if (panels.empty()) continue;
-    cv::Mat figure;
-    cv::hconcat(panels, figure);
+    // Two panels per row, so that four planners read at 1600 px.
+    int width = 0, height = 0;
+    for (const cv::Mat& p : panels) {
+      width = std::max(width, p.cols);
+      height = std::max(height, p.rows);
+    }
+    const int columns = std::min<int>(2, static_cast<int>(panels.size()));
+    const int grid_rows =
+        (static_cast<int>(panels.size()) + columns - 1) / columns;
+    const int title = 34;
+    cv::Mat figure(title + grid_rows * height, columns * width, CV_8UC3,
+                   cv::Scalar(255, 255, 255));
+    for (size_t i = 0; i < panels.size(); ++i) {
+      const int row = static_cast<int>(i) / columns;
+      const int col = static_cast<int>(i) % columns;
+      panels[i].copyTo(figure(cv::Rect(col * width, title + row * height,
+                                       panels[i].cols, panels[i].rows)));
+      if (col > 0) {
+        cv::line(figure, cv::Point(col * width, title + row * height),
+                 cv::Point(col * width, title + (row + 1) * height - 1),
+                 cv::Scalar(200, 200, 200), 1);
+      }
+    }
+    const std::string heading = "Table 1, " + scenario + ", seed " +
+                                std::to_string(first_seed[scenario]) +
+                                ": one panel per planner";
+    cv::putText(figure, heading, cv::Point(10, 24), cv::FONT_HERSHEY_SIMPLEX,
+                0.7, cv::Scalar(0, 0, 0), 2, cv::LINE_AA);
     const std::string path =
         (fs::path(directory) / ("fig_" + scenario + ".png")).string();
     if (!cv::imwrite(path, figure)) {

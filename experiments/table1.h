@@ -12,10 +12,13 @@
 namespace mpteb {
 
 struct Table1Options {
-  int num_seeds = 10;        // seeds 1..num_seeds
-  std::string predictor;     // empty: sgan when built with libtorch, else cv
+  int num_seeds = 10;     // seeds 1..num_seeds
+  std::string predictor;  // empty: sgan when built with libtorch, else cv
   std::string perception = "sim";  // the paper's RGB-D pipeline
 };
+
+// The paper's predictor when the build has it: sgan with libtorch, else cv.
+std::string DefaultTable1Predictor();
 
 // The grid; scenarios from DefaultScenarioDirectory(), planner parameters
 // from experiments/table1_params.yaml.

@@ -15,6 +15,7 @@ mpteb_add_library(sim
     perception.cc
     perception_quality.cc
     recording.cc
+    figure.cc
     render.cc
     robot.cc
     route_planner.cc
@@ -36,6 +37,7 @@ mpteb_add_library(sim
     perception.h
     perception_quality.h
     recording.h
+    figure.h
     render.h
     robot.h
     route_planner.h

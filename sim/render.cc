@@ -14,123 +14,33 @@ namespace mpteb {
 namespace sim {
 namespace {
 
-const cv::Scalar kObstacle(90, 90, 90);
-const cv::Scalar kOpenDoor(190, 190, 190);
-const cv::Scalar kRobot(200, 80, 20);  // BGR: blue
-const cv::Scalar kCollision(0, 0, 230);
+constexpr double kDotPeriod = 1.0;  // s between time dots
+constexpr int kLabelEvery = 5;      // robot dots between time labels
+const cv::Scalar kShadow(150, 150, 150);
+const cv::Scalar kPlanColour(240, 170, 80);  // light blue
 
-cv::Scalar PersonColour(int id) {
-  static const cv::Scalar kPalette[] = {
-      {40, 160, 40},  {30, 120, 230}, {160, 40, 160}, {20, 170, 200},
-      {120, 90, 30},  {90, 30, 200},  {60, 200, 120}, {200, 140, 60},
-  };
-  const int n = sizeof(kPalette) / sizeof(kPalette[0]);
-  return kPalette[((id % n) + n) % n];
+void DrawPredicted(Canvas* canvas, const World& world, const Bounds& bounds,
+                   const std::vector<PredictedPath>& predicted, double dash) {
+  for (const PredictedPath& path : predicted) {
+    const cv::Scalar colour = path.id == -1 ? kPlanColour
+                              : path.id < 0 ? kShadow
+                                            : PersonColour(path.id);
+    canvas->Dashed(ClipToWorld(world, bounds, path.points), colour, dash);
+  }
 }
 
-// World <-> pixel mapping for a canvas over `bounds`.
-class Canvas {
- public:
-  Canvas(const Bounds& bounds, const RenderOptions& options)
-      : bounds_(bounds), margin_(options.margin_px) {
-    CHECK(!bounds.Empty());
-    const Eigen::Vector2d size = bounds.max - bounds.min;
-    scale_ = options.pixels_per_meter;
-    const double largest = std::max(size.x(), size.y()) * scale_;
-    if (largest > options.max_size_px) scale_ *= options.max_size_px / largest;
-    width_ = static_cast<int>(std::ceil(size.x() * scale_)) + 2 * margin_;
-    height_ = static_cast<int>(std::ceil(size.y() * scale_)) + 2 * margin_;
-    image_ = cv::Mat(height_, width_, CV_8UC3, cv::Scalar(255, 255, 255));
-  }
-  cv::Point Px(const Eigen::Vector2d& p) const {
-    return cv::Point(
-        static_cast<int>(std::lround(margin_ + (p.x() - bounds_.min.x()) * scale_)),
-        static_cast<int>(std::lround(height_ - margin_ - (p.y() - bounds_.min.y()) * scale_)));
-  }
-  int Len(double metres) const {
-    return std::max(1, static_cast<int>(std::lround(metres * scale_)));
-  }
-  cv::Mat& image() { return image_; }
+std::string Format(const char* format, double a, double b = 0.0,
+                   double c = 0.0) {
+  char buffer[160];
+  std::snprintf(buffer, sizeof(buffer), format, a, b, c);
+  return buffer;
+}
 
-  void Line(const Eigen::Vector2d& a, const Eigen::Vector2d& b,
-            const cv::Scalar& c, int thickness = 2) {
-    cv::line(image_, Px(a), Px(b), c, thickness, cv::LINE_AA);
-  }
-  void Dashed(const std::vector<Eigen::Vector2d>& points, const cv::Scalar& c,
-              double dash) {
-    bool on = true;
-    double left = dash;
-    for (size_t i = 0; i + 1 < points.size(); ++i) {
-      Eigen::Vector2d a = points[i];
-      const Eigen::Vector2d b = points[i + 1];
-      double length = (b - a).norm();
-      while (length > 1e-12) {
-        const double piece = std::min(left, length);
-        const Eigen::Vector2d next = a + (b - a) * (piece / length);
-        if (on) Line(a, next, c, 2);
-        length -= piece;
-        left -= piece;
-        a = next;
-        if (left <= 1e-12) {
-          on = !on;
-          left = dash;
-        }
-      }
-    }
-  }
-  void Path(const std::vector<Eigen::Vector2d>& points, const cv::Scalar& c,
-            int thickness) {
-    for (size_t i = 0; i + 1 < points.size(); ++i) {
-      Line(points[i], points[i + 1], c, thickness);
-    }
-  }
-  void Obstacles(const World& world) {
-    for (const Obstacle& o : world.obstacles()) {
-      switch (o.type) {
-        case Obstacle::Type::kPoint:
-          cv::circle(image_, Px(o.points[0]), 2, kObstacle, cv::FILLED);
-          break;
-        case Obstacle::Type::kCircle:
-          cv::circle(image_, Px(o.points[0]), Len(o.radius), kObstacle,
-                     cv::FILLED, cv::LINE_AA);
-          break;
-        case Obstacle::Type::kSegment:
-          Line(o.points[0], o.points[1], kObstacle, 3);
-          break;
-        case Obstacle::Type::kPolygon: {
-          std::vector<cv::Point> poly;
-          for (const Eigen::Vector2d& p : o.points) poly.push_back(Px(p));
-          cv::fillPoly(image_, std::vector<std::vector<cv::Point>>{poly},
-                       kObstacle, cv::LINE_AA);
-          break;
-        }
-      }
-    }
-    for (const Door& door : world.doors()) {
-      if (door.open) Line(door.a, door.b, kOpenDoor, 1);
-    }
-  }
-  void Footprint(const Eigen::Vector2d& p, double theta, double radius,
-                 const cv::Scalar& c) {
-    cv::circle(image_, Px(p), Len(radius), c, 2, cv::LINE_AA);
-    Line(p, p + radius * Eigen::Vector2d(std::cos(theta), std::sin(theta)), c, 2);
-  }
-
- private:
-  Bounds bounds_;
-  int margin_;
-  double scale_ = 1.0;
-  int width_ = 0;
-  int height_ = 0;
-  cv::Mat image_;
-};
-
-void DrawPredicted(Canvas* canvas, const std::vector<PredictedPath>& predicted,
-                   double dash) {
-  for (const PredictedPath& path : predicted) {
-    canvas->Dashed(path.points, path.id < 0 ? kRobot : PersonColour(path.id),
-                   dash);
-  }
+// The world the figure may draw in: the world's own bounds when it has
+// obstacles, else what the episode visited.
+Bounds DrawableBounds(const World& world, const Bounds& figure_bounds) {
+  const Bounds w = world.bounds();
+  return w.Empty() ? figure_bounds : w;
 }
 
 }  // namespace
@@ -157,90 +67,222 @@ Bounds EpisodeBounds(const World& world, const EpisodeLog& log) {
   return b;
 }
 
+ClosestApproach FindClosestApproach(const EpisodeLog& log) {
+  ClosestApproach best;
+  const int steps =
+      std::min(log.num_steps(), static_cast<int>(log.robot.size()));
+  for (int k = 0; k < steps; ++k) {
+    for (int i = 0; i < log.num_people(); ++i) {
+      if (!log.PersonActive(k, i)) continue;
+      const double d =
+          (log.PersonPosition(k, i) - log.robot[k].position()).norm() -
+          log.person_radii[i] - log.robot_radius;
+      if (best.step < 0 || d < best.surface_distance) {
+        best = {k, i, d};
+      }
+    }
+  }
+  return best;
+}
+
 cv::Mat RenderEpisode(const World& world, const EpisodeLog& log,
                       const std::vector<PredictedPath>& predicted,
-                      const RenderOptions& options) {
-  Canvas canvas(EpisodeBounds(world, log), options);
+                      const EpisodeNotes& notes, const RenderOptions& options) {
+  Bounds bounds = EpisodeBounds(world, log);
+  if (notes.goal.has_value()) {
+    bounds.Extend(*notes.goal - Eigen::Vector2d::Constant(0.5));
+    bounds.Extend(*notes.goal + Eigen::Vector2d::Constant(0.5));
+  }
+  Canvas canvas(bounds, options);
   canvas.Obstacles(world);
-  const int steps = log.num_steps();
+  const int steps =
+      std::min(log.num_steps(), static_cast<int>(log.robot.size()));
+  const double dt = steps >= 2 ? log.times[1] - log.times[0] : 0.1;
+  const int every = std::max(1, static_cast<int>(std::lround(kDotPeriod / dt)));
+  const int dot =
+      std::max(2, static_cast<int>(std::lround(0.04 * canvas.scale())));
+  const bool few = log.num_people() <= 30;
+
+  // People: path while present, a dot every second, the id where the
+  // person first appears, an arrow over its last second.
   std::vector<Eigen::Vector2d> path;
   for (int i = 0; i < log.num_people(); ++i) {
     const cv::Scalar c = PersonColour(log.person_ids[i]);
-    // Drawn only while present; the circle at the last present position.
-    path.clear();
+    int first = -1;
     int last = -1;
+    path.clear();
     for (int k = 0; k <= steps; ++k) {
       if (k < steps && log.PersonActive(k, i)) {
+        if (first < 0) first = k;
         path.push_back(log.PersonPosition(k, i));
         last = k;
+        if (k > 0 && k % every == 0)
+          canvas.Dot(log.PersonPosition(k, i), dot, c);
         continue;
       }
       canvas.Path(path, c, 1);
       path.clear();
     }
-    if (last >= 0) {
-      cv::circle(canvas.image(), canvas.Px(log.PersonPosition(last, i)),
-                 canvas.Len(log.person_radii[i]), c, 1, cv::LINE_AA);
+    if (last < 0) continue;
+    const Eigen::Vector2d end = log.PersonPosition(last, i);
+    cv::circle(canvas.image(), canvas.Px(end), canvas.Len(log.person_radii[i]),
+               c, 1, cv::LINE_AA);
+    int from = last;
+    while (from > first && last - from < every && log.PersonActive(from - 1, i))
+      --from;
+    if ((end - log.PersonPosition(from, i)).norm() > 0.05) {
+      canvas.Arrow(log.PersonPosition(from, i), end, c, 2);
+    }
+    if (few) {
+      const Eigen::Vector2d start = log.PersonPosition(first, i);
+      canvas.Text(
+          std::to_string(log.person_ids[i]),
+          canvas.Px(start) + cv::Point(canvas.Len(log.person_radii[i]) + 2, -4),
+          c, 0.45);
     }
   }
+
+  // The robot: path, a dot every second, labels every 5 s, start and end
+  // footprints.
   path.clear();
-  for (const RobotState& r : log.robot) path.push_back(r.position());
-  canvas.Path(path, kRobot, 2);
-  if (!log.robot.empty()) {
-    const RobotState& a = log.robot.front();
-    const RobotState& b = log.robot.back();
-    canvas.Footprint(a.position(), a.theta, log.robot_radius, kRobot);
-    canvas.Footprint(b.position(), b.theta, log.robot_radius, kRobot);
+  for (int k = 0; k < steps; ++k) path.push_back(log.robot[k].position());
+  canvas.Path(path, kRobotColour, 2);
+  for (int k = every; k < steps; k += every) {
+    canvas.Dot(log.robot[k].position(), dot + 1, kRobotColour);
+    if ((k / every) % kLabelEvery == 0) {
+      canvas.Text(Format("%.0fs", log.times[k]),
+                  canvas.Px(log.robot[k].position()) + cv::Point(4, -7),
+                  kRobotColour, 0.35);
+    }
   }
-  DrawPredicted(&canvas, predicted, options.dash_length);
+  if (steps > 0) {
+    const RobotState& a = log.robot.front();
+    const RobotState& b = log.robot[steps - 1];
+    canvas.Footprint(a.position(), a.theta, log.robot_radius, kRobotColour);
+    canvas.Footprint(b.position(), b.theta, log.robot_radius, kRobotColour, 1);
+    canvas.Text("start",
+                canvas.Px(a.position()) +
+                    cv::Point(-20, canvas.Len(log.robot_radius) + 14),
+                kRobotColour);
+  }
+  if (notes.goal.has_value()) {
+    const cv::Point g = canvas.Px(*notes.goal);
+    cv::drawMarker(canvas.image(), g, kGoalColour, cv::MARKER_TILTED_CROSS, 14,
+                   2);
+    cv::circle(canvas.image(), g, std::max(2, canvas.Len(notes.goal_tolerance)),
+               kGoalColour, 1, cv::LINE_AA);
+    canvas.Text("goal", g + cv::Point(8, -8), kGoalColour);
+  }
+  DrawPredicted(&canvas, world, DrawableBounds(world, bounds), predicted,
+                options.dash_length);
+
+  // The closest approach.
+  const ClosestApproach closest = FindClosestApproach(log);
+  if (closest.step >= 0) {
+    const RobotState& r = log.robot[closest.step];
+    const Eigen::Vector2d p = log.PersonPosition(closest.step, closest.person);
+    canvas.Footprint(r.position(), r.theta, log.robot_radius, kShadow, 1);
+    cv::circle(canvas.image(), canvas.Px(p),
+               canvas.Len(log.person_radii[closest.person]),
+               PersonColour(log.person_ids[closest.person]), 2, cv::LINE_AA);
+    canvas.Line(r.position(), p, kCollisionColour, 2);
+    // Beside the person, on the side away from the robot.
+    const int away = p.y() >= r.position().y() ? -1 : 1;
+    const int reach = canvas.Len(log.person_radii[closest.person]) + 4;
+    canvas.Text(
+        Format("%.2f m at %.1f s", closest.surface_distance,
+               log.times[closest.step]),
+        canvas.Px(p) + cv::Point(reach, away * reach + (away > 0 ? 8 : 0)),
+        kCollisionColour, 0.4);
+  }
   for (const Collision& c : log.collisions) {
     // The robot's position at the collision's time.
-    const auto it = std::lower_bound(log.times.begin(), log.times.end(), c.time - 1e-9);
+    const auto it =
+        std::lower_bound(log.times.begin(), log.times.end(), c.time - 1e-9);
     const size_t k = std::min(static_cast<size_t>(it - log.times.begin()),
                               log.robot.size() - 1);
     cv::drawMarker(canvas.image(), canvas.Px(log.robot[k].position()),
-                   kCollision, cv::MARKER_TILTED_CROSS, 14, 2);
+                   kCollisionColour, cv::MARKER_TILTED_CROSS, 14, 2);
   }
-  return canvas.image();
+
+  std::vector<LegendEntry> legend = {
+      {LegendEntry::Mark::kRobotStart, kRobotColour,
+       "robot start and end (footprint)"},
+      {LegendEntry::Mark::kRobotPath, kRobotColour,
+       "robot path, dots every 1 s, labels every 5 s"},
+  };
+  if (notes.goal.has_value()) {
+    legend.push_back(
+        {LegendEntry::Mark::kGoal, kGoalColour, "goal (tolerance circle)"});
+  }
+  if (log.num_people() > 0) {
+    legend.push_back({LegendEntry::Mark::kPersonPath, PersonColour(1),
+                      "person (id): path, dots every 1 s, arrow: last second"});
+  }
+  if (closest.step >= 0) {
+    legend.push_back({LegendEntry::Mark::kClosest, kCollisionColour,
+                      "closest approach (surface distance, time)"});
+  }
+  if (!predicted.empty()) {
+    const std::string when =
+        notes.shown_time >= 0.0 ? Format(" at %.1f s", notes.shown_time) : "";
+    legend.push_back(
+        {LegendEntry::Mark::kDashed, kPlanColour, "planned band" + when});
+    legend.push_back(
+        {LegendEntry::Mark::kDashed, PersonColour(1),
+         "prediction" + when + " (first sample; grey: no person matched)"});
+  }
+  if (!log.collisions.empty()) {
+    legend.push_back(
+        {LegendEntry::Mark::kCollision, kCollisionColour, "collision"});
+  }
+  return FrameFigure(canvas, notes.caption, legend);
+}
+
+void DrawFrame(Canvas* canvas, const World& world, const EpisodeLog& log,
+               int step, const std::vector<Track>& tracks,
+               const std::vector<PredictedPath>& predicted,
+               const RenderOptions& options) {
+  CHECK_GE(step, 0);
+  CHECK_LT(step, log.num_steps());
+  canvas->Obstacles(world);
+  for (int i = 0; i < log.num_people(); ++i) {
+    if (!log.PersonActive(step, i)) continue;
+    const cv::Scalar c = PersonColour(log.person_ids[i]);
+    const Eigen::Vector2d& p = log.PersonPosition(step, i);
+    canvas->Dot(p, canvas->Len(log.person_radii[i]), c);
+    if (!options.label_people) continue;
+    canvas->Text(
+        std::to_string(log.person_ids[i]),
+        canvas->Px(p) + cv::Point(canvas->Len(log.person_radii[i]) + 2, -4), c,
+        0.4);
+  }
+  for (const Track& t : tracks) {
+    canvas->Path(t.history, kTextColour, 1);
+    for (const Eigen::Vector2d& p : t.history) canvas->Dot(p, 2, kTextColour);
+    cv::drawMarker(canvas->image(), canvas->Px(t.position), kTextColour,
+                   cv::MARKER_CROSS, 10, 1);
+  }
+  std::vector<Eigen::Vector2d> path;
+  for (int k = 0; k <= step; ++k) path.push_back(log.robot[k].position());
+  canvas->Path(path, kRobotColour, 2);
+  const RobotState& r = log.robot[step];
+  canvas->Footprint(r.position(), r.theta, log.robot_radius, kRobotColour);
+  DrawPredicted(canvas, world, DrawableBounds(world, canvas->bounds()),
+                predicted, options.dash_length);
 }
 
 cv::Mat RenderFrame(const World& world, const Bounds& bounds,
                     const EpisodeLog& log, int step,
                     const std::vector<Track>& tracks,
                     const std::vector<PredictedPath>& predicted,
-                    const RenderOptions& options) {
-  CHECK_GE(step, 0);
-  CHECK_LT(step, log.num_steps());
+                    const RenderOptions& options,
+                    const std::vector<std::string>& caption) {
   Canvas canvas(bounds, options);
-  canvas.Obstacles(world);
-  for (int i = 0; i < log.num_people(); ++i) {
-    if (!log.PersonActive(step, i)) continue;
-    const cv::Scalar c = PersonColour(log.person_ids[i]);
-    cv::circle(canvas.image(), canvas.Px(log.PersonPosition(step, i)),
-               canvas.Len(log.person_radii[i]), c, cv::FILLED, cv::LINE_AA);
-  }
-  for (const Track& t : tracks) {
-    canvas.Path(t.history, cv::Scalar(0, 0, 0), 1);
-    for (const Eigen::Vector2d& p : t.history) {
-      cv::circle(canvas.image(), canvas.Px(p), 2, cv::Scalar(0, 0, 0), cv::FILLED);
-    }
-    cv::drawMarker(canvas.image(), canvas.Px(t.position), cv::Scalar(0, 0, 0),
-                   cv::MARKER_CROSS, 10, 1);
-    cv::putText(canvas.image(), std::to_string(t.id),
-                canvas.Px(t.position) + cv::Point(6, -6),
-                cv::FONT_HERSHEY_SIMPLEX, 0.4, cv::Scalar(0, 0, 0), 1);
-  }
-  std::vector<Eigen::Vector2d> path;
-  for (int k = 0; k <= step; ++k) path.push_back(log.robot[k].position());
-  canvas.Path(path, kRobot, 2);
-  const RobotState& r = log.robot[step];
-  canvas.Footprint(r.position(), r.theta, log.robot_radius, kRobot);
-  DrawPredicted(&canvas, predicted, options.dash_length);
-  char text[64];
-  std::snprintf(text, sizeof(text), "t = %.1f s", log.times[step]);
-  cv::putText(canvas.image(), text, cv::Point(8, 16), cv::FONT_HERSHEY_SIMPLEX,
-              0.45, cv::Scalar(0, 0, 0), 1);
-  return canvas.image();
+  DrawFrame(&canvas, world, log, step, tracks, predicted, options);
+  std::vector<std::string> lines = {Format("t = %.1f s", log.times[step])};
+  lines.insert(lines.end(), caption.begin(), caption.end());
+  return FrameFigure(canvas, lines, {});
 }
 
 void WritePng(const std::string& path, const cv::Mat& image) {
@@ -255,29 +297,56 @@ void WritePng(const std::string& path, const cv::Mat& image) {
 
 VideoRecorder::VideoRecorder(const std::string& path, const Bounds& bounds,
                              double fps, const RenderOptions& options)
-    : bounds_(bounds), options_(options),
+    : bounds_(bounds),
+      options_(options),
       writer_(std::make_unique<cv::VideoWriter>()) {
   CHECK_GT(fps, 0.0);
-  // The frame size follows from the bounds; render an empty canvas once.
-  const cv::Mat probe = Canvas(bounds_, options_).image();
-  // MJPG wants even sizes on some back ends.
-  size_ = cv::Size(probe.cols + (probe.cols % 2), probe.rows + (probe.rows % 2));
-  writer_->open(path, cv::VideoWriter::fourcc('M', 'J', 'P', 'G'), fps, size_, true);
-  if (!writer_->isOpened()) throw InputError(path + ": cannot open video for writing");
+  // The frame size follows from the bounds: a frame with a one-line caption
+  // and no legend, as AddFrame draws it.
+  const cv::Mat probe =
+      FrameFigure(Canvas(bounds_, options_), {"t = 0.0 s"}, {});
+  // MJPG and MPEG-4 want even sizes on some back ends.
+  size_ =
+      cv::Size(probe.cols + (probe.cols % 2), probe.rows + (probe.rows % 2));
+  const bool mp4 =
+      path.size() >= 4 && path.compare(path.size() - 4, 4, ".mp4") == 0;
+  const int fourcc = mp4 ? cv::VideoWriter::fourcc('m', 'p', '4', 'v')
+                         : cv::VideoWriter::fourcc('M', 'J', 'P', 'G');
+  try {
+    writer_->open(path, fourcc, fps, size_, true);
+  } catch (const cv::Exception& e) {
+    throw InputError(path + ": cannot open video for writing: " + e.what());
+  }
+  if (!writer_->isOpened()) {
+    throw InputError(
+        path + ": cannot open video for writing" +
+        (mp4 ? " (this OpenCV has no MPEG-4 writer; use .avi)" : ""));
+  }
 }
 
 VideoRecorder::~VideoRecorder() {
   if (writer_ != nullptr) writer_->release();
 }
 
-void VideoRecorder::AddFrame(const World& world, const EpisodeLog& log, int step,
-                             const std::vector<Track>& tracks,
-                             const std::vector<PredictedPath>& predicted) {
-  cv::Mat frame = RenderFrame(world, bounds_, log, step, tracks, predicted, options_);
+void VideoRecorder::AddFrame(const World& world, const EpisodeLog& log,
+                             int step, const std::vector<Track>& tracks,
+                             const std::vector<PredictedPath>& predicted,
+                             const std::string& status) {
+  Canvas canvas(bounds_, options_);
+  DrawFrame(&canvas, world, log, step, tracks, predicted, options_);
+  std::string line = Format("t = %.1f s", log.times[step]);
+  if (!status.empty()) line += "   " + status;
+  // One width for every frame: the clock line is cut to the frame.
+  const size_t max_chars =
+      static_cast<size_t>(std::max(12, (size_.width - 16) / 8));
+  if (line.size() > max_chars) line = line.substr(0, max_chars - 3) + "...";
+  cv::Mat frame = FrameFigure(canvas, {line}, {}, size_.width);
   if (frame.size() != size_) {
-    cv::Mat padded(size_, CV_8UC3, cv::Scalar(255, 255, 255));
-    frame.copyTo(padded(cv::Rect(0, 0, frame.cols, frame.rows)));
-    frame = padded;
+    cv::Mat fitted(size_, CV_8UC3, cv::Scalar(255, 255, 255));
+    const cv::Rect common(0, 0, std::min(frame.cols, size_.width),
+                          std::min(frame.rows, size_.height));
+    frame(common).copyTo(fitted(common));
+    frame = fitted;
   }
   writer_->write(frame);
   ++frames_;

@@ -1,6 +1,8 @@
 #include "experiments/episode.h"
 
 #include <cmath>
+#include <cstdio>
+#include <filesystem>
 #include <fstream>
 #include <map>
 #include <set>
@@ -83,6 +85,31 @@ TEST(Episode, FreezingAndReversingAreTimed) {
   const EpisodeResult reversed = RunEpisode(back);
   EXPECT_GT(reversed.Metric("time_reversing_s"), 1.0);
   EXPECT_EQ(reversed.Metric("freezing_s"), 0.0);
+}
+
+// The outcome line says what happened and when: reached, timed out (with
+// the distance left), or a collision first.
+TEST(Episode, OutcomeSaysReachedTimedOutOrCollidedAndWhen) {
+  const EpisodeResult reached = RunEpisode(Options("empty_world.yaml", "dwa"));
+  char expected[64];
+  std::snprintf(expected, sizeof(expected), "reached the goal at %.2f s",
+                reached.Metric("total_time_s"));
+  EXPECT_EQ(reached.outcome, expected);
+
+  EpisodeOptions still = Options("empty_world.yaml", "teb");
+  still.scenario_overrides =
+      YAML::Load("robot: {max_v: 0, max_omega: 0}\nsimulation: {duration: 3}");
+  still.params = YAML::Load("max_vel_x: 0.01\nmax_vel_theta: 0.01");
+  EXPECT_THAT(RunEpisode(still).outcome,
+              ::testing::MatchesRegex("timed out at 3\\.[0-9]+ s, 4\\.00 m "
+                                      "from the goal"));
+
+  // A person walking into the robot standing still.
+  still.scenario_overrides["people"] =
+      YAML::Load("[{start: [1.5, 0], waypoints: [[-1.5, 0]]}]");
+  still.scenario_overrides["social_force"] =
+      YAML::Load("{react_to_robot: false}");
+  EXPECT_THAT(RunEpisode(still).outcome, ::testing::StartsWith("collided at "));
 }
 
 // No planner stops, turns on the spot or reverses before the goal without
@@ -199,6 +226,7 @@ TEST(Episode, WritesMetricsTrajectoryAndPicture) {
   EpisodeOptions o = Options("oncoming.yaml", "dwa");
   o.out_dir = ::testing::TempDir() + "/episode_test_out";
   o.render = true;
+  o.write_video = true;
   const EpisodeResult r = RunEpisode(o);
   std::ifstream json(o.out_dir + "/metrics.json");
   ASSERT_TRUE(json.good());
@@ -216,6 +244,9 @@ TEST(Episode, WritesMetricsTrajectoryAndPicture) {
   char magic[4] = {0};
   png.read(magic, 4);
   EXPECT_EQ(std::string(magic + 1, 3), "PNG");
+  // One frame per cycle.
+  EXPECT_GT(std::filesystem::file_size(o.out_dir + "/episode.mp4"),
+            static_cast<uintmax_t>(r.cycles.size()) * 100);
 }
 
 // The head-on check in the closed loop: MP-TEB passes the oncoming

@@ -1,6 +1,7 @@
 mpteb_add_test(sim_test
   SOURCES
     camera_test.cc
+    figure_test.cc
     lidar_test.cc
     occupancy_map_test.cc
     people_test.cc
@@ -14,4 +15,5 @@ mpteb_add_test(sim_test
   DEPS
     mpteb::sim
     opencv_imgcodecs
+    opencv_videoio
 )
