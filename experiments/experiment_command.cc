@@ -18,6 +18,7 @@
 #include <vector>
 
 #include "experiments/command.h"
+#include "experiments/episode.h"
 #include "experiments/experiment.h"
 #include "experiments/experiment_progress.h"
 #include "experiments/table1.h"
@@ -383,6 +384,17 @@ int RunTable1(const TableOptions& options) {
       spec.scenario_files.size(), spec.planners.size(), spec.seeds.size(),
       runs.size(), spec.predictors[0].c_str(), spec.perceptions[0].c_str(),
       options.jobs);
+  // Table 1 runs the paper's pipeline; say where it differs from what
+  // `mpteb run` and `mpteb experiment` use by default.
+  const EpisodeOptions episode_defaults;
+  if (spec.predictors[0] != episode_defaults.predictor ||
+      spec.perceptions[0] != episode_defaults.perception) {
+    std::printf(
+        "note: mpteb run and mpteb experiment default to predictor %s, "
+        "perception %s\n",
+        episode_defaults.predictor.c_str(),
+        episode_defaults.perception.c_str());
+  }
   std::fflush(stdout);
   ProgressBar bar("episodes");
   const std::string runs_directory = (fs::path(options.out) / "runs").string();
@@ -413,22 +425,19 @@ void AddTableCommand(CLI::App& app, CommandAction* selected) {
       "table",
       "Reproduce the paper's Table 1 (4 scenarios x dwa, teb, mpteb "
       "x 10 seeds)");
-  sub->add_option("--out", options->out,
-                  "Output directory (default "
-                  "out/table1)");
+  sub->add_option("--out", options->out, "Output directory");
   sub->add_option("--jobs", options->jobs, "Episodes run in parallel")
       ->check(CLI::Range(1, 256));
   sub->add_option("--threads", options->threads,
-                  "TBB threads of each hteb/mpteb planner (default 2)")
+                  "TBB threads of each hteb/mpteb planner")
       ->check(CLI::Range(1, 256));
-  sub->add_option("--seeds", options->table.num_seeds,
-                  "Seeds 1..N per cell (default 10)")
+  sub->add_option("--seeds", options->table.num_seeds, "Seeds 1..N per cell")
       ->check(CLI::Range(1, 10000));
   sub->add_option("--predictor", options->table.predictor,
-                  "Predictor (default sgan when built with libtorch, else "
-                  "cv)");
+                  "Predictor (cv, linear, sgan, oracle or a model file)")
+      ->default_str(DefaultTable1Predictor());
   sub->add_option("--perception", options->table.perception,
-                  "gt or sim (default sim, the paper's RGB-D pipeline)")
+                  "gt or sim (sim: the paper's RGB-D pipeline)")
       ->check(CLI::IsMember({"gt", "sim"}));
   sub->callback([options, selected] {
     *selected = [options] { return RunTable1(*options); };
@@ -449,18 +458,20 @@ void AddExperimentCommand(CLI::App& app, CommandAction* selected) {
   sub->add_option("--jobs", options->jobs, "Episodes run in parallel")
       ->check(CLI::Range(1, 256));
   sub->add_option("--threads", options->threads,
-                  "TBB threads of each hteb/mpteb planner (default 2)")
+                  "TBB threads of each hteb/mpteb planner")
       ->check(CLI::Range(1, 256));
   sub->add_option("--shard", options->shard,
                   "Run only shard I of N (0-based, e.g. 3/8)");
   sub->add_flag("!--no-episode-files", options->keep_episode_files,
-                "Do not write each episode's files under OUT/runs/");
+                "Do not write each episode's files under OUT/runs/")
+      ->default_str("");
   sub->add_flag("--count", options->count,
                 "Print the number of episodes (of the shard) and exit");
   sub->add_flag("--slurm", options->slurm,
                 "Write OUT/<name>.sbatch, a Slurm array job of the grid");
   sub->add_option("--array-size", options->array_size,
-                  "With --slurm: array tasks (default: episodes, at most 10)")
+                  "With --slurm: array tasks")
+      ->default_str("the episodes, at most 10")
       ->check(CLI::Range(1, 100000));
   sub->add_option("--cpus-per-task", options->cpus_per_task,
                   "With --slurm: CPUs of each task (its --threads)")
@@ -499,7 +510,7 @@ void AddMergeCommand(CLI::App& app, CommandAction* selected) {
                   "Output directories of the shards")
       ->required()
       ->check(CLI::ExistingDirectory);
-  sub->add_option("--out", *out, "Output directory (default out/merged)");
+  sub->add_option("--out", *out, "Output directory");
   sub->add_flag("--allow-partial", *allow_partial,
                 "Merge even when runs are missing (says which)");
   sub->callback([directories, out, allow_partial, selected] {

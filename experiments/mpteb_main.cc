@@ -18,6 +18,8 @@ int main(int argc, char** argv) {
   app.require_subcommand(1);
 
   mpteb::CommandAction action;
+  // Every option's default in --help (subcommands inherit this).
+  app.option_defaults()->always_capture_default();
   mpteb::AddPlanCommand(app, &action);
   mpteb::AddRunCommand(app, &action);
   mpteb::AddExperimentCommand(app, &action);

@@ -1,14 +1,20 @@
 // `mpteb run --scenario FILE.yaml --planner NAME [--seed N] --out DIR
 //            [--perception gt|sim] [--predictor cv|linear|sgan|oracle|FILE]
-//            [--samples K] [--params FILE.yaml] [--render] [--bands]`: one
+//            [--samples K] [--params FILE.yaml] [--render] [--video]
+//            [--bands]`: one
 // closed-loop episode (experiments/episode.h).  Prints the robot the
 // planner drives (its limits: the scenario's robot unless the parameters
 // set them; on stderr where the two disagree), a summary and every metric;
 // writes DIR/metrics.json, DIR/trajectory.csv, DIR/cycles.csv, with
-// --render DIR/episode.png and with --bands DIR/bands.csv.  Without --seed
+// --render DIR/episode.png, with --video DIR/episode.mp4 and with --bands
+// DIR/bands.csv.  A progress line on stderr when the episode takes more
+// than a few seconds.  Without --seed
 // the scenario file's simulation.seed.  Exit code 0 when the episode ran,
 // whatever its outcome (the outcome is in the metrics).
 
+#include <unistd.h>
+
+#include <chrono>
 #include <cmath>
 #include <cstdint>
 #include <cstdio>
@@ -31,18 +37,54 @@ struct RunOptions {
   bool seed_given = false;
 };
 
+// A line on stderr while a long episode runs: nothing for the first
+// kQuietSeconds of wall time, then the simulated time every second (one
+// line rewritten in place on a terminal, a new line every 10 s otherwise).
+class ProgressLine {
+ public:
+  ProgressLine() : start_(Clock::now()), terminal_(isatty(2) != 0) {}
+
+  void Update(double t, double duration) {
+    const double wall = Seconds(Clock::now() - start_);
+    if (wall < kQuietSeconds) return;
+    const double every = terminal_ ? 1.0 : 10.0;
+    if (printed_ && wall - last_ < every) return;
+    last_ = wall;
+    std::fprintf(
+        stderr, "%ssimulated %.1f s of at most %.0f s (%.1fx real time)%s",
+        terminal_ ? "\r" : "", t, duration, t / wall, terminal_ ? "" : "\n");
+    std::fflush(stderr);
+    printed_ = true;
+  }
+  void Finish() {
+    if (printed_ && terminal_) std::fprintf(stderr, "\n");
+  }
+
+ private:
+  using Clock = std::chrono::steady_clock;
+  static double Seconds(Clock::duration d) {
+    return std::chrono::duration<double>(d).count();
+  }
+  static constexpr double kQuietSeconds = 3.0;
+  Clock::time_point start_;
+  bool terminal_;
+  bool printed_ = false;
+  double last_ = 0.0;
+};
+
 int RunRun(RunOptions options) {
   if (!options.params_file.empty()) {
     options.episode.params = LoadYamlFileWithIncludes(options.params_file);
     options.episode.params_source = options.params_file;
   }
   if (options.seed_given) options.episode.seed = options.seed;
+  ProgressLine progress;
+  options.episode.progress = [&progress](double t, double duration) {
+    progress.Update(t, duration);
+  };
   const EpisodeResult result = RunEpisode(options.episode);
+  progress.Finish();
   const auto& o = options.episode;
-  const char* outcome = result.Metric("success") > 0.0      ? "success"
-                        : result.Metric("collisions") > 0.0 ? "collision"
-                        : result.Metric("timeout") > 0.0    ? "timeout"
-                                                            : "stopped";
   std::printf(
       "episode: scenario %s, planner %s, seed %llu, perception %s, "
       "predictor %s\n",
@@ -54,11 +96,12 @@ int RunRun(RunOptions options) {
     std::fprintf(stderr, "note: %s\n", note.c_str());
   }
   std::printf(
-      "outcome: %s after %.2f s, path %.2f m, min H-R distance "
-      "%.3f m centre / %.3f m surface, planning %.2f ms mean\n",
-      outcome, result.Metric("total_time_s"), result.Metric("path_length_m"),
-      result.Metric("min_hr_center_m"), result.Metric("min_hr_surface_m"),
-      result.Metric("mean_planning_ms"));
+      "outcome: %s; %s, path %.2f m, min H-R distance %.3f m centre / "
+      "%.3f m surface, planning %.2f ms mean\n",
+      result.outcome.c_str(),
+      result.Metric("success") > 0.0 ? "success" : "no success",
+      result.Metric("path_length_m"), result.Metric("min_hr_center_m"),
+      result.Metric("min_hr_surface_m"), result.Metric("mean_planning_ms"));
   std::printf("metrics:\n");
   for (const auto& [name, value] : result.metrics) {
     std::printf("  %-28s %.6g\n", name.c_str(), value);
@@ -67,6 +110,7 @@ int RunRun(RunOptions options) {
     std::printf("wrote: %s/metrics.json %s/trajectory.csv %s/cycles.csv",
                 o.out_dir.c_str(), o.out_dir.c_str(), o.out_dir.c_str());
     if (o.render) std::printf(" %s/episode.png", o.out_dir.c_str());
+    if (o.write_video) std::printf(" %s/episode.mp4", o.out_dir.c_str());
     if (o.write_bands) std::printf(" %s/bands.csv", o.out_dir.c_str());
     std::printf("\n");
   }
@@ -85,10 +129,10 @@ void AddRunCommand(CLI::App& app, CommandAction* selected) {
       ->required();
   sub->add_option("--planner", e.planner, "Planner")
       ->check(CLI::IsMember(PlannerNames()));
-  CLI::Option* seed =
-      sub->add_option("--seed", options->seed,
-                      "Seed (replaces simulation.seed; default: the file's)")
-          ->check(CLI::Range(0ull, 2147483647ull));
+  CLI::Option* seed = sub->add_option("--seed", options->seed,
+                                      "Seed (replaces simulation.seed)")
+                          ->default_str("the scenario file's simulation.seed")
+                          ->check(CLI::Range(0ull, 2147483647ull));
   sub->add_option("--out", e.out_dir,
                   "Output directory (metrics.json, trajectory.csv, "
                   "episode.png)")
@@ -103,9 +147,12 @@ void AddRunCommand(CLI::App& app, CommandAction* selected) {
   sub->add_option("--params", options->params_file,
                   "Planner parameters YAML (teb names, dwa: section, ...)");
   sub->add_option("--threads", e.planner_threads,
-                  "TBB threads of the hteb/mpteb planner (default 2)")
+                  "TBB threads of the hteb/mpteb planner")
       ->check(CLI::Range(1, 256));
   sub->add_flag("--render", e.render, "Also write episode.png");
+  sub->add_flag("--video", e.write_video,
+                "Also write episode.mp4 (a frame per control cycle at real "
+                "time, with the clock, status, plan and predictions)");
   sub->add_flag("--bands", e.write_bands,
                 "Also write bands.csv (every cycle's plan and predictions)");
   sub->callback([options, selected, seed] {

@@ -182,7 +182,8 @@ TEST(MptebTool, RunWritesMetricsAndExitsZero) {
                               RunFixture("empty_world.yaml") +
                               " --planner dwa --seed 3 --out " + out);
   EXPECT_EQ(run.exit_code, 0) << run.err;
-  EXPECT_THAT(run.out, HasSubstr("outcome: success"));
+  EXPECT_THAT(run.out, HasSubstr("outcome: reached the goal at "));
+  EXPECT_THAT(run.out, HasSubstr("; success,"));
   EXPECT_THAT(run.out, HasSubstr("path_length_m"));
   FILE* json = fopen((out + "/metrics.json").c_str(), "r");
   ASSERT_NE(json, nullptr);
