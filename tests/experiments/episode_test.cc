@@ -112,6 +112,24 @@ TEST(Episode, OutcomeSaysReachedTimedOutOrCollidedAndWhen) {
   EXPECT_THAT(RunEpisode(still).outcome, ::testing::StartsWith("collided at "));
 }
 
+// The progress callback sees every cycle, in time order, with the
+// episode's time limit.
+TEST(Episode, ProgressIsCalledAfterEveryCycle) {
+  EpisodeOptions o = Options("empty_world.yaml", "dwa");
+  std::vector<double> times;
+  double limit = 0.0;
+  o.progress = [&](double t, double duration) {
+    times.push_back(t);
+    limit = duration;
+  };
+  const EpisodeResult r = RunEpisode(o);
+  ASSERT_EQ(times.size(), r.cycles.size());
+  EXPECT_EQ(limit, 20.0);  // the fixture's simulation.duration
+  for (size_t i = 0; i < times.size(); ++i) {
+    EXPECT_NEAR(times[i], r.cycles[i].t + 0.1, 1e-9) << i;
+  }
+}
+
 // No planner stops, turns on the spot or reverses before the goal without
 // saying why (cycles.csv's reason): with a person coming head-on, and with
 // the goal behind the robot.
