@@ -36,9 +36,35 @@ if(TARGET mpteb::sim AND TARGET mpteb::predictors)
   install(FILES episode.h DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/mpteb/experiments)
 endif()
 
+# `mpteb report DIR` (report.h): the browser viewer, its HTML, JS and CSS
+# templates (experiments/report/) embedded into the library at build time.
+if(TARGET mpteb::episode)
+  set(MPTEB_REPORT_TEMPLATES
+    ${CMAKE_CURRENT_SOURCE_DIR}/report/index.html
+    ${CMAKE_CURRENT_SOURCE_DIR}/report/player.html
+    ${CMAKE_CURRENT_SOURCE_DIR}/report/viewer.js
+    ${CMAKE_CURRENT_SOURCE_DIR}/report/viewer.css)
+  set(MPTEB_REPORT_ASSETS ${CMAKE_CURRENT_BINARY_DIR}/report_assets.cc)
+  add_custom_command(
+    OUTPUT ${MPTEB_REPORT_ASSETS}
+    COMMAND ${CMAKE_COMMAND} -DOUTPUT=${MPTEB_REPORT_ASSETS}
+            "-DFILES=${MPTEB_REPORT_TEMPLATES}"
+            -P ${PROJECT_SOURCE_DIR}/cmake/embed_files.cmake
+    DEPENDS ${MPTEB_REPORT_TEMPLATES} ${PROJECT_SOURCE_DIR}/cmake/embed_files.cmake
+    COMMENT "Embedding the report viewer's templates"
+    VERBATIM)
+  add_library(mpteb_report STATIC report.cc ${MPTEB_REPORT_ASSETS})
+  add_library(mpteb::report ALIAS mpteb_report)
+  target_compile_options(mpteb_report PRIVATE ${MPTEB_WARNINGS})
+  target_include_directories(mpteb_report PUBLIC ${PROJECT_SOURCE_DIR})
+  target_link_libraries(mpteb_report
+    PUBLIC mpteb::framework
+    PRIVATE mpteb::episode mpteb::predictors)
+endif()
+
 # The tool and the benchmarks link every layer that is built.
 set(MPTEB_ALL_LIBS "")
-foreach(lib episode experiments_lib planners terms sim predictors edges vertices agents framework)
+foreach(lib report episode experiments_lib planners terms sim predictors edges vertices agents framework)
   if(TARGET mpteb::${lib})
     list(APPEND MPTEB_ALL_LIBS mpteb::${lib})
   endif()
@@ -51,7 +77,8 @@ add_executable(mpteb
   predict_command.cc
 )
 if(TARGET mpteb::episode)
-  target_sources(mpteb PRIVATE experiment_command.cc run_command.cc)
+  target_sources(mpteb PRIVATE experiment_command.cc report_command.cc
+                               run_command.cc)
 else()
   # A build without the simulator or the predictors has no closed loop.
   target_sources(mpteb PRIVATE pending_commands.cc)

@@ -20,6 +20,7 @@ void AddRunCommand(CLI::App& app, CommandAction* selected);
 void AddExperimentCommand(CLI::App& app, CommandAction* selected);
 void AddMergeCommand(CLI::App& app, CommandAction* selected);
 void AddTableCommand(CLI::App& app, CommandAction* selected);
+void AddReportCommand(CLI::App& app, CommandAction* selected);
 void AddPredictCommand(CLI::App& app, CommandAction* selected);
 void AddParamsCommand(CLI::App& app, CommandAction* selected);
 

@@ -13,6 +13,7 @@
 #include <utility>
 
 #include "framework/input_error.h"
+#include "framework/obstacles.h"
 #include "framework/options.h"
 #include "framework/yaml_util.h"
 #include "glog/logging.h"
@@ -71,8 +72,8 @@ sim::Scenario LoadEpisodeScenario(const EpisodeOptions& options,
     throw InputError("seed " + std::to_string(*options.seed) +
                      " out of range [0, 2147483647]");
   }
-  YAML::Node root =
-      MergeYaml(LoadYamlFile(options.scenario_file), options.scenario_overrides);
+  YAML::Node root = MergeYaml(LoadYamlFile(options.scenario_file),
+                              options.scenario_overrides);
   // The seed goes in before parsing: a random crowd is placed while parsing.
   if (options.seed && root.IsMap() &&
       (!root["simulation"] || root["simulation"].IsMap())) {
@@ -374,6 +375,77 @@ void WriteTrajectoryCsv(const sim::EpisodeLog& log, const std::string& path) {
   }
 }
 
+// The static world as the episode ran it, for `mpteb report`'s player: the
+// obstacles (closed doors included), the doors, the robot's start, goal and
+// radius and the people's radii.  Geometry rather than the scenario file,
+// because a scenario names other files (world, map, recording) by paths
+// that do not survive moving the folder to another machine.
+void WriteWorldJson(const sim::Scenario& scenario, const sim::World& world,
+                    const sim::EpisodeLog& log, const std::string& path) {
+  std::ofstream out(path);
+  if (!out) throw InputError(path + ": cannot write file");
+  const auto point = [](const Eigen::Vector2d& p) {
+    return "[" + JsonNumber(p.x()) + ", " + JsonNumber(p.y()) + "]";
+  };
+  out << "{\n  \"scenario\": "
+      << JsonString(std::filesystem::path(scenario.source).filename().string());
+  const sim::Bounds bounds = world.bounds();
+  if (!bounds.Empty()) {
+    out << ",\n  \"bounds\": {\"min\": " << point(bounds.min)
+        << ", \"max\": " << point(bounds.max) << "}";
+  }
+  const sim::RobotState& start = scenario.robot_start;
+  out << ",\n  \"robot\": {\"start\": [" << JsonNumber(start.x) << ", "
+      << JsonNumber(start.y) << ", " << JsonNumber(start.theta)
+      << "], \"radius\": " << JsonNumber(log.robot_radius);
+  if (scenario.goal) out << ", \"goal\": " << point(*scenario.goal);
+  out << ", \"goal_tolerance\": " << JsonNumber(scenario.goal_tolerance) << "}";
+  out << ",\n  \"people\": [";
+  for (int i = 0; i < log.num_people(); ++i) {
+    out << (i == 0 ? "" : ", ") << "{\"id\": " << log.person_ids[i]
+        << ", \"radius\": " << JsonNumber(log.person_radii[i]) << "}";
+  }
+  out << "]";
+  out << ",\n  \"obstacles\": [";
+  const Obstacles& obstacles = world.obstacles();
+  for (size_t i = 0; i < obstacles.size(); ++i) {
+    const Obstacle& o = obstacles[i];
+    out << (i == 0 ? "" : ",") << "\n    {\"type\": ";
+    switch (o.type) {
+      case Obstacle::Type::kPoint:
+        out << "\"point\", \"position\": " << point(o.points[0]);
+        break;
+      case Obstacle::Type::kCircle:
+        out << "\"circle\", \"position\": " << point(o.points[0])
+            << ", \"radius\": " << JsonNumber(o.radius);
+        break;
+      case Obstacle::Type::kSegment:
+        out << "\"segment\", \"from\": " << point(o.points[0])
+            << ", \"to\": " << point(o.points[1]);
+        break;
+      case Obstacle::Type::kPolygon:
+        out << "\"polygon\", \"vertices\": [";
+        for (size_t j = 0; j < o.points.size(); ++j) {
+          out << (j == 0 ? "" : ", ") << point(o.points[j]);
+        }
+        out << "]";
+        break;
+    }
+    out << "}";
+  }
+  out << (obstacles.empty() ? "]" : "\n  ]");
+  out << ",\n  \"doors\": [";
+  const std::vector<sim::Door>& doors = world.doors();
+  for (size_t i = 0; i < doors.size(); ++i) {
+    out << (i == 0 ? "" : ", ") << "{\"name\": " << JsonString(doors[i].name)
+        << ", \"from\": " << point(doors[i].a)
+        << ", \"to\": " << point(doors[i].b)
+        << ", \"open\": " << (doors[i].open ? "true" : "false") << "}";
+  }
+  out << "]\n}\n";
+  if (!out) throw InputError(path + ": write failed");
+}
+
 // One row per control cycle: what the planner saw, said and commanded.
 // The reason is quoted (it may hold commas).
 void WriteCyclesCsv(const std::vector<CycleRecord>& cycles,
@@ -414,8 +486,10 @@ void PublishDirectory(const std::filesystem::path& from,
     if (!error) fs::remove_all(from, error);
   }
   if (error) {
-    throw InputError(to.string() + ": cannot move the episode's files into "
-                     "place (" + error.message() + ")");
+    throw InputError(to.string() +
+                     ": cannot move the episode's files into "
+                     "place (" +
+                     error.message() + ")");
   }
 }
 
@@ -1078,6 +1152,8 @@ void Episode::WriteOutput() const {
     WriteMetricsJson(result_, dir + "/metrics.json");
     WriteTrajectoryCsv(sim_->log(), dir + "/trajectory.csv");
     WriteCyclesCsv(result_.cycles, dir + "/cycles.csv");
+    WriteWorldJson(sim_->scenario(), sim_->world(), sim_->log(),
+                   dir + "/world.json");
     if (bands_ != nullptr) {
       const std::string path = dir + "/bands.csv";
       std::ofstream out_file(path);

@@ -23,6 +23,7 @@ int main(int argc, char** argv) {
   mpteb::AddExperimentCommand(app, &action);
   mpteb::AddMergeCommand(app, &action);
   mpteb::AddTableCommand(app, &action);
+  mpteb::AddReportCommand(app, &action);
   mpteb::AddPredictCommand(app, &action);
   mpteb::AddParamsCommand(app, &action);
 

@@ -47,4 +47,9 @@ void AddTableCommand(CLI::App& app, CommandAction* selected) {
   AddPending(app, "table", "Reproduce the paper's Table 1", selected);
 }
 
+void AddReportCommand(CLI::App& app, CommandAction* selected) {
+  AddPending(app, "report", "Write a browser viewer of an output folder",
+             selected);
+}
+
 }  // namespace mpteb

@@ -4,7 +4,8 @@
 // closed-loop episode (experiments/episode.h).  Prints the robot the
 // planner drives (its limits: the scenario's robot unless the parameters
 // set them; on stderr where the two disagree), a summary and every metric;
-// writes DIR/metrics.json, DIR/trajectory.csv, DIR/cycles.csv, with
+// writes DIR/metrics.json, DIR/trajectory.csv, DIR/cycles.csv,
+// DIR/world.json, with
 // --render DIR/episode.png and with --bands DIR/bands.csv.  Without --seed
 // the scenario file's simulation.seed.  Exit code 0 when the episode ran,
 // whatever its outcome (the outcome is in the metrics).
@@ -64,8 +65,11 @@ int RunRun(RunOptions options) {
     std::printf("  %-28s %.6g\n", name.c_str(), value);
   }
   if (!o.out_dir.empty()) {
-    std::printf("wrote: %s/metrics.json %s/trajectory.csv %s/cycles.csv",
-                o.out_dir.c_str(), o.out_dir.c_str(), o.out_dir.c_str());
+    std::printf(
+        "wrote: %s/metrics.json %s/trajectory.csv %s/cycles.csv "
+        "%s/world.json",
+        o.out_dir.c_str(), o.out_dir.c_str(), o.out_dir.c_str(),
+        o.out_dir.c_str());
     if (o.render) std::printf(" %s/episode.png", o.out_dir.c_str());
     if (o.write_bands) std::printf(" %s/bands.csv", o.out_dir.c_str());
     std::printf("\n");

@@ -15,6 +15,9 @@ packages=(
   slurm-wlm munge
   # make fuzz: libFuzzer (libclang_rt.fuzzer) with clang 14.
   clang-14 libclang-rt-14-dev
+  # The ctest ReportInBrowser: `mpteb report`'s pages in headless Chromium,
+  # driven from Debian's python3 by Selenium.
+  chromium chromium-driver python3-selenium
 )
 
 missing=()

@@ -36,3 +36,22 @@ endif()
 if(TARGET mpteb::episode)
   mpteb_add_test(sweep_test SOURCES sweep_test.cc DEPS mpteb::episode)
 endif()
+
+# `mpteb report` (experiments/report.h): the folder kinds, the data the
+# pages carry, bad folders.
+if(TARGET mpteb::report)
+  mpteb_add_test(report_test SOURCES report_test.cc
+                 DEPS mpteb::report mpteb::episode mpteb::predictors)
+endif()
+
+# The report in headless Chromium: no console errors, the slider moves the
+# clock and the robot, a screenshot in build/report_browser/ (skipped, exit
+# 77, without Chromium).
+if(TARGET mpteb::report)
+  add_test(NAME ReportInBrowser
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/report_browser_test.sh
+                   $<TARGET_FILE:mpteb> ${PROJECT_SOURCE_DIR}
+                   ${PROJECT_BINARY_DIR}/report_browser)
+  set_tests_properties(ReportInBrowser PROPERTIES
+                       LABELS browser SKIP_RETURN_CODE 77 TIMEOUT 300)
+endif()
