@@ -602,6 +602,7 @@ RunTable RunExperiment(const std::vector<RunSpec>& runs, int num_samples,
       if (!runs_directory.empty()) {
         options.out_dir = EpisodeDirectory(runs_directory, run);
         options.render = run.render;
+        options.write_bands = run_options.write_bands;
       }
       try {
         results[i] = RunEpisode(options);

@@ -157,6 +157,9 @@ struct ExperimentRunOptions {
   // Non-empty: each episode's files under it (see RunExperiment).
   std::string runs_directory;
   int planner_threads = 2;  // EpisodeOptions::planner_threads
+  // With runs_directory: each episode also writes bands.csv
+  // (EpisodeOptions::write_bands), for `mpteb report`'s player.
+  bool write_bands = false;
   // Called (done, total) after each episode.
   std::function<void(int, int)> progress;
   // Called after each episode with its row, under a lock (e.g. to append

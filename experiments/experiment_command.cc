@@ -36,6 +36,7 @@ struct ExperimentOptions {
   int threads = 2;
   std::string shard;
   bool keep_episode_files = true;
+  bool bands = false;  // each episode's bands.csv
   bool count = false;
   bool slurm = false;
   int array_size = 0;  // 0: min(runs, 10)
@@ -170,6 +171,7 @@ int WriteSlurmScript(const ExperimentOptions& options,
     << ShellQuote(experiment.string()) << " --shard \"$task/" << tasks
     << "\" --jobs 1 --threads " << options.cpus_per_task
     << (options.keep_episode_files ? "" : " --no-episode-files")
+    << (options.bands ? " --bands" : "")
     << " --resume --out " << ShellQuote(out.string()) << "/shard_\"$task\"\n";
   s.close();
   if (!s) throw InputError(script.string() + ": cannot write file");
@@ -310,6 +312,7 @@ int RunExperimentCommand(const ExperimentOptions& options) {
   run_options.jobs = options.jobs;
   run_options.runs_directory = runs_directory;
   run_options.planner_threads = options.threads;
+  run_options.write_bands = options.bands;
   const int already = static_cast<int>(skip.size());
   run_options.progress = [&](int n, int) {
     bar.Update(already + n, static_cast<int>(runs.size()));
@@ -453,8 +456,13 @@ void AddExperimentCommand(CLI::App& app, CommandAction* selected) {
       ->check(CLI::Range(1, 256));
   sub->add_option("--shard", options->shard,
                   "Run only shard I of N (0-based, e.g. 3/8)");
-  sub->add_flag("!--no-episode-files", options->keep_episode_files,
-                "Do not write each episode's files under OUT/runs/");
+  CLI::Option* no_files =
+      sub->add_flag("!--no-episode-files", options->keep_episode_files,
+                    "Do not write each episode's files under OUT/runs/");
+  sub->add_flag("--bands", options->bands,
+                "Each episode also writes bands.csv (its plans and "
+                "predictions, for mpteb report)")
+      ->excludes(no_files);
   sub->add_flag("--count", options->count,
                 "Print the number of episodes (of the shard) and exit");
   sub->add_flag("--slurm", options->slurm,

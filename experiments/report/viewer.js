@@ -72,6 +72,10 @@
     const kindName = {episode: 'Episode', experiment: 'Experiment',
                       table: 'Table 1'}[s.kind] || s.kind;
     let title = kindName + ' ' + s.folder;
+    if (s.kind !== 'episode' && s.blocks.length > 0 &&
+        s.blocks[0].h !== undefined) {
+      title = plain(s.blocks[0].h);  // "Experiment <name>", "Table 1 ..."
+    }
     if (s.kind === 'episode' && s.metrics) {
       title = 'Episode ' + s.metrics.scenario + ' / ' + s.metrics.planner +
               ' / seed ' + s.metrics.seed;
@@ -107,7 +111,10 @@
             s.markdown + ' is missing'}));
       }
       for (const b of s.blocks) {
-        if (b.h !== undefined) root.appendChild(el('h3', {text: plain(b.h)}));
+        // The file's title is the page's already.
+        if (b.h !== undefined && plain(b.h) !== title) {
+          root.appendChild(el('h3', {text: plain(b.h)}));
+        }
         if (b.p !== undefined) root.appendChild(el('p', {text: plain(b.p)}));
         if (b.table) root.appendChild(dataTable(b.table.header, b.table.rows));
       }
@@ -161,9 +168,9 @@
         if (all.checked || MAIN_METRICS.includes(name)) shown.push(i);
       });
       const words = filter.value.toLowerCase().split(/\s+/).filter((w) => w);
-      const header = ['run', 'scenario', 'variant', 'planner', 'predictor',
-                      'perception', 'seed']
-          .concat(shown.map((i) => s.metric_names[i]), ['player']);
+      const header = ['player', 'run', 'scenario', 'variant', 'planner',
+                      'predictor', 'perception', 'seed']
+          .concat(shown.map((i) => s.metric_names[i]));
       const rows = [];
       for (const e of s.episodes) {
         const text = e.keys.join(' ').toLowerCase();
@@ -171,8 +178,8 @@
         const link = e.page ? el('a', {href: e.page, text: 'play \u25b6',
                                        title: e.name}) :
                               el('span', {class: 'muted', text: e.note});
-        rows.push([e.run].concat(e.keys, shown.map((i) => e.metrics[i]),
-                                 [link]));
+        rows.push([link, e.run].concat(e.keys,
+                                       shown.map((i) => e.metrics[i])));
       }
       holder.replaceChildren(dataTable(header, rows));
     };
@@ -268,7 +275,7 @@
     // CSS pixel transform with margins for the axes.
     layout() {
       const b = this.bounds;
-      const margin = {l: 54, r: 14, t: 14, b: 44};
+      const margin = {l: 54, r: 14, t: 14, b: 48};
       const width = Math.max(320, this.canvas.parentElement.clientWidth - 2);
       const aspect = (b.y1 - b.y0) / (b.x1 - b.x0);
       const height = Math.min(760, Math.max(300,
@@ -384,10 +391,9 @@
       const ctx = this.ctx;
       const length = this.tickStep;
       const px = length * this.scale;
-      const x = this.plot.x + this.plot.w - px - 12;
-      const y = this.plot.y + this.plot.h - 14;
-      ctx.fillStyle = 'rgba(255,255,255,0.85)';
-      ctx.fillRect(x - 6, y - 18, px + 12, 26);
+      // Below the plot's lower right corner, clear of the walls.
+      const x = this.plot.x + this.plot.w - px;
+      const y = this.plot.y + this.plot.h + 34;
       ctx.strokeStyle = '#000';
       ctx.lineWidth = 2;
       ctx.beginPath();
@@ -396,9 +402,9 @@
       ctx.stroke();
       ctx.fillStyle = '#000';
       ctx.font = '12px system-ui, sans-serif';
-      ctx.textAlign = 'center';
+      ctx.textAlign = 'right';
       ctx.textBaseline = 'bottom';
-      ctx.fillText(Number(length.toFixed(6)) + ' m', x + px / 2, y - 3);
+      ctx.fillText('scale: ' + Number(length.toFixed(6)) + ' m', x - 6, y + 2);
     }
 
     drawWorld() {

@@ -1,13 +1,15 @@
 """Loads a report of `mpteb report` in headless Chromium (Selenium).
 
-Usage: report_browser_test.py REPORT_DIR SCREENSHOT_DIR
+Usage: report_browser_test.py EPISODE_REPORT EXPERIMENT_REPORT SCREENSHOT_DIR
 
-REPORT_DIR is DIR/report of an episode run with --bands.  Checks: index.html
-and the player load without console errors (SEVERE entries, which include
-uncaught exceptions); moving the slider changes the clock and draws the robot
-(its colour at its pose on the canvas, at a new place); the right arrow steps
-to the next cycle; the planned band is drawn.  Saves screenshots of both
-pages into SCREENSHOT_DIR.  Exit 0 on success, 1 on a failed check.
+EPISODE_REPORT is DIR/report of an episode run with --bands, EXPERIMENT_REPORT
+that of a two-episode experiment.  Checks: every page loads without console
+errors (SEVERE entries, which include uncaught exceptions); in the episode's
+player, moving the slider changes the clock and draws the robot (its colour at
+its pose on the canvas, at a new place), the right arrow steps to the next
+cycle and the planned band is drawn; the experiment's summary lists both
+episodes with a player each, and one player starts.  Saves screenshots into
+SCREENSHOT_DIR.  Exit 0 on success, 1 on a failed check.
 """
 
 import math
@@ -59,9 +61,10 @@ def robot_pixel(driver):
 
 
 def main():
-    if len(sys.argv) != 3:
-        fail("usage: report_browser_test.py REPORT_DIR SCREENSHOT_DIR")
-    report, shots = sys.argv[1], sys.argv[2]
+    if len(sys.argv) != 4:
+        fail("usage: report_browser_test.py EPISODE_REPORT EXPERIMENT_REPORT "
+             "SCREENSHOT_DIR")
+    report, experiment, shots = sys.argv[1], sys.argv[2], sys.argv[3]
     os.makedirs(shots, exist_ok=True)
     options = webdriver.ChromeOptions()
     options.binary_location = "/usr/bin/chromium"
@@ -145,6 +148,30 @@ def main():
         shot = os.path.join(shots, "report_player.png")
         driver.save_screenshot(shot)
         print("player: right arrow -> %r; screenshot %s" % (clock.text, shot))
+
+        driver.get("file://" +
+                   os.path.abspath(os.path.join(experiment, "index.html")))
+        check_console(driver, "experiment index.html")
+        links = driver.find_elements(By.XPATH,
+                                     "//table//a[starts-with(., 'play')]")
+        if len(links) != 2:
+            fail("experiment index.html: %d player links, expected 2" %
+                 len(links))
+        driver.save_screenshot(os.path.join(shots, "report_experiment.png"))
+        href = links[1].get_attribute("href")
+        driver.get(href)
+        check_console(driver, "experiment player " + href)
+        cycles = driver.execute_script(
+            "return window.mptebPlayer ? window.mptebPlayer.cycles.t.length "
+            ": 0;")
+        bands = driver.execute_script(
+            "return window.mptebPlayer.d.bands ? "
+            "window.mptebPlayer.d.bands.length : 0;")
+        if cycles == 0 or bands != cycles:
+            fail("experiment player: %d cycles, %d cycles of bands" %
+                 (cycles, bands))
+        print("experiment: 2 episodes listed; %s: %d cycles with bands" %
+              (href.rsplit("/", 1)[-1], cycles))
     finally:
         driver.quit()
     print("PASS")

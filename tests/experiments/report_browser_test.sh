@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
-# ctest ReportInBrowser (label browser): an episode with --bands, `mpteb
-# report` on it, then report_browser_test.py loads the pages in headless
-# Chromium.  Skipped (exit 77) only when Chromium or its driver is absent.
+# ctest ReportInBrowser (label browser): an episode and a two-episode
+# experiment with --bands, `mpteb report` on both, then
+# report_browser_test.py loads the pages in headless Chromium.  Skipped (exit 77) only when Chromium or its driver is absent.
 # Usage: report_browser_test.sh MPTEB_TOOL SOURCE_DIR WORK_DIR
 set -euo pipefail
 tool=$1
@@ -25,6 +25,18 @@ grep -qx "wrote: $work/episode/report/index.html" "$work/report.log" || {
   echo "FAIL: mpteb report did not print 'wrote: $work/episode/report/index.html'"
   exit 1
 }
+# An experiment folder: two short episodes with their bands.
+cat >"$work/grid.yaml" <<GRID
+name: browser
+scenarios: [$source_dir/tests/experiments/fixtures/oncoming.yaml]
+planners: [teb]
+seeds: [1, 2]
+variants:
+  - {name: short, scenario: {simulation: {duration: 3}}}
+GRID
+"$tool" experiment "$work/grid.yaml" --out "$work/experiment" --jobs 1 \
+  --bands >"$work/experiment.log" 2>&1
+"$tool" report "$work/experiment" | tee -a "$work/report.log"
 # Debian's python3 with python3-selenium, whatever python3 is first on PATH.
 /usr/bin/python3 "$source_dir/tests/experiments/report_browser_test.py" \
-  "$work/episode/report" "$work"
+  "$work/episode/report" "$work/experiment/report" "$work"
