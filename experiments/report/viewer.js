@@ -332,7 +332,7 @@
       const ti = this.trajIndex();
       const ci = this.cycleIndex();
       this.drawPaths(ti);
-      if (ci >= 0 && this.d.bands) this.drawBands(this.d.bands[ci]);
+      if (ci >= 0 && this.d.bands) this.drawBands(this.d.bands[ci], ci);
       this.drawPeople(ti);
       this.drawRobot();
       ctx.restore();
@@ -505,13 +505,35 @@
       this.polyline(this.traj.x, this.traj.y, 0, ti);
     }
 
-    drawBands(c) {
+    // The person a track of cycle `ci` follows: the one nearest to its
+    // first predicted point at that point's time, within 1.5 m.  Under
+    // simulated perception track ids are the tracker's, not the people's.
+    trackPerson(track, ci) {
+      if (!this.traj || track.t.length === 0 || track.samples.length === 0) {
+        return this.personColour.has(track.id) ? track.id : null;
+      }
+      const i = atOrBefore(this.traj.t, this.cycles.t[ci] + track.t[0]);
+      let best = null;
+      let bestDistance = 1.5;
+      for (const p of this.people) {
+        if (i < 0 || p.x[i] === null) continue;
+        const d = Math.hypot(p.x[i] - track.samples[0][0],
+                             p.y[i] - track.samples[0][1]);
+        if (d < bestDistance) { best = p.id; bestDistance = d; }
+      }
+      return best;
+    }
+
+    drawBands(c, ci) {
       const ctx = this.ctx;
-      // Every predicted future of every person the planner was given.
+      // Every predicted future of every track the planner was given, in
+      // the colour of the person it follows (grey: nobody near).
       ctx.lineWidth = 1;
       ctx.setLineDash([4, 3]);
       for (const p of c.people) {
-        const colour = this.personColour.get(p.id) || '#555';
+        const person = this.trackPerson(p, ci);
+        const colour = person === null ? '#555' :
+                                         this.personColour.get(person);
         ctx.strokeStyle = colour;
         ctx.fillStyle = colour;
         ctx.globalAlpha = 0.75;
@@ -788,7 +810,12 @@
         items.push([disc(PEOPLE[0]), 'people at t (the number: their id), ' +
                     'their paths so far']);
         items.push([line(PEOPLE[0], 1, [4, 3]),
-                    'their predicted futures, every sample (dot: the end)']);
+                    'predicted futures of the tracks, every sample (dot: ' +
+                    'the end), in the colour of the person tracked']);
+      }
+      if (this.d.bands) {
+        items.push([line('#555', 1, [4, 3]),
+                    'predictions of a track with no person within 1.5 m']);
       }
       items.push([(ctx) => { ctx.fillStyle = C.obstacle; ctx.strokeStyle = C.wall;
                              ctx.fillRect(4, 3, 22, 10); ctx.strokeRect(4, 3, 22, 10); },
