@@ -171,8 +171,8 @@ int WriteSlurmScript(const ExperimentOptions& options,
     << ShellQuote(experiment.string()) << " --shard \"$task/" << tasks
     << "\" --jobs 1 --threads " << options.cpus_per_task
     << (options.keep_episode_files ? "" : " --no-episode-files")
-    << (options.bands ? " --bands" : "")
-    << " --resume --out " << ShellQuote(out.string()) << "/shard_\"$task\"\n";
+    << (options.bands ? " --bands" : "") << " --resume --out "
+    << ShellQuote(out.string()) << "/shard_\"$task\"\n";
   s.close();
   if (!s) throw InputError(script.string() + ": cannot write file");
   fs::permissions(script, fs::perms::owner_exec | fs::perms::group_exec,

@@ -273,6 +273,45 @@ TEST(Report, ExperimentFolderListsEveryRunAndLinksThePlayers) {
             "table1.md");
 }
 
+// `mpteb experiment --bands`: every episode folder has its bands.csv, so
+// every player draws bands.
+TEST(Report, ExperimentWithBandsGivesEveryPlayerItsBands) {
+  const fs::path dir = fs::path(::testing::TempDir()) / "report_test_bands";
+  fs::remove_all(dir);
+  std::vector<RunSpec> runs;
+  for (int i = 0; i < 2; ++i) {
+    RunSpec run;
+    run.index = i;
+    run.scenario_file = Fixture("oncoming.yaml");
+    run.scenario = "oncoming";
+    run.planner = "teb";
+    run.variant = "short";
+    run.predictor = "cv";
+    run.perception = "gt";
+    run.seed = 1 + i;
+    run.scenario_overrides = YAML::Load("{simulation: {duration: 3}}");
+    runs.push_back(run);
+  }
+  ExperimentRunOptions options;
+  options.runs_directory = (dir / "runs").string();
+  options.write_bands = true;
+  WriteRunsCsv(RunExperiment(runs, 3, options), (dir / "runs.csv").string());
+  for (const RunSpec& run : runs) {
+    EXPECT_TRUE(fs::is_regular_file(
+        fs::path(EpisodeDirectory(options.runs_directory, run)) / "bands.csv"))
+        << run.seed;
+  }
+  EXPECT_EQ(WriteReport(dir.string()).players, 2);
+  for (const char* script : {"episode_0.js", "episode_1.js"}) {
+    const JsonValue data =
+        ScriptData(dir / "report" / "data" / script, "MPTEB_EPISODE");
+    EXPECT_GT(Member(data, "bands").size(), 0u) << script;
+    EXPECT_EQ(Member(data, "bands").size(),
+              Member(Member(data, "cycles"), "t").size())
+        << script;
+  }
+}
+
 TEST(Report, BadFoldersAndFilesAreInputErrors) {
   const fs::path root = fs::path(::testing::TempDir()) / "report_test_bad";
   fs::remove_all(root);
