@@ -37,6 +37,7 @@ struct ExperimentOptions {
   int threads = 2;
   std::string shard;
   bool keep_episode_files = true;
+  bool bands = false;  // each episode's bands.csv
   bool count = false;
   bool slurm = false;
   int array_size = 0;  // 0: min(runs, 10)
@@ -171,7 +172,8 @@ int WriteSlurmScript(const ExperimentOptions& options,
     << ShellQuote(experiment.string()) << " --shard \"$task/" << tasks
     << "\" --jobs 1 --threads " << options.cpus_per_task
     << (options.keep_episode_files ? "" : " --no-episode-files")
-    << " --resume --out " << ShellQuote(out.string()) << "/shard_\"$task\"\n";
+    << (options.bands ? " --bands" : "") << " --resume --out "
+    << ShellQuote(out.string()) << "/shard_\"$task\"\n";
   s.close();
   if (!s) throw InputError(script.string() + ": cannot write file");
   fs::permissions(script, fs::perms::owner_exec | fs::perms::group_exec,
@@ -311,6 +313,7 @@ int RunExperimentCommand(const ExperimentOptions& options) {
   run_options.jobs = options.jobs;
   run_options.runs_directory = runs_directory;
   run_options.planner_threads = options.threads;
+  run_options.write_bands = options.bands;
   const int already = static_cast<int>(skip.size());
   run_options.progress = [&](int n, int) {
     bar.Update(already + n, static_cast<int>(runs.size()));
@@ -462,9 +465,14 @@ void AddExperimentCommand(CLI::App& app, CommandAction* selected) {
       ->check(CLI::Range(1, 256));
   sub->add_option("--shard", options->shard,
                   "Run only shard I of N (0-based, e.g. 3/8)");
-  sub->add_flag("!--no-episode-files", options->keep_episode_files,
-                "Do not write each episode's files under OUT/runs/")
-      ->default_str("");
+  CLI::Option* no_files =
+      sub->add_flag("!--no-episode-files", options->keep_episode_files,
+                    "Do not write each episode's files under OUT/runs/")
+          ->default_str("");
+  sub->add_flag("--bands", options->bands,
+                "Each episode also writes bands.csv (its plans and "
+                "predictions, for mpteb report)")
+      ->excludes(no_files);
   sub->add_flag("--count", options->count,
                 "Print the number of episodes (of the shard) and exit");
   sub->add_flag("--slurm", options->slurm,
