@@ -692,7 +692,8 @@ namespace {
 // One closed-loop episode, as RunEpisode takes its steps: Load (everything
 // that can be wrong with the input is checked before the first cycle), the
 // loop (one Cycle() per control period: perceive, predict, plan, record,
-// step), the metrics, the output files.
+// step), the metrics, the output files.  EpisodeStepper takes the same
+// steps one at a time, with the caller's commands if it likes.
 class Episode {
  public:
   explicit Episode(const EpisodeOptions& options) : options_(options) {
@@ -702,15 +703,28 @@ class Episode {
   void Loop() {
     while (!sim_->done()) Cycle();
   }
+  // One control cycle with the episode's planner: PrepareRequest, Plan,
+  // Apply.
+  PlanResult Cycle();
+  // This cycle's request (perception and prediction at the simulator's
+  // time), made once per cycle.
+  const PlanRequest& PrepareRequest();
+  // Records this cycle with `plan` as what the planner said and steps the
+  // simulator one control period with its command (CHECKs a finite one).
+  void Apply(const PlanResult& plan, double planning_ms);
+
+  bool Done() const { return sim_->done(); }
+  const sim::Simulator& simulator() const { return *sim_; }
+  LocalPlanner& planner() { return *planner_; }
 
   void ComputeMetrics();
   void WriteOutput() const;
 
+  const EpisodeResult& result() const { return result_; }
   EpisodeResult TakeResult() { return std::move(result_); }
 
  private:
   void Load();
-  void Cycle();
   PredictorOutput Predict(const std::vector<sim::Track>& tracks);
   PlanRequest Request(const sim::RobotState& robot,
                       const std::vector<sim::Track>& tracks,
@@ -749,6 +763,16 @@ class Episode {
   double closest_ = std::numeric_limits<double>::infinity();
   // bands.csv, kept in memory until the output directory is written.
   std::unique_ptr<std::ostringstream> bands_;
+
+  // The cycle in progress between PrepareRequest and Apply.
+  struct PendingCycle {
+    double now = 0.0;
+    sim::RobotState robot;
+    int num_people = 0;
+    double prediction_ms = 0.0;
+    PlanRequest request;
+  };
+  std::optional<PendingCycle> pending_;
 
   int cycle_ = 0;
   double freezing_ = 0.0;  // s
@@ -877,21 +901,39 @@ PlanRequest Episode::Request(const sim::RobotState& robot,
   return request;
 }
 
-void Episode::Cycle() {
-  const double now = sim_->time();
-  const sim::RobotState robot = sim_->robot();
+const PlanRequest& Episode::PrepareRequest() {
+  if (pending_) return pending_->request;
+  PendingCycle cycle;
+  cycle.now = sim_->time();
+  cycle.robot = sim_->robot();
   const std::vector<sim::Track>& tracks = sim_->tracks();
+  cycle.num_people = static_cast<int>(tracks.size());
 
   const auto prediction_start = Clock::now();
   const PredictorOutput forecast = Predict(tracks);
-  const double prediction_ms = Milliseconds(prediction_start);
-  const PlanRequest request = Request(robot, tracks, forecast, now);
+  cycle.prediction_ms = Milliseconds(prediction_start);
+  cycle.request = Request(cycle.robot, tracks, forecast, cycle.now);
+  pending_ = std::move(cycle);
+  return pending_->request;
+}
 
+PlanResult Episode::Cycle() {
+  const PlanRequest& request = PrepareRequest();
   const auto planning_start = Clock::now();
-  const PlanResult plan = planner_->Plan(request);
+  PlanResult plan = planner_->Plan(request);
   const double planning_ms = Milliseconds(planning_start);
+  Apply(plan, planning_ms);
+  return plan;
+}
+
+void Episode::Apply(const PlanResult& plan, double planning_ms) {
   CHECK(std::isfinite(plan.v) && std::isfinite(plan.omega))
       << planner_->Name() << " gave a non-finite command";
+  PrepareRequest();
+  const PendingCycle& cycle = *pending_;
+  const PlanRequest& request = cycle.request;
+  const double now = cycle.now;
+  const sim::RobotState& robot = cycle.robot;
 
   CycleRecord record;
   record.t = now;
@@ -902,8 +944,8 @@ void Episode::Cycle() {
   record.cmd_v = plan.v;
   record.cmd_omega = plan.omega;
   record.planning_ms = planning_ms;
-  record.prediction_ms = prediction_ms;
-  record.num_people = static_cast<int>(tracks.size());
+  record.prediction_ms = cycle.prediction_ms;
+  record.num_people = cycle.num_people;
   record.reason = plan.reason;
   record.edges_per_type = plan.edges_per_type;
   record.cost_per_edge_type = plan.cost_per_edge_type;
@@ -915,6 +957,7 @@ void Episode::Cycle() {
   CountFreezing(robot, plan);
 
   sim_->Step(plan.v, plan.omega);
+  pending_.reset();
   ++cycle_;
 }
 
@@ -1056,6 +1099,26 @@ void Episode::ComputeMetrics() {
       {"mean_prediction_ms", cycles > 0 ? prediction_sum / cycles : 0.0},
       {"max_prediction_ms", prediction_max},
   };
+  if (options_.keep_trajectory) {
+    EpisodeTrajectory& out = result_.trajectory;
+    out = EpisodeTrajectory();
+    out.person_ids = log.person_ids;
+    for (int s = 0; s < log.num_steps(); ++s) {
+      const sim::RobotState& r = log.robot[s];
+      out.t.push_back(log.times[s]);
+      out.x.push_back(r.x);
+      out.y.push_back(r.y);
+      out.theta.push_back(r.theta);
+      out.v.push_back(r.v);
+      out.omega.push_back(r.omega);
+      for (int i = 0; i < log.num_people(); ++i) {
+        const bool active = log.PersonActive(s, i);
+        const Eigen::Vector2d& p = log.PersonPosition(s, i);
+        out.person_x.push_back(active ? p.x() : kNaN);
+        out.person_y.push_back(active ? p.y() : kNaN);
+      }
+    }
+  }
 }
 
 void Episode::WriteOutput() const {
@@ -1104,6 +1167,45 @@ EpisodeResult RunEpisode(const EpisodeOptions& options) {
   episode.ComputeMetrics();
   episode.WriteOutput();
   return episode.TakeResult();
+}
+
+struct EpisodeStepper::Impl {
+  explicit Impl(EpisodeOptions o) : options(std::move(o)), episode(options) {}
+  const EpisodeOptions options;  // the episode keeps a reference
+  Episode episode;
+};
+
+EpisodeStepper::EpisodeStepper(EpisodeOptions options)
+    : impl_(std::make_unique<Impl>(std::move(options))) {}
+
+EpisodeStepper::~EpisodeStepper() = default;
+
+bool EpisodeStepper::Done() const { return impl_->episode.Done(); }
+
+const sim::Simulator& EpisodeStepper::Simulator() const {
+  return impl_->episode.simulator();
+}
+
+const PlanRequest& EpisodeStepper::Request() {
+  CHECK(!Done()) << "the episode is over";
+  return impl_->episode.PrepareRequest();
+}
+
+PlanResult EpisodeStepper::Cycle() {
+  CHECK(!Done()) << "the episode is over";
+  return impl_->episode.Cycle();
+}
+
+void EpisodeStepper::Step(const PlanResult& plan) {
+  CHECK(!Done()) << "the episode is over";
+  impl_->episode.Apply(plan, 0.0);
+}
+
+LocalPlanner& EpisodeStepper::Planner() { return impl_->episode.planner(); }
+
+EpisodeResult EpisodeStepper::Result() {
+  impl_->episode.ComputeMetrics();
+  return impl_->episode.result();
 }
 
 }  // namespace mpteb

@@ -7,6 +7,7 @@
 
 #include <cstdint>
 #include <map>
+#include <memory>
 #include <optional>
 #include <string>
 #include <utility>
@@ -47,6 +48,18 @@ struct EpisodeOptions {
   std::string out_dir;  // empty: write nothing
   // TBB threads of hteb and MP-TEB (PlannerParams::threads), in [1, 256].
   int planner_threads = 2;
+  // Keep the simulator's log in EpisodeResult::trajectory (what
+  // trajectory.csv holds), for a caller that wants it in memory.
+  bool keep_trajectory = false;
+};
+
+// The simulator's log of an episode, column by column: one entry per
+// simulation step (t, robot pose and velocity), and the people's positions
+// as steps x person_ids.size() row-major, NaN where a person is absent.
+struct EpisodeTrajectory {
+  std::vector<double> t, x, y, theta, v, omega;
+  std::vector<int> person_ids;
+  std::vector<double> person_x, person_y;
 };
 
 // What one control cycle did (EpisodeResult::cycles).
@@ -108,6 +121,8 @@ struct EpisodeResult {
   double max_vel_x_backwards = 0.0;
   double max_vel_theta = 0.0;
   RobotLimits limits;  // also in metrics.json
+  // Filled when EpisodeOptions::keep_trajectory.
+  EpisodeTrajectory trajectory;
 };
 
 // Metrics that measure wall time (they differ between runs of the same
@@ -123,6 +138,44 @@ EpisodeResult RunEpisode(const EpisodeOptions& options);
 // makes the planner and the predictor, checks the goal and its route.
 // Returns the robot the planner would get.
 RobotLimits CheckEpisodeInput(const EpisodeOptions& options);
+
+namespace sim {
+class Simulator;
+}
+
+// RunEpisode one control cycle at a time, for a program that puts its own
+// policy in the loop (the Python bindings' Simulator): Cycle() is one of
+// RunEpisode's cycles (the same numbers for the same options); Request()
+// and Step() split it, so the command may come from elsewhere.  Nothing is
+// written (out_dir, render and write_bands unused).
+class EpisodeStepper {
+ public:
+  // InputError as RunEpisode, before the first cycle.
+  explicit EpisodeStepper(EpisodeOptions options);
+  ~EpisodeStepper();
+  EpisodeStepper(const EpisodeStepper&) = delete;
+  EpisodeStepper& operator=(const EpisodeStepper&) = delete;
+
+  bool Done() const;
+  const sim::Simulator& Simulator() const;
+  // The request the episode's planner gets in this cycle (perception and
+  // prediction now), made once per cycle.  CHECKs !Done().
+  const PlanRequest& Request();
+  // Plans Request() with the episode's planner and steps with its command.
+  PlanResult Cycle();
+  // Records `plan` as this cycle's and steps one control period with its
+  // command (CHECKs a finite one and !Done()).
+  void Step(const PlanResult& plan);
+  // The episode's planner (EpisodeOptions::planner with the scenario's
+  // robot), for a caller that plans Request() itself.
+  LocalPlanner& Planner();
+  // The metrics up to now and every cycle so far.
+  EpisodeResult Result();
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
 
 }  // namespace mpteb
 

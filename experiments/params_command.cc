@@ -8,15 +8,9 @@
 #include <string>
 #include <vector>
 
-#include "edges/builtin_edges.h"
 #include "experiments/command.h"
 #include "framework/options.h"
-#include "planners/crowd_agent_config.h"
-#include "planners/dwa_config.h"
-#include "planners/mpteb_config.h"
 #include "planners/planner_factory.h"
-#include "planners/teb_config.h"
-#include "terms/builtin_terms.h"
 
 namespace mpteb {
 namespace {
@@ -27,49 +21,13 @@ struct ParamsOptions {
   std::string section;
 };
 
-// The keys of a parameter file, section by section: `include`, the
-// top-level teb keys, `edges`, `dwa`, `mpteb`, `orca` and `sf`, for
-// `planner` ("" for all).
-std::vector<OptionDoc> EveryKey(const std::string& planner) {
-  std::vector<OptionDoc> docs;
-  docs.push_back({"include", "-", "", "file|list",
-                  "start from these parameter files (relative to this one), "
-                  "then apply this file's keys"});
-  const std::vector<OptionDoc> teb = TebConfig().Describe();
-  docs.insert(docs.end(), teb.begin(), teb.end());
-  // The edges are the optimiser's: dwa, orca and sf have none.
-  if (planner.empty() || planner == "teb" || planner == "hteb" ||
-      planner == "mpteb") {
-    docs.push_back({"edges.<type>.enabled", "true", "", "true|false",
-                    "false: no edge of this type in any graph (types: " +
-                        BuiltinEdgeRegistry().NamesList() + ")"});
-    docs.push_back({"edges.<type>.weight_scale", "1", "", "[0, 1e+09]",
-                    "multiplies the weights the planner gives this type"});
-  }
-  if (planner.empty() || planner == "dwa") {
-    DwaConfig().Options().Describe(DwaConfig(), "dwa.", &docs);
-  }
-  if (planner.empty() || planner == "mpteb") {
-    const std::vector<OptionDoc> mpteb = MptebConfig().Describe("mpteb.");
-    docs.insert(docs.end(), mpteb.begin(), mpteb.end());
-  }
-  if (planner.empty() || planner == "orca") {
-    OrcaPlannerConfig::Options().Describe(OrcaPlannerConfig(), "orca.", &docs);
-  }
-  if (planner.empty() || planner == "sf") {
-    SocialForcePlannerConfig::Options().Describe(SocialForcePlannerConfig(),
-                                                 "sf.", &docs);
-  }
-  return docs;
-}
-
 int RunParams(const ParamsOptions& options) {
   if (!options.list) {
     std::cerr << "mpteb params: nothing to do (give --list)" << std::endl;
     return 2;
   }
   std::vector<OptionDoc> docs;
-  for (const OptionDoc& d : EveryKey(options.planner)) {
+  for (const OptionDoc& d : DescribePlannerParams(options.planner)) {
     const std::string& s = options.section;
     if (s.empty() || d.key == s ||
         (d.key.size() > s.size() && d.key.compare(0, s.size(), s) == 0 &&

@@ -1,5 +1,6 @@
 #include "planners/planner_factory.h"
 
+#include <algorithm>
 #include <set>
 
 #include "edges/builtin_edges.h"
@@ -65,6 +66,111 @@ PlannerParams ReadPlannerParams(const YAML::Node& node,
 PlannerParams LoadPlannerParams(const std::string& path) {
   if (path.empty()) return PlannerParams();
   return ReadPlannerParams(LoadYamlFileWithIncludes(path), path);
+}
+
+std::vector<OptionDoc> DescribePlannerParams(const std::string& planner) {
+  std::vector<OptionDoc> docs;
+  docs.push_back({"include", "-", "", "file|list",
+                  "start from these parameter files (relative to this one), "
+                  "then apply this file's keys"});
+  const std::vector<OptionDoc> teb = TebConfig().Describe();
+  docs.insert(docs.end(), teb.begin(), teb.end());
+  // The edges are the optimiser's: dwa, orca and sf have none.
+  if (planner.empty() || planner == "teb" || planner == "hteb" ||
+      planner == "mpteb") {
+    docs.push_back({"edges.<type>.enabled", "true", "", "true|false",
+                    "false: no edge of this type in any graph (types: " +
+                        BuiltinEdgeRegistry().NamesList() + ")"});
+    docs.push_back({"edges.<type>.weight_scale", "1", "", "[0, 1e+09]",
+                    "multiplies the weights the planner gives this type"});
+  }
+  if (planner.empty() || planner == "dwa") {
+    DwaConfig().Options().Describe(DwaConfig(), "dwa.", &docs);
+  }
+  if (planner.empty() || planner == "mpteb") {
+    const std::vector<OptionDoc> mpteb = MptebConfig().Describe("mpteb.");
+    docs.insert(docs.end(), mpteb.begin(), mpteb.end());
+  }
+  if (planner.empty() || planner == "orca") {
+    OrcaPlannerConfig::Options().Describe(OrcaPlannerConfig(), "orca.", &docs);
+  }
+  if (planner.empty() || planner == "sf") {
+    SocialForcePlannerConfig::Options().Describe(SocialForcePlannerConfig(),
+                                                 "sf.", &docs);
+  }
+  return docs;
+}
+
+YAML::Node WithTermSettings(const YAML::Node& params, const YAML::Node& terms,
+                            const std::string& source,
+                            const TermRegistry& registry) {
+  YAML::Node out = YAML::Clone(params);
+  if (!terms || terms.IsNull()) return out;
+  if (!terms.IsMap()) {
+    throw InputError(source +
+                     ": expected a map of term name -> section (terms: " +
+                     registry.NamesList() + ")");
+  }
+  if (out && !out.IsNull() && !out.IsMap()) {
+    throw InputError(source + ": the parameters must be a map");
+  }
+  std::vector<std::string> listed = MptebConfig().terms;
+  const YAML::Node file_list =
+      out && out.IsMap() && out["mpteb"] && out["mpteb"].IsMap()
+          ? out["mpteb"]["terms"]
+          : YAML::Node();
+  // A malformed list is left to ReadPlannerParams to report.
+  bool appendable = true;
+  if (file_list) {
+    listed.clear();
+    if (!file_list.IsSequence()) appendable = false;
+    for (size_t i = 0; appendable && i < file_list.size(); ++i) {
+      if (!file_list[i].IsScalar()) {
+        appendable = false;
+        break;
+      }
+      listed.push_back(file_list[i].Scalar());
+    }
+  }
+  YAML::Node mpteb_section(YAML::NodeType::Map);
+  bool list_changed = false;
+  for (const auto& item : terms) {
+    const std::string name = item.first.Scalar();
+    if (!registry.Contains(name)) {
+      const std::string nearest = NearestName(name, registry.Names());
+      throw InputError(
+          source + ": term '" + name + "': unknown term" +
+          (nearest.empty() ? "" : " (did you mean '" + nearest + "'?)") +
+          "; known terms: " + registry.NamesList());
+    }
+    const YAML::Node section = item.second;
+    if (!section.IsMap()) {
+      throw InputError(source + ": term '" + name +
+                       "': expected a map of its keys, e.g. {enabled: true, "
+                       "weight: 10}");
+    }
+    const YAML::Node enabled = section["enabled"];
+    const bool disabled =
+        enabled && enabled.IsScalar() && enabled.Scalar() == "false";
+    const bool is_listed =
+        std::find(listed.begin(), listed.end(), name) != listed.end();
+    // An unlisted term switched off is off already (and a section for it
+    // would be refused).
+    if (disabled && !is_listed) continue;
+    if (!is_listed && appendable) {
+      listed.push_back(name);
+      list_changed = true;
+    }
+    mpteb_section[name] = YAML::Clone(section);
+  }
+  if (list_changed) {
+    YAML::Node list(YAML::NodeType::Sequence);
+    for (const std::string& t : listed) list.push_back(t);
+    mpteb_section["terms"] = list;
+  }
+  YAML::Node over(YAML::NodeType::Map);
+  over["mpteb"] = mpteb_section;
+  return MergeYaml(out, over);
 }
 
 std::vector<std::string> PlannerNames() {

@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "framework/edge_config.h"
+#include "framework/options.h"
 #include "planners/crowd_agent_config.h"
 #include "planners/dwa_config.h"
 #include "planners/mpteb_config.h"
@@ -49,6 +50,24 @@ PlannerParams ReadPlannerParams(const YAML::Node& node,
                                 const TermRegistry& terms);
 // ReadPlannerParams of a file; an empty path gives the defaults.
 PlannerParams LoadPlannerParams(const std::string& path);
+
+// Every key of a parameter file with its default, unit, range and one line
+// of help, section by section (`include`, the top-level teb keys, `edges`,
+// `dwa`, `mpteb`, `orca`, `sf`), for `planner` ("" for all): what `mpteb
+// params --list` prints, from the tables that read the file.
+std::vector<OptionDoc> DescribePlannerParams(const std::string& planner = "");
+
+// `params` (a parameter map or null) with MP-TEB's terms switched and
+// weighted as `terms` says: a map of term name -> section, e.g.
+// {predicted_human: {weight: 50}, personal_space: {enabled: true}}, merged
+// into `mpteb: {<name>: ...}`; a term whose section does not say `enabled:
+// false` is appended to `mpteb.terms` (the file's list, else the default
+// one) when that does not list it.  InputError naming `source` for a name
+// `registry` does not know or a section that is not a map; the values are
+// checked when the result is read (ReadPlannerParams).
+YAML::Node WithTermSettings(const YAML::Node& params, const YAML::Node& terms,
+                            const std::string& source,
+                            const TermRegistry& registry);
 
 // The planner names the tool accepts, in the order they are listed.
 std::vector<std::string> PlannerNames();
