@@ -15,6 +15,7 @@ option(MPTEB_BUILD_TESTS "Build the tests" ON)
 option(MPTEB_BUILD_BENCHMARKS "Build mpteb_bench" ON)
 option(MPTEB_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(MPTEB_BUILD_FUZZERS "Build the libFuzzer targets (clang; make fuzz)" OFF)
+option(MPTEB_WITH_PYTHON "Build the Python module mpteb (pybind11; python/)" ON)
 
 if(MPTEB_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer
@@ -99,6 +100,10 @@ foreach(folder framework agents vertices edges terms predictors planners sim exp
     add_subdirectory(${folder})
   endif()
 endforeach()
+# The Python module (python/README.md) stands on the experiments layer.
+if(MPTEB_WITH_PYTHON)
+  add_subdirectory(python)
+endif()
 if(MPTEB_BUILD_TESTS)
   add_subdirectory(tests)
 endif()

@@ -15,6 +15,10 @@ packages=(
   slurm-wlm munge
   # make fuzz: libFuzzer (libclang_rt.fuzzer) with clang 14.
   clang-14 libclang-rt-14-dev
+  # The Python module (python/) and its tests, examples and benchmark, for
+  # Debian's /usr/bin/python3.
+  python3-dev pybind11-dev python3-pybind11 python3-numpy python3-pytest
+  python3-matplotlib
 )
 
 missing=()
