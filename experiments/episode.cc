@@ -1175,8 +1175,20 @@ struct EpisodeStepper::Impl {
   Episode episode;
 };
 
+namespace {
+
+// yaml-cpp nodes share their memory between copies and are not safe to
+// read from two threads (see RunExperiment): the stepper gets its own.
+EpisodeOptions WithOwnYaml(EpisodeOptions options) {
+  options.params = YAML::Clone(options.params);
+  options.scenario_overrides = YAML::Clone(options.scenario_overrides);
+  return options;
+}
+
+}  // namespace
+
 EpisodeStepper::EpisodeStepper(EpisodeOptions options)
-    : impl_(std::make_unique<Impl>(std::move(options))) {}
+    : impl_(std::make_unique<Impl>(WithOwnYaml(std::move(options)))) {}
 
 EpisodeStepper::~EpisodeStepper() = default;
 

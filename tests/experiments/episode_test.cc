@@ -610,5 +610,56 @@ TEST(Episode, BadInputIsAnInputError) {
   }
 }
 
+TEST(EpisodeStepper, ItsCyclesAreRunEpisodes) {
+  for (const std::string planner : {"dwa", "teb"}) {
+    EpisodeOptions options = Options("crowd.yaml", planner, 3);
+    options.keep_trajectory = true;
+    const EpisodeResult expected = RunEpisode(options);
+    EpisodeStepper stepper(options);
+    while (!stepper.Done()) stepper.Cycle();
+    const EpisodeResult r = stepper.Result();
+    ASSERT_EQ(r.cycles.size(), expected.cycles.size()) << planner;
+    const auto ma = NonTiming(r), mb = NonTiming(expected);
+    ASSERT_EQ(ma.size(), mb.size());
+    for (size_t i = 0; i < ma.size(); ++i) {
+      EXPECT_EQ(ma[i].first, mb[i].first);
+      if (std::isnan(ma[i].second) && std::isnan(mb[i].second)) continue;
+      EXPECT_EQ(ma[i].second, mb[i].second) << planner << " " << ma[i].first;
+    }
+    // The log as trajectory.csv has it: every step, every person.
+    ASSERT_FALSE(r.trajectory.t.empty());
+    EXPECT_EQ(r.trajectory.x, expected.trajectory.x);
+    EXPECT_EQ(r.trajectory.person_x.size(),
+              r.trajectory.t.size() * r.trajectory.person_ids.size());
+  }
+}
+
+TEST(EpisodeStepper, StepsWithTheCallersCommand) {
+  EpisodeStepper stepper(Options("empty_world.yaml", "teb"));
+  const PlanRequest& request = stepper.Request();
+  EXPECT_EQ(request.start.x, 0.0);
+  EXPECT_GE(request.global_plan.size(), 2u);
+  // The request is made once per cycle.
+  EXPECT_EQ(&stepper.Request(), &request);
+  PlanResult command;
+  command.status = PlanStatus::kOk;
+  command.v = 0.3;
+  for (int i = 0; i < 20; ++i) stepper.Step(command);
+  const EpisodeResult r = stepper.Result();
+  ASSERT_EQ(r.cycles.size(), 20u);
+  EXPECT_EQ(r.cycles.back().cmd_v, 0.3);
+  // Driven straight ahead along the start's heading.
+  EXPECT_GT(stepper.Request().start.x, 0.3);
+  EXPECT_EQ(r.Metric("cycles_ok"), 20.0);
+  // Without keep_trajectory the log stays in the simulator.
+  EXPECT_TRUE(r.trajectory.t.empty());
+}
+
+TEST(EpisodeStepper, BadInputIsAnInputErrorBeforeTheFirstCycle) {
+  EpisodeOptions options = Options("empty_world.yaml", "teb");
+  options.perception = "radar";
+  EXPECT_THROW(EpisodeStepper stepper(options), InputError);
+}
+
 }  // namespace
 }  // namespace mpteb
