@@ -240,6 +240,10 @@ class PySimulator {
     return out;
   }
 
+  std::vector<Obstacle> WorldObstacles() const {
+    return stepper_->Simulator().world().obstacles();
+  }
+
   py::dict Result() {
     EpisodeResult result;
     {
@@ -353,6 +357,8 @@ step() count as planner status 'ok'.)")
            "The people present: [{id, x, y, vx, vy, radius}] (true state).")
       .def("tracks", &PySimulator::Tracks,
            "The perception's tracks: [{id, x, y, vx, vy}].")
+      .def("obstacles", &PySimulator::WorldObstacles,
+           "The world's static obstacles (walls as segments, ...).")
       .def("observation", &PySimulator::Observation)
       .def("result", &PySimulator::Result,
            "The metrics up to now, with trajectory and cycles (as "

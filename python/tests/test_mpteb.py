@@ -360,3 +360,19 @@ def test_planner_and_predictor():
     assert forecast["samples"][0, -1, 0] == pytest.approx(2.8 + 4.8, abs=1e-9)
     with pytest.raises(mpteb.InputError, match="missing key 'stamps'"):
         predictor.predict([{"id": 1, "positions": [(0, 0)]}])
+
+
+def test_params_dict_includes_files(oncoming, source_dir):
+    preset = source_dir / "experiments" / "presets" / "paper_eq8.yaml"
+    from_file = mpteb.run_episode(scenario=oncoming, planner="mpteb", seed=1,
+                                  params=preset)
+    included = mpteb.run_episode(scenario=oncoming, planner="mpteb", seed=1,
+                                 params={"include": str(preset)})
+    default = mpteb.run_episode(scenario=oncoming, planner="mpteb", seed=1)
+    for key in ("total_time_s", "path_length_m", "min_hr_center_m", "linear_jerk"):
+        assert included[key] == from_file[key], key
+    # The preset is not the default MP-TEB.
+    assert any(included[k] != default[k] for k in
+               ("total_time_s", "path_length_m", "min_hr_center_m", "linear_jerk"))
+    with pytest.raises(mpteb.InputError, match="no_such_preset.yaml"):
+        mpteb.run_episode(scenario=oncoming, params={"include": "no_such_preset.yaml"})
