@@ -3,7 +3,7 @@
 
 Sweeps `mpteb.predicted_human.weight` (the former flat
 `weight_predicted_human`; default 100) over five values on
-reverse_direction and crossing_90, as one experiment grid (one variant per
+reverse_direction and overtaking, as one experiment grid (one variant per
 weight) run by mpteb.run_experiment, and plots the smallest centre distance
 to a person and the time to the goal against the weight (mean and range
 over the seeds).
@@ -22,7 +22,7 @@ import matplotlib.pyplot as plt  # noqa: E402
 import mpteb  # noqa: E402
 
 WEIGHTS = [25.0, 50.0, 100.0, 200.0, 400.0]
-SCENARIOS = ["reverse_direction", "crossing_90"]
+SCENARIOS = ["reverse_direction", "overtaking"]
 
 
 def main():
@@ -32,13 +32,15 @@ def main():
     parser.add_argument("--seeds", type=int, default=3,
                         help="seeds 1..N per cell (default 3)")
     parser.add_argument("--jobs", type=int, default=2)
+    parser.add_argument("--scenarios", nargs=2, default=SCENARIOS,
+                        metavar="NAME", help="the two scenarios (default: %(default)s)")
     args = parser.parse_args()
     if args.seeds < 1:
         parser.error("--seeds must be >= 1")
 
     grid = {
         "name": "weight_predicted_human",
-        "scenarios": SCENARIOS,
+        "scenarios": args.scenarios,
         "planners": ["mpteb"],
         "seeds": {"first": 1, "count": args.seeds},
         "variants": [{"name": f"w{w:g}",
@@ -53,7 +55,7 @@ def main():
             f.write(",".join(str(v) for v in row.values()) + "\n")
 
     fig, axes = plt.subplots(1, 2, figsize=(10, 4))
-    for scenario in SCENARIOS:
+    for scenario in args.scenarios:
         for ax, metric, label in (
                 (axes[0], "min_hr_center_m", "min. distance to a person (m)"),
                 (axes[1], "total_time_s", "time to goal (s)")):
