@@ -115,13 +115,16 @@ YAML::Node WithTermSettings(const YAML::Node& params, const YAML::Node& terms,
     throw InputError(source + ": the parameters must be a map");
   }
   std::vector<std::string> listed = MptebConfig().terms;
-  const YAML::Node file_list =
-      out && out.IsMap() && out["mpteb"] && out["mpteb"].IsMap()
-          ? out["mpteb"]["terms"]
-          : YAML::Node();
+  // (A default YAML::Node is a defined null, so the list's presence is
+  // looked up, not tested on a node.)
+  // Looked up on a const node: a non-const operator[] may add the key.
+  const YAML::Node& read = out;
+  const bool has_list = read && read.IsMap() && read["mpteb"] &&
+                        read["mpteb"].IsMap() && read["mpteb"]["terms"];
   // A malformed list is left to ReadPlannerParams to report.
   bool appendable = true;
-  if (file_list) {
+  if (has_list) {
+    const YAML::Node file_list = read["mpteb"]["terms"];
     listed.clear();
     if (!file_list.IsSequence()) appendable = false;
     for (size_t i = 0; appendable && i < file_list.size(); ++i) {

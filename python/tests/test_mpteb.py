@@ -318,6 +318,9 @@ def test_terms_listed_switched_and_weighted():
     assert "personal_space" not in default["edges_per_type"]
     heavier = plan({"predicted_human": {"weight": 1000.0}})
     assert heavier["cost_per_edge_type"] != default["cost_per_edge_type"]
+    # Without params: the default list, personal_space appended.
+    alone = mpteb.Planner("mpteb", terms={"personal_space": {"enabled": True}})
+    assert alone.plan(request)["edges_per_type"].get("personal_space", 0) > 0
 
 
 def test_params_list_is_the_tools(tool):

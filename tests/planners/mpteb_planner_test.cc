@@ -10,6 +10,7 @@
 #include "planners/homotopy_planner.h"
 #include "planners/planner_factory.h"
 #include "planners/teb_planner.h"
+#include "terms/builtin_terms.h"
 #include "terms/term_priority_side.h"
 #include "tests/planners/test_people.h"
 #include "vertices/vertex_human.h"
@@ -561,6 +562,69 @@ TEST(MptebConfig, DescribesEveryKey) {
   EXPECT_EQ(find("mpteb.give_way.fixed_width.width")->unit, "m");
   EXPECT_EQ(find("mpteb.max_samples"), nullptr);
   for (const OptionDoc& d : docs) EXPECT_FALSE(d.help.empty()) << d.key;
+}
+
+TEST(WithTermSettings, SwitchesAndWeightsTheTerms) {
+  const TermRegistry& registry = BuiltinTermRegistry();
+  // Weighted: the section merged into mpteb.<name>, the list unchanged.
+  const YAML::Node weighted = WithTermSettings(
+      YAML::Load("{max_vel_x: 0.5, mpteb: {predicted_human: {min_distance: "
+                 "0.4}}}"),
+      YAML::Load("{predicted_human: {weight: 42}}"), "terms", registry);
+  EXPECT_FALSE(weighted["mpteb"]["terms"]);
+  EXPECT_EQ(weighted["max_vel_x"].as<double>(), 0.5);
+  EXPECT_EQ(weighted["mpteb"]["predicted_human"]["weight"].as<double>(), 42);
+  EXPECT_EQ(weighted["mpteb"]["predicted_human"]["min_distance"].as<double>(),
+            0.4);
+  const PlannerParams params = ReadPlannerParams(weighted, "terms");
+  EXPECT_EQ(params.mpteb.terms, MptebConfig().terms);
+
+  // Switched on: appended to the default list.
+  const YAML::Node on = WithTermSettings(
+      YAML::Node(), YAML::Load("{personal_space: {enabled: true}}"), "terms",
+      registry);
+  std::vector<std::string> expected = MptebConfig().terms;
+  expected.push_back("personal_space");
+  EXPECT_EQ(ReadPlannerParams(on, "terms").mpteb.terms, expected);
+
+  // Switched off: listed ones keep their section with enabled: false, an
+  // unlisted one needs nothing.
+  const YAML::Node off = WithTermSettings(
+      YAML::Load("{mpteb: {terms: [human_like, predicted_human]}}"),
+      YAML::Load("{predicted_human: {enabled: false}, priority_side: "
+                 "{enabled: false}}"),
+      "terms", registry);
+  EXPECT_FALSE(off["mpteb"]["priority_side"]);
+  const PlannerParams p = ReadPlannerParams(off, "terms");
+  ASSERT_EQ(p.mpteb.terms.size(), 2u);
+  EXPECT_EQ(p.mpteb.BuildTerms(&p.edges).size(), 1u);  // human_like alone
+
+  // The original is left as it was.
+  const YAML::Node original = YAML::Load("{mpteb: {delta_mp: 2}}");
+  WithTermSettings(original, YAML::Load("{human_like: {weight: 3}}"), "terms",
+                   registry);
+  EXPECT_FALSE(original["mpteb"]["human_like"]);
+}
+
+TEST(WithTermSettings, UnknownTermsAndBadSectionsAreInputErrors) {
+  const TermRegistry& registry = BuiltinTermRegistry();
+  try {
+    WithTermSettings(YAML::Node(), YAML::Load("{predicted_humans: {}}"),
+                     "terms", registry);
+    FAIL() << "no error";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find(
+                  "terms: term 'predicted_humans': unknown term (did you mean "
+                  "'predicted_human'?)"),
+              std::string::npos)
+        << e.what();
+  }
+  EXPECT_THROW(WithTermSettings(YAML::Node(), YAML::Load("{human_like: 3}"),
+                                "terms", registry),
+               InputError);
+  EXPECT_THROW(WithTermSettings(YAML::Node(), YAML::Load("[human_like]"),
+                                "terms", registry),
+               InputError);
 }
 
 }  // namespace
