@@ -1,6 +1,7 @@
 // mpteb.run_episode, mpteb.run_experiment and mpteb.Simulator.
 
 #include <cmath>
+#include <cstdio>
 #include <filesystem>
 #include <memory>
 #include <optional>
@@ -266,9 +267,10 @@ class PySimulator {
  private:
   void CheckRunning(const char* what) const {
     if (stepper_->Done()) {
+      char time[32];
+      std::snprintf(time, sizeof(time), "%.2f", Time());
       throw InputError(std::string(what) + "(): the episode is over (" + End() +
-                       " at t = " + std::to_string(Time()) +
-                       " s); call reset()");
+                       " at t = " + time + " s); call reset()");
     }
   }
 
