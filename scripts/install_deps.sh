@@ -18,6 +18,10 @@ packages=(
   # The ctest ReportInBrowser: `mpteb report`'s pages in headless Chromium,
   # driven from Debian's python3 by Selenium.
   chromium chromium-driver python3-selenium
+  # The Python module (python/) and its tests, examples and benchmark, for
+  # Debian's /usr/bin/python3.
+  python3-dev pybind11-dev python3-pybind11 python3-numpy python3-pytest
+  python3-matplotlib
 )
 
 missing=()
