@@ -657,6 +657,18 @@ std::string EpisodeDirectory(const std::string& runs_directory,
   return dir;
 }
 
+std::string EpisodeDirectory(const std::string& runs_directory,
+                             const RunRow& row) {
+  RunSpec run;
+  run.scenario = row.scenario;
+  run.variant = row.variant;
+  run.planner = row.planner;
+  run.predictor = row.predictor;
+  run.perception = row.perception;
+  run.seed = row.seed;
+  return EpisodeDirectory(runs_directory, run);
+}
+
 std::string RunsCsvHeader(const std::vector<std::string>& metric_names) {
   std::string out;
   for (size_t i = 0; i < KeyColumns().size(); ++i) {

@@ -190,6 +190,9 @@ RunTable RunExperiment(const std::vector<RunSpec>& runs, int num_samples,
 // file's stem).
 std::string EpisodeDirectory(const std::string& runs_directory,
                              const RunSpec& run);
+// The same folder for a row of runs.csv (its key columns).
+std::string EpisodeDirectory(const std::string& runs_directory,
+                             const RunRow& row);
 
 void WriteRunsCsv(const RunTable& table, const std::string& path);
 // The same columns with every number at full precision (%.17g, so that

@@ -535,15 +535,8 @@ ReportResult WriteReport(const std::string& dir_name) {
       const RunTable table = ReadRunsCsv((dir / "runs.csv").string());
       summary += ",\n\"metric_names\":" + JsonArray(table.metric_names);
       for (const RunRow& row : table.rows) {
-        RunSpec spec;
-        spec.scenario = row.scenario;
-        spec.variant = row.variant;
-        spec.planner = row.planner;
-        spec.predictor = row.predictor;
-        spec.perception = row.perception;
-        spec.seed = row.seed;
         EpisodeEntry e;
-        e.dir = EpisodeDirectory((dir / "runs").string(), spec);
+        e.dir = EpisodeDirectory((dir / "runs").string(), row);
         e.name = fs::relative(e.dir, dir).generic_string();
         const std::string title = row.scenario + " / " + row.variant + " / " +
                                   row.planner + " / seed " +

@@ -263,12 +263,7 @@ std::vector<std::string> ComposeTable1Figures(const RunTable& table,
   for (const auto& [scenario, rows] : first_of) {
     std::vector<cv::Mat> panels;
     for (const RunRow* r : rows) {
-      std::string dir = (fs::path(runs_directory) / r->scenario / r->variant /
-                         r->planner / ("seed_" + std::to_string(r->seed)))
-                            .string();
-      if (r->predictor != "cv" || r->perception != "gt") {
-        dir += "_" + r->predictor + "_" + r->perception;
-      }
+      const std::string dir = EpisodeDirectory(runs_directory, *r);
       cv::Mat image = cv::imread((fs::path(dir) / "episode.png").string());
       if (image.empty()) continue;
       // Each panel is its episode.png (axes, caption with the planner and

@@ -13,7 +13,8 @@ if(TARGET mpteb::episode)
 endif()
 
 if(TARGET mpteb::episode)
-  mpteb_add_test(experiment_test SOURCES experiment_test.cc DEPS mpteb::episode)
+  mpteb_add_test(experiment_test SOURCES experiment_test.cc
+                 DEPS mpteb::episode opencv_imgcodecs)
 endif()
 
 if(TARGET mpteb::episode)

@@ -8,6 +8,7 @@
 #include "experiments/table1.h"
 #include "framework/input_error.h"
 #include "gtest/gtest.h"
+#include "opencv2/imgcodecs.hpp"
 
 namespace mpteb {
 namespace {
@@ -332,6 +333,42 @@ TEST(Table1, CsvHasTheIssuesColumnsAndThePapersFigures) {
   EXPECT_TRUE(PaperTable1("turn_right", "teb", &length, &time, &min_hr));
   EXPECT_DOUBLE_EQ(min_hr, 0.29);
   EXPECT_FALSE(PaperTable1("turn_right", "hteb", &length, &time, &min_hr));
+  fs::remove_all(dir);
+}
+
+// Each scenario's figure holds the first seed's episode.png of every
+// planner, two per row, found where the episodes were written, also when
+// the predictor is a model file (its folder names the file's stem).
+TEST(Table1, FiguresGridTheEpisodesPicturesWhateverThePredictor) {
+  const fs::path dir = fs::temp_directory_path() / "mpteb_table1_figures";
+  fs::remove_all(dir);
+  const std::string runs = (dir / "runs").string();
+  RunTable t;
+  t.metric_names = {"success"};
+  const char* planners[] = {"dwa", "teb", "hteb", "mpteb"};
+  for (int i = 0; i < 4; ++i) {
+    RunRow r;
+    r.index = i;
+    r.scenario = "corridor";
+    r.planner = planners[i];
+    r.variant = "default";
+    r.predictor = "models/some/model.json";
+    r.perception = "sim";
+    r.seed = 1;
+    r.metrics = {1.0};
+    t.rows.push_back(r);
+    const fs::path episode = EpisodeDirectory(runs, r);
+    fs::create_directories(episode);
+    ASSERT_TRUE(cv::imwrite((episode / "episode.png").string(),
+                            cv::Mat(50, 100, CV_8UC3, cv::Scalar(0, 0, 255))));
+  }
+  const std::vector<std::string> written =
+      ComposeTable1Figures(t, runs, dir.string());
+  ASSERT_EQ(written.size(), 1u);
+  EXPECT_EQ(written[0], (dir / "fig_corridor.png").string());
+  const cv::Mat figure = cv::imread(written[0]);
+  EXPECT_EQ(figure.cols, 2 * 100);
+  EXPECT_EQ(figure.rows, 34 + 2 * 50);  // a title, two rows of panels
   fs::remove_all(dir);
 }
 
