@@ -43,9 +43,10 @@ constexpr double kFreezingDistance = 1.5;  // m
 // The released model the predictors README measures best on average among
 // the pooling (interaction-aware) models; the paper used 20VP-20.
 constexpr char kDefaultSganModel[] = "sgan-20vp-20_zara1_12_model.json";
-// Tracks are matched to true people within this distance for the oracle
-// under simulated perception (track ids are the tracker's, not people's).
-constexpr double kOracleMatchDistance = 1.0;  // m
+// A track follows the true person nearest to it within this distance
+// (Episode::NearestPerson): under simulated perception track ids are the
+// tracker's, not the people's.
+constexpr double kTrackMatchDistance = 1.0;  // m
 
 double Milliseconds(Clock::time_point since) {
   return std::chrono::duration<double, std::milli>(Clock::now() - since)
@@ -808,6 +809,9 @@ class Episode {
   void KeepShown(const PlanRequest& request, const PlanResult& plan,
                  const sim::RobotState& robot, double now);
   void CountFreezing(const sim::RobotState& robot, const PlanResult& plan);
+  // The id of the person present nearest to `position` within
+  // kTrackMatchDistance, -1 for none.
+  int NearestPerson(const Eigen::Vector2d& position) const;
   // The plan and the first sample of every prediction, as drawn.
   std::vector<sim::PredictedPath> ShownPaths(const PlanRequest& request,
                                              const PlanResult& plan) const;
@@ -935,17 +939,7 @@ PredictorOutput Episode::Predict(const std::vector<sim::Track>& tracks) {
     for (const sim::Track& t : tracks) {
       int person = t.id;
       if (!ground_truth_) {
-        // Simulated perception: the nearest true person.
-        person = -1;
-        double best = kOracleMatchDistance;
-        for (const sim::Person& p : sim_->people()) {
-          if (!p.active) continue;
-          const double d = (p.position - t.position).norm();
-          if (d < best) {
-            best = d;
-            person = p.id;
-          }
-        }
+        person = NearestPerson(t.position);
       }
       const auto it = truth.find(person);
       if (it != truth.end()) futures[t.id] = it->second;
@@ -1076,8 +1070,19 @@ void Episode::WriteBands(const PlanRequest& request, const PlanResult& plan,
   }
 }
 
-// m: a track this far from every person is drawn as nobody's.
-constexpr double kTrackMatchRadius = 1.0;
+int Episode::NearestPerson(const Eigen::Vector2d& position) const {
+  int id = -1;
+  double best = kTrackMatchDistance;
+  for (const sim::Person& p : sim_->people()) {
+    if (!p.active) continue;
+    const double d = (p.position - position).norm();
+    if (d < best) {
+      best = d;
+      id = p.id;
+    }
+  }
+  return id;
+}
 
 void Episode::KeepShown(const PlanRequest& request, const PlanResult& plan,
                         const sim::RobotState& robot, double now) {
@@ -1103,17 +1108,9 @@ std::vector<sim::PredictedPath> Episode::ShownPaths(
   for (const PredictedPerson& p : request.people) {
     if (p.samples.empty()) continue;
     sim::PredictedPath predicted;
-    // In the person's colour: the person present nearest to the track
-    // (track ids are the tracker's, not the people's, with perception sim).
-    predicted.id = -2;
-    double best = kTrackMatchRadius;
-    for (const sim::Person& person : sim_->people()) {
-      const double d = (person.position - p.position).norm();
-      if (person.active && d < best) {
-        best = d;
-        predicted.id = person.id;
-      }
-    }
+    // In the colour of the person the track follows; grey (-2) for none.
+    const int person = NearestPerson(p.position);
+    predicted.id = person >= 0 ? person : -2;
     predicted.points.push_back(p.position);
     for (const Eigen::Vector2d& q : p.samples[0]) {
       predicted.points.push_back(q);
