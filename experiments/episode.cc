@@ -86,13 +86,14 @@ sim::Scenario LoadEpisodeScenario(const EpisodeOptions& options,
       sim::ParseScenario(root, options.scenario_file, base_dir);
   if (seed != nullptr) {
     // ParseScenario checked it: an integer in [0, kMaxSeed].
-    const YAML::Node file_seed =
-        root.IsMap() && root["simulation"] && root["simulation"].IsMap()
-            ? root["simulation"]["seed"]
-            : YAML::Node();
-    *seed = options.seed ? *options.seed
-            : file_seed  ? file_seed.as<uint64_t>()
-                         : 0;
+    // YAML::Node() is a null node, which tests true: a file without a
+    // simulation section must not read it.
+    const bool has_file_seed = root.IsMap() && root["simulation"] &&
+                               root["simulation"].IsMap() &&
+                               root["simulation"]["seed"];
+    *seed = options.seed    ? *options.seed
+            : has_file_seed ? root["simulation"]["seed"].as<uint64_t>()
+                            : 0;
   }
   if (options.perception == "gt") {
     scenario.perception.mode = sim::PerceptionOptions::Mode::kGroundTruth;
@@ -569,9 +570,10 @@ std::string FormatPoint(const Eigen::Vector2d& p) {
   return buffer;
 }
 
-// The goal must lie within the static map (its obstacles' bounds grown by
-// kGoalMargin, when there are obstacles): a goal outside it ran a whole
-// episode of infeasible cycles.
+// The goal must lie within the world (the bounds of its static obstacles
+// and doors, and of a replay's recorded place, grown by kGoalMargin; an
+// empty world takes any goal): a goal outside it ran a whole episode of
+// infeasible cycles.
 constexpr double kGoalMargin = 1.0;  // m
 
 void CheckGoalInWorld(const sim::World& world, const Eigen::Vector2d& goal,
@@ -584,7 +586,7 @@ void CheckGoalInWorld(const sim::World& world, const Eigen::Vector2d& goal,
       bounds.max + Eigen::Vector2d::Constant(kGoalMargin);
   if ((goal.array() < lo.array()).any() || (goal.array() > hi.array()).any()) {
     throw InputError(file + ": key 'robot.goal': " + FormatPoint(goal) +
-                     " lies outside the world (its static obstacles span " +
+                     " lies outside the world (it spans " +
                      FormatPoint(bounds.min) + " to " +
                      FormatPoint(bounds.max) + "; allowed up to 1 m beyond)");
   }

@@ -406,7 +406,16 @@ void ParseReplay(const YamlMap& map, Scenario* s) {
     p.replay->ExtendBounds(&r.extent);
     s->people.push_back(std::move(p));
   }
-  s->world.ExtendBounds(r.extent);
+  // The world is the recorded place, not only where the window's people
+  // walk: a window whose people keep to one side still has the robot's
+  // start and goal in it (they were chosen inside the recording's extent).
+  Bounds place = r.extent;
+  for (const RecordedPerson& person : recording.people) {
+    for (const Eigen::Vector2d& q : person.positions) {
+      place.Extend(q + r.offset);
+    }
+  }
+  s->world.ExtendBounds(place);
   s->replay = std::move(r);
 }
 

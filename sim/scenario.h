@@ -44,8 +44,8 @@ struct ReplaySource {
   double duration_s = 0.0;
   Eigen::Vector2d offset = Eigen::Vector2d::Zero();  // recording -> scenario
   double recording_length = 0.0;                     // s
-  // Every position of the window's people while present, scenario frame
-  // (also added to the world's bounds).
+  // Every position of the window's people while present, scenario frame.
+  // The world's bounds hold it and every position of the whole recording.
   Bounds extent;
 };
 

@@ -615,6 +615,26 @@ TEST(Episode, WithoutASeedTheFilesSeed) {
   EXPECT_NE(NonTiming(a), NonTiming(c));
 }
 
+// A file without a simulation section (the replays) and no seed: seed 0,
+// the parser's default, not an error.
+TEST(Episode, WithoutASeedOrASimulationSectionSeedZero) {
+  const std::string file =
+      ::testing::TempDir() + "/episode_test_no_simulation.yaml";
+  {
+    std::ofstream out(file);
+    out << "world: {walls: [{points: [[-2, -3], [7, -3], [7, 3], [-2, 3]], "
+           "closed: true}]}\n"
+           "robot: {start: [0, 0, 0], goal: [4, 0]}\n";
+  }
+  EpisodeOptions o;
+  o.scenario_file = file;
+  o.planner = "dwa";
+  EXPECT_EQ(RunEpisode(o).seed, 0u);
+  // A simulation section without a seed.
+  o.scenario_overrides = YAML::Load("{simulation: {duration: 1}}");
+  EXPECT_EQ(RunEpisode(o).seed, 0u);
+}
+
 TEST(Episode, MetricsJsonHoldsTheRobotsLimits) {
   EpisodeOptions o = Options("empty_world.yaml", "teb");
   o.params = YAML::Load("{max_vel_x: 0.4}");

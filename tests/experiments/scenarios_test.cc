@@ -351,6 +351,14 @@ TEST(scenarios, EveryReplayLoadsWithTheCommonSetUpAndTheRulesFigures) {
     EXPECT_TRUE(s.world.obstacles().empty());
     const Eigen::Vector2d start = s.robot_start.position();
     const Eigen::Vector2d goal = *s.goal;
+    // The world is the recorded place: start and goal lie in it (an
+    // episode refuses a goal more than 1 m outside the world's bounds).
+    const Bounds place = s.world.bounds();
+    for (const Eigen::Vector2d& p : {start, goal}) {
+      EXPECT_TRUE((p.array() >= place.min.array()).all() &&
+                  (p.array() <= place.max.array()).all())
+          << p.transpose();
+    }
     // An 8 m line (hotel: its extent's 6.6 m) the robot starts facing.
     const double length = (goal - start).norm();
     EXPECT_GE(length, 6.5);
