@@ -825,7 +825,9 @@ PlanResult HomotopyTebPlanner::Plan(const PlanRequest& request) {
   warm_ran_ahead_ = false;
   PlanResult result;
   if (!CheckGoal(request, config_, &result)) {
-    result = Cycle(this, request).Run();
+    const PlanRequest local =
+        LocalGoalRequest(request, config_.max_global_plan_lookahead_dist);
+    result = Cycle(this, local).Run();
   }
   result.solve_ms = std::chrono::duration<double, std::milli>(
                         std::chrono::steady_clock::now() - start_time)

@@ -80,10 +80,12 @@ void TebPlanner::Reset() {
   stall_.Clear();
 }
 
-PlanResult TebPlanner::Plan(const PlanRequest& request) {
+PlanResult TebPlanner::Plan(const PlanRequest& goal_request) {
   const auto start_time = std::chrono::steady_clock::now();
   PlanResult result;
-  if (CheckGoal(request, config_, &result)) return result;
+  if (CheckGoal(goal_request, config_, &result)) return result;
+  const PlanRequest request =
+      LocalGoalRequest(goal_request, config_.max_global_plan_lookahead_dist);
 
   Obstacles obstacles = request.obstacles;
   if (config_.include_dynamic_obstacles) {
