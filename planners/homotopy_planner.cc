@@ -825,9 +825,7 @@ PlanResult HomotopyTebPlanner::Plan(const PlanRequest& request) {
   warm_ran_ahead_ = false;
   PlanResult result;
   if (!CheckGoal(request, config_, &result)) {
-    const PlanRequest local =
-        LocalGoalRequest(request, config_.max_global_plan_lookahead_dist);
-    result = Cycle(this, local).Run();
+    result = Cycle(this, request).Run();
   }
   result.solve_ms = std::chrono::duration<double, std::milli>(
                         std::chrono::steady_clock::now() - start_time)

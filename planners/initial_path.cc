@@ -65,39 +65,4 @@ std::vector<Pose2d> ShortestPathAround(const Obstacles& obstacles,
   return PathPoses(paths.front().points, start, goal);
 }
 
-PlanRequest LocalGoalRequest(const PlanRequest& request, double lookahead) {
-  if (!(lookahead > 0.0)) return request;
-  const bool has_plan = request.global_plan.size() >= 2;
-  std::vector<Eigen::Vector2d> way = {request.start.position()};
-  const auto add = [&way](const Eigen::Vector2d& p) {
-    if ((p - way.back()).norm() > 1e-9) way.push_back(p);
-  };
-  if (has_plan) {
-    for (size_t i = 1; i < request.global_plan.size(); ++i) {
-      add(request.global_plan[i].position());
-    }
-  }
-  add(request.goal.position());
-  double along = 0.0;
-  for (size_t i = 0; i + 1 < way.size(); ++i) {
-    const Eigen::Vector2d d = way[i + 1] - way[i];
-    const double length = d.norm();
-    // Strictly: a goal exactly `lookahead` along stays the goal, with its
-    // own heading.
-    if (along + length > lookahead) {
-      const Eigen::Vector2d q = way[i] + d * ((lookahead - along) / length);
-      PlanRequest local = request;
-      local.goal = {q.x(), q.y(), std::atan2(d.y(), d.x())};
-      if (has_plan) {
-        std::vector<Eigen::Vector2d> points(way.begin(), way.begin() + i + 1);
-        points.push_back(q);
-        local.global_plan = PathPoses(points, request.start, local.goal);
-      }
-      return local;
-    }
-    along += length;
-  }
-  return request;
-}
-
 }  // namespace mpteb

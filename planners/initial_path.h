@@ -29,16 +29,6 @@ std::vector<Pose2d> ShortestPathAround(const Obstacles& obstacles,
                                        const Pose2d& start, const Pose2d& goal,
                                        double inflation);
 
-// The request a band is planned for with teb's
-// max_global_plan_lookahead_dist `lookahead`: the goal moved to the point
-// `lookahead` metres along the way from the start (the global plan after
-// its first pose, which is where the robot was; the straight line to the
-// goal without a plan), heading along the way there, and the plan cut
-// there.  The request itself when the goal is no farther along the way or
-// lookahead <= 0.  Planners check the goal tolerances against the
-// request's own goal first, so a receding goal is never "reached".
-PlanRequest LocalGoalRequest(const PlanRequest& request, double lookahead);
-
 }  // namespace mpteb
 
 #endif  // MPTEB_PLANNERS_INITIAL_PATH_H_

@@ -49,10 +49,6 @@ const OptionTable<TebConfig>& TebConfig::Options() {
            .Bool("global_plan_overwrite_orientation",
                  &TebConfig::global_plan_overwrite_orientation,
                  "recompute the global plan's headings")
-           .Double("max_global_plan_lookahead_dist",
-                   &TebConfig::max_global_plan_lookahead_dist, "m", 0, kInf,
-                   "the band ends this far along the global plan (0: at the "
-                   "goal)")
            .Bool("allow_init_with_backwards_motion",
                  &TebConfig::allow_init_with_backwards_motion,
                  "a goal behind the robot starts a backwards band")
@@ -222,6 +218,7 @@ const std::set<std::string>& TebConfig::IgnoredRosKeys() {
                                 "map_frame",
                                 "global_plan_viapoint_sep",
                                 "global_plan_prune_distance",
+                                "max_global_plan_lookahead_dist",
                                 "publish_feedback",
                                 "shrink_horizon_backup",
                                 "shrink_horizon_min_duration",

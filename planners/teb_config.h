@@ -37,10 +37,6 @@ struct TebConfig {
   int min_samples = 3;
   int max_samples = 500;
   bool global_plan_overwrite_orientation = true;
-  // The band ends this far along the global plan (the straight line to the
-  // goal without one) and not at the goal, as teb_local_planner's
-  // max_global_plan_lookahead_dist; <= 0: at the goal (LocalGoalRequest).
-  double max_global_plan_lookahead_dist = 0.0;  // m
   bool allow_init_with_backwards_motion = false;
   bool exact_arc_length = false;
   double force_reinit_new_goal_dist = 1.0;                              // m

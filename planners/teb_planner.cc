@@ -80,12 +80,10 @@ void TebPlanner::Reset() {
   stall_.Clear();
 }
 
-PlanResult TebPlanner::Plan(const PlanRequest& goal_request) {
+PlanResult TebPlanner::Plan(const PlanRequest& request) {
   const auto start_time = std::chrono::steady_clock::now();
   PlanResult result;
-  if (CheckGoal(goal_request, config_, &result)) return result;
-  const PlanRequest request =
-      LocalGoalRequest(goal_request, config_.max_global_plan_lookahead_dist);
+  if (CheckGoal(request, config_, &result)) return result;
 
   Obstacles obstacles = request.obstacles;
   if (config_.include_dynamic_obstacles) {

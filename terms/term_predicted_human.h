@@ -1,8 +1,6 @@
 #ifndef MPTEB_TERMS_TERM_PREDICTED_HUMAN_H_
 #define MPTEB_TERMS_TERM_PREDICTED_HUMAN_H_
 
-#include <cmath>
-
 #include "Eigen/Core"
 #include "edges/edge_predicted_human.h"
 #include "framework/options.h"
@@ -39,10 +37,6 @@ class PredictedHumanTerm final : public SocialTerm {
     double weight_inflation = 0.5;
     double min_distance = 0.5;        // m, robot surface to person surface
     double inflation_distance = 1.0;  // m
-    // > 0: the weight of a prediction t seconds ahead is multiplied by
-    // exp(-t / time_decay) (people who react to the robot make the far
-    // future less binding); 0: the same weight over the horizon.
-    double time_decay = 0.0;  // s
     ConstantVelocitySample constant_velocity_sample;
   };
   static const OptionTable<Params>& Options() {
@@ -62,8 +56,6 @@ class PredictedHumanTerm final : public SocialTerm {
                      "clearance wanted, robot surface to person surface")
              .Double("inflation_distance", &Params::inflation_distance, "m",
                      0.0, 100.0, "the soft hinge's reach (>= min_distance)")
-             .Double("time_decay", &Params::time_decay, "s", 0.0, 1000.0,
-                     "> 0: weights times exp(-t / time_decay) at t s ahead")
              .Group("constant_velocity_sample",
                     &Params::constant_velocity_sample, sample)
              .Check([](const YamlMap& map, const Params& p) {
@@ -121,9 +113,6 @@ class PredictedHumanTerm final : public SocialTerm {
         // Only with the hedge, so that without it the arithmetic stays the
         // paper's, bit for bit.
         if (cv_share > 0.0) edge.sample_weight *= 1.0 - cv_share;
-      }
-      if (params_.time_decay > 0.0) {
-        edge.sample_weight *= std::exp(-time / params_.time_decay);
       }
       VertexHuman* h = graph->Human(q, p.id, time, k);
       graph

@@ -18,7 +18,6 @@ mpteb:
     weight_inflation: 0.5
     min_distance: 0.5
     inflation_distance: 1
-    time_decay: 0
     constant_velocity_sample: {enabled: true, share: 0.5}
   priority_side:
     enabled: true

@@ -85,39 +85,5 @@ TEST(ShortestPathAround, EmptyWhenWalledIn) {
   EXPECT_TRUE(ShortestPathAround(box, {0, 0, 0}, {4, 0, 0}, 0.3).empty());
 }
 
-TEST(LocalGoalRequest, TheGoalMovesAlongThePlanAndThePlanIsCut) {
-  PlanRequest request;
-  request.start = {0.0, 0.0, 0.0};
-  request.goal = {4.0, 3.0, 1.0};
-  // An L: 4 m east, then 3 m north.
-  request.global_plan = {{0.0, 0.0, 0.0}, {4.0, 0.0, 0.0}, {4.0, 3.0, 1.0}};
-  const PlanRequest local = LocalGoalRequest(request, 5.0);
-  EXPECT_DOUBLE_EQ(local.goal.x, 4.0);
-  EXPECT_DOUBLE_EQ(local.goal.y, 1.0);
-  EXPECT_DOUBLE_EQ(local.goal.theta, M_PI / 2.0);
-  ASSERT_EQ(local.global_plan.size(), 3u);
-  EXPECT_DOUBLE_EQ(local.global_plan.back().y, 1.0);
-  EXPECT_DOUBLE_EQ(local.global_plan[1].x, 4.0);
-  // Within the first segment.
-  const PlanRequest near = LocalGoalRequest(request, 1.5);
-  EXPECT_DOUBLE_EQ(near.goal.x, 1.5);
-  EXPECT_DOUBLE_EQ(near.goal.y, 0.0);
-  EXPECT_EQ(near.global_plan.size(), 2u);
-  // The goal no farther than the look-ahead, or no look-ahead: unchanged.
-  for (double lookahead : {7.0, 20.0, 0.0, -1.0}) {
-    const PlanRequest same = LocalGoalRequest(request, lookahead);
-    EXPECT_EQ(same.goal.x, request.goal.x) << lookahead;
-    EXPECT_EQ(same.goal.theta, request.goal.theta) << lookahead;
-    EXPECT_EQ(same.global_plan.size(), 3u) << lookahead;
-  }
-  // Without a plan: along the straight line, and still no plan.
-  request.global_plan.clear();
-  const PlanRequest straight = LocalGoalRequest(request, 2.5);
-  EXPECT_NEAR(straight.goal.x, 2.0, 1e-12);
-  EXPECT_NEAR(straight.goal.y, 1.5, 1e-12);
-  EXPECT_NEAR(straight.goal.theta, std::atan2(3.0, 4.0), 1e-12);
-  EXPECT_TRUE(straight.global_plan.empty());
-}
-
 }  // namespace
 }  // namespace mpteb

@@ -1,8 +1,5 @@
 #include "terms/term_predicted_human.h"
 
-#include <cmath>
-#include <vector>
-
 #include "gtest/gtest.h"
 #include "tests/terms/term_test_util.h"
 
@@ -91,36 +88,6 @@ TEST(PredictedHumanTerm, NoPersonEdgesWhenTheSceneSaysSo) {
   scene.people_in_edges = false;
   AddTerm("predicted_human", "{}", scene, &band);
   EXPECT_EQ(band.Count("predicted_human"), 0);
-}
-
-// Each edge's squared error, in the graph's order.
-std::vector<double> SquaredErrors(const TestBand& band) {
-  std::vector<double> errors;
-  for (const auto& e : band.graph.edges()) {
-    double sum = 0.0;
-    for (double r : e->ComputeError()) sum += r * r;
-    errors.push_back(sum);
-  }
-  return errors;
-}
-
-TEST(PredictedHumanTerm, TimeDecayWeighsEachPoseByItsTime) {
-  TestBand band({0, 0}, {2, 0}, 6, 0.0, 0.4);
-  const SocialScene scene = Scene({Walker(1, {1.0, 0.2}, {0.0, 0.0})});
-  AddTerm("predicted_human", kOff, scene, &band);
-  const std::vector<double> plain = SquaredErrors(band);
-  AddTerm("predicted_human",
-          "{time_decay: 2, constant_velocity_sample: {enabled: false}}", scene,
-          &band);
-  const std::vector<double> decayed = SquaredErrors(band);
-  ASSERT_EQ(plain.size(), 4u);
-  ASSERT_EQ(decayed.size(), 4u);
-  for (size_t i = 0; i < plain.size(); ++i) {
-    // Pose i + 1 is 0.4 (i + 1) s ahead; its squared error scales with the
-    // weight.
-    EXPECT_NEAR(decayed[i], plain[i] * std::exp(-0.4 * (i + 1) / 2.0),
-                1e-12 * (1.0 + plain[i]));
-  }
 }
 
 }  // namespace
