@@ -36,7 +36,8 @@ std::string FaultName(Collision::Fault fault);
 // centres just before the contact (m/s): the robot is at fault only when it
 // was moving toward the person (faster than kStillSpeed) at least as fast
 // as the person toward it, so a robot standing still (or turning on the
-// spot) is never at fault.
+// spot) is never at fault.  (The simulator charges a contact that starts
+// as a replayed person appears to the person.)
 constexpr double kStillSpeed = 0.01;  // m/s
 Collision::Fault ClassifyPersonContact(double robot_approach_speed,
                                        double person_approach_speed);

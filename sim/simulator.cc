@@ -201,8 +201,10 @@ void Simulator::Record() {
 void Simulator::SaveVelocities() {
   const std::vector<Person>& people = crowd_->people();
   pre_step_velocities_.resize(people.size());
+  pre_step_active_.resize(people.size());
   for (size_t i = 0; i < people.size(); ++i) {
     pre_step_velocities_[i] = people[i].velocity;
+    pre_step_active_[i] = people[i].active ? 1 : 0;
   }
   pre_step_robot_velocity_ = robot_.state().velocity();
 }
@@ -229,8 +231,13 @@ void Simulator::CheckCollisions() {
       // itself has already pushed the person within it.
       c.robot_approach_speed = pre_step_robot_velocity_.dot(n);
       c.person_approach_speed = -pre_step_velocities_[i].dot(n);
-      c.fault = ClassifyPersonContact(c.robot_approach_speed,
-                                      c.person_approach_speed);
+      // A replayed person who appears inside the robot (their recording
+      // starts there) walked into it: nothing the robot did could avoid it,
+      // and their velocity before the step (zero while absent) says nothing.
+      c.fault = !pre_step_active_[i]
+                    ? Collision::Fault::kPersonOnRobot
+                    : ClassifyPersonContact(c.robot_approach_speed,
+                                            c.person_approach_speed);
       log_.collisions.push_back(c);
     }
     if (!contact && in_contact_[i]) contact_end_[i] = time_;

@@ -112,6 +112,7 @@ class Simulator {
   std::vector<char> in_contact_;  // per person
   std::vector<double> contact_end_;  // per person, s; -inf: never touched
   std::vector<Eigen::Vector2d> pre_step_velocities_;
+  std::vector<char> pre_step_active_;  // per person
   Eigen::Vector2d pre_step_robot_velocity_ = Eigen::Vector2d::Zero();
   bool world_contact_ = false;
   EpisodeLog log_;

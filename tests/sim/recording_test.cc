@@ -239,14 +239,21 @@ people:
   EXPECT_NEAR(s.people[1].replay->appear(), 0.4, 1e-12);
   EXPECT_NEAR((s.people[1].start - Eigen::Vector2d(6.0, 4.0)).norm(), 0.0,
               1e-12);
-  // The duration defaults to the window's; the world's bounds are the
-  // window's extent (no walls).
+  // The duration defaults to the window's (no walls).
   EXPECT_DOUBLE_EQ(s.simulation.duration, 2.0);
   EXPECT_TRUE(s.world.obstacles().empty());
+  // The window's extent: x: person 1 from (0.4, 0) to (1.6, 0.8), person 2
+  // at 5, person 3 at 2, all + 1; y: person 3 down to -1.8, person 2 up to
+  // 5, all - 1.
+  const Bounds& e = s.replay->extent;
+  EXPECT_NEAR(e.min.x(), 1.4, 1e-9);
+  EXPECT_NEAR(e.max.x(), 6.0, 1e-9);
+  EXPECT_NEAR(e.min.y(), -2.8, 1e-9);
+  EXPECT_NEAR(e.max.y(), 4.0, 1e-9);
+  // The world is the whole recorded place: also person 1 from x = 0 and
+  // person 4 (outside the window) at x = -1, all + 1.
   const Bounds b = s.world.bounds();
-  // x: person 1 from (0.4, 0) to (1.6, 0.8), person 2 at 5, person 3 at 2,
-  // all + 1; y: person 3 down to -1.8, person 2 up to 5, all - 1.
-  EXPECT_NEAR(b.min.x(), 1.4, 1e-9);
+  EXPECT_NEAR(b.min.x(), 0.0, 1e-9);
   EXPECT_NEAR(b.max.x(), 6.0, 1e-9);
   EXPECT_NEAR(b.min.y(), -2.8, 1e-9);
   EXPECT_NEAR(b.max.y(), 4.0, 1e-9);

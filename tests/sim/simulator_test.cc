@@ -1,10 +1,12 @@
 #include "sim/simulator.h"
 
 #include <cmath>
+#include <memory>
 
 #include "gtest/gtest.h"
 #include "pcl/point_cloud.h"
 #include "pcl/point_types.h"
+#include "sim/recording.h"
 #include "sim/scenario.h"
 
 namespace mpteb {
@@ -70,6 +72,33 @@ TEST(SimulatorTest, PersonWalkingIntoAStandingRobotIsPersonOnRobot) {
   const EpisodeMetrics m = sim.Metrics();
   EXPECT_EQ(m.collisions_person_on_robot, 1);
   EXPECT_EQ(m.collisions_robot_on_person, 0);
+}
+
+// A replayed person whose recording starts inside the robot walked into
+// it, however the robot was moving: it could not have seen them coming.
+TEST(SimulatorTest, APersonAppearingInsideTheRobotIsPersonOnRobot) {
+  Scenario s = Bare();
+  RecordedPerson recorded;
+  recorded.id = 7;
+  // Appears 0.25 m ahead of where the robot will be at 1 s, walks away.
+  recorded.times = {1.0, 2.0, 3.0};
+  recorded.positions = {{0.5, 0.0}, {1.0, 0.0}, {1.5, 0.0}};
+  PersonSpec p;
+  p.id = 7;
+  p.react_to_robot = 0;
+  p.desired_speed = 0.0;
+  p.replay = std::make_shared<const ReplayTrack>(recorded, 0.0, 3.0,
+                                                 Eigen::Vector2d::Zero());
+  p.start = recorded.positions[0];
+  s.people = {p};
+  s.robot.max_acc = 10.0;
+  Simulator sim(std::move(s));
+  for (int k = 0; k < 20; ++k) sim.Step(0.3, 0.0);
+  ASSERT_EQ(sim.log().collisions.size(), 1u);
+  const Collision& c = sim.log().collisions[0];
+  EXPECT_NEAR(c.time, 1.0, 0.06);
+  EXPECT_GT(c.robot_approach_speed, 0.2);  // the robot drove toward them
+  EXPECT_EQ(c.fault, Collision::Fault::kPersonOnRobot);
 }
 
 TEST(SimulatorTest, ARobotStandingStillIsNeverAtFault) {
