@@ -18,6 +18,18 @@ constexpr double kWidthStep = 0.5;  // m
 // much room to the side.
 constexpr double kSpotStep = 0.25;  // m
 constexpr double kMinRoom = 0.1;    // m
+// A bottleneck is looked for every this much along the plan (finer than
+// kWidthStep: a door in a wall is 0.2 m deep), and the robot waits this far
+// short of its mouth: out of the way of a person coming out of it.
+constexpr double kBottleneckStep = 0.1;  // m
+constexpr double kBottleneckBack = 1.0;  // m
+// Narrow for at most this long along the plan: a bottleneck.
+constexpr double kMaxBottleneck = 1.0;  // m
+// The via points after giving way there lie this far short of the mouth
+// and beyond the far end, each dropped once the robot is within kViaPassed
+// of it along the plan.
+constexpr double kViaBefore = 0.3;  // m
+constexpr double kViaPassed = 0.1;  // m
 
 Eigen::Vector2d Right(const Eigen::Vector2d& d) { return {d.y(), -d.x()}; }
 
@@ -26,6 +38,15 @@ double Width(const Obstacles& obstacles, const PathPoint& c, double max) {
   const Eigen::Vector2d n = Right(c.direction);
   return FreeRoom(obstacles, c.position, n, kProbe, max) +
          FreeRoom(obstacles, c.position, -n, kProbe, max) + 2.0 * kProbe;
+}
+
+// No static obstacle within `radius` of p.
+bool InTheOpen(const Obstacles& obstacles, const Eigen::Vector2d& p,
+               double radius) {
+  for (const Obstacle& o : obstacles) {
+    if (!o.IsDynamic() && o.Distance(p) < radius) return false;
+  }
+  return true;
 }
 
 }  // namespace
@@ -54,6 +75,19 @@ void GiveWay::Reset() {
   person_.reset();
   lost_ = 0;
   done_.clear();
+  via_.clear();
+  via_s_.clear();
+}
+
+std::vector<Eigen::Vector2d> GiveWay::Via(const PlanRequest& request) {
+  if (via_.empty() || person_) return {};
+  const double s_robot =
+      ArcLength(path_, ProjectOntoPolyline(path_, request.start.position()));
+  while (!via_.empty() && s_robot >= via_s_.front() - kViaPassed) {
+    via_.erase(via_.begin());
+    via_s_.erase(via_s_.begin());
+  }
+  return via_;
 }
 
 std::vector<Eigen::Vector2d> GiveWay::PlanAhead(
@@ -94,21 +128,51 @@ std::optional<Pose2d> GiveWay::Trigger(const PlanRequest& request) {
     const PathPoint there = PointAlong(ahead, s_person, heading);
     if (!Oncoming(person, there.direction)) continue;
     // Narrow all the way between the robot and the person: the two are in
-    // the same passage.  (Not yet where a junction or an open stretch
-    // lies between them: they might not meet in a narrow place at all.)
+    // the same passage.  (Not where a junction or an open stretch lies
+    // between them: they might not meet in a narrow place at all.)
+    const auto narrow_at = [&](double s) {
+      return Width(request.obstacles, PointAlong(ahead, s, heading), needed) <
+             needed;
+    };
     bool narrow = true;
     for (double s = 0.0; s <= s_person && narrow; s += kWidthStep) {
-      narrow = Width(request.obstacles, PointAlong(ahead, s, heading), needed) <
-               needed;
+      narrow = narrow_at(s);
     }
-    if (!narrow) continue;
+    // Or a bottleneck: the robot in the open (no wall within half the
+    // width needed: a width across the plan is wider than the passage where
+    // the plan crosses it at an angle), a narrow place (a doorway)
+    // between it and the person, who will come out of it where the robot
+    // would go in.  The robot waits short of its mouth, to the side.
+    // Only a short one: a person in a narrow passage ahead (a corridor
+    // off a hall) is not in one with the robot yet, and may well come out
+    // of it a way the robot does not go.
+    double s_mouth = -1.0;
+    double s_end = -1.0;
+    if (!narrow && InTheOpen(request.obstacles, robot, 0.5 * needed)) {
+      for (double s = kBottleneckStep; s <= s_person; s += kBottleneckStep) {
+        if (narrow_at(s)) {
+          s_mouth = s;
+          break;
+        }
+      }
+      if (s_mouth >= 0.0) {
+        s_end = s_mouth;
+        while (s_end <= s_person && narrow_at(s_end)) s_end += kBottleneckStep;
+        if (s_end > s_person || s_end - s_mouth > kMaxBottleneck) {
+          s_mouth = -1.0;
+        }
+      }
+    }
+    if (!narrow && s_mouth < 0.0) continue;
     // The spot: `advance` along the plan (at most 2 m short of the
-    // person), or, where the robot cannot get aside there (a doorway),
-    // the first place before it where it can.  At most half the needed
-    // width off the plan: where the passage opens up (a junction) the spot
-    // stays by the plan.
+    // person, kBottleneckBack short of a bottleneck's mouth), or, where the
+    // robot cannot get aside there (a doorway), the first place before it
+    // where it can.  At most half the needed width off the plan: where the
+    // passage opens up (a junction) the spot stays by the plan.
+    const double s_limit =
+        s_mouth >= 0.0 ? s_mouth - kBottleneckBack : s_person - 2.0;
     const double s_max =
-        std::clamp(s_person - 2.0, 0.0, std::max(params_.advance, 0.0));
+        std::clamp(s_limit, 0.0, std::max(params_.advance, 0.0));
     PathPoint c;
     double room = 0.0;
     for (double s = s_max;; s = std::max(s - kSpotStep, 0.0)) {
@@ -129,6 +193,16 @@ std::optional<Pose2d> GiveWay::Trigger(const PlanRequest& request) {
         ahead.front() - 10.0 * PointAlong(ahead, 0.0, heading).direction);
     spot_ = {p.x(), p.y(), std::atan2(c.direction.y(), c.direction.x())};
     lost_ = 0;
+    via_.clear();
+    via_s_.clear();
+    if (s_mouth >= 0.0) {
+      for (double s : {std::max(s_mouth - kViaBefore, 0.0),
+                       s_end + kViaBefore}) {
+        via_.push_back(PointAlong(ahead, s, heading).position);
+        via_s_.push_back(
+            ArcLength(path_, ProjectOntoPolyline(path_, via_.back())));
+      }
+    }
     return spot_;
   }
   return std::nullopt;

@@ -21,9 +21,13 @@ namespace mpteb {
 // to the side).  So, when a person comes the other way through the same
 // such passage (narrow all the way from the robot to them, along the
 // global plan), the robot drives to a spot on its priority side ahead and
-// waits there until the person has passed.  Not handled: a bottleneck
-// between open areas (a doorway with room on both sides), where the two
-// are not in one passage until they meet in it.
+// waits there until the person has passed.  And at a bottleneck (a
+// doorway: narrow for at most 1 m along the plan, the robot in the open
+// with no wall within half the width needed): when the person is beyond
+// it, the robot waits 1 m short of its mouth on its priority side, then
+// goes through it along the plan (Via).  Not handled: a long passage
+// ahead of a robot in the open (a corridor off a hall): the person may
+// come out of it a way the robot does not go.
 struct GiveWayParams {
   int side = 1;  // +1: the robot keeps right, -1: left
   // People farther than this (centre to centre, m) do not trigger it.
@@ -73,6 +77,12 @@ class GiveWay {
   // nothing (follow the goal).  A spot, once chosen, stays until the
   // person given way to has passed; each person is given way to once.
   std::optional<Pose2d> Update(const PlanRequest& request);
+  // After giving way at a bottleneck (a doorway): points on the plan just
+  // short of its mouth and just beyond its far end, each until the robot
+  // has passed it, for the band to go through the bottleneck along the plan
+  // and not from the side, where a band can straddle the wall beside the
+  // opening; nothing while waiting or otherwise.
+  std::vector<Eigen::Vector2d> Via(const PlanRequest& request);
   // Forgets everything (a new episode).
   void Reset();
 
@@ -95,6 +105,9 @@ class GiveWay {
   std::vector<Eigen::Vector2d> path_;  // the plan ahead when it was chosen
   int lost_ = 0;
   std::set<int> done_;
+  // The bottleneck's via points and their arc lengths along path_.
+  std::vector<Eigen::Vector2d> via_;
+  std::vector<double> via_s_;
 };
 
 }  // namespace mpteb

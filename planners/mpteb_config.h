@@ -88,7 +88,8 @@ struct MptebConfig {
   // Giving way in narrow passages (GiveWay, planners/give_way.h): when a
   // person comes the other way, within `range`, through a passage too
   // narrow for both, the robot drives to a spot `advance` along the plan
-  // on its side of the passage and waits there until the person has passed.
+  // on its side of the passage and waits there until the person has passed;
+  // before a doorway, it waits 1 m short of it, to the side.
   struct GiveWay {
     bool enabled = true;
     double range = 8.0;                // m

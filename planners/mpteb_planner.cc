@@ -153,6 +153,11 @@ PlanResult MptebPlanner::Plan(const PlanRequest& request) {
       }
     }
   }
+  if (give_way_ && !spot) {
+    for (const Eigen::Vector2d& via : give_way_->Via(request)) {
+      inner.via_points.push_back(via);
+    }
+  }
   result = base_->Plan(inner);
   scene_.obstacles = nullptr;
   if (spot && result.status == PlanStatus::kGoalReached) {

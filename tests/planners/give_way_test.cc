@@ -135,15 +135,67 @@ TEST(GiveWay, ADoorwayAheadStopsTheSpotShortOfIt) {
   EXPECT_NEAR(spot->y, -0.34, 0.021);
 }
 
-TEST(GiveWay, NotWhileOpenSpaceLiesBetween) {
-  // Open space with a door at x = 3 between the robot and the person: not
-  // one passage (the documented limit), so no spot.
+// A hall split by a wall at x in [2.9, 3.1] with a 1.2 m doorway (y in
+// [-0.6, 0.6]); the robot at the origin heading for (7.5, 0) through it.
+PlanRequest DoorwayRequest() {
   PlanRequest request = CorridorRequest();
   request.obstacles = {
       Obstacle::Polygon({{2.9, -4.0}, {3.1, -4.0}, {3.1, -0.6}, {2.9, -0.6}}),
       Obstacle::Polygon({{2.9, 0.6}, {3.1, 0.6}, {3.1, 4.0}, {2.9, 4.0}})};
+  return request;
+}
+
+TEST(GiveWay, AtADoorwayWaitsShortOfItsMouthToTheSide) {
+  // The person beyond the doorway, coming through it: the robot, in the
+  // open, waits 1 m short of the mouth (x = 2.9 - 1), to the right, as far
+  // as half the width needed (1.25 m, 2 cm steps).
   GiveWay give_way{GiveWayParams()};
+  PlanRequest request = DoorwayRequest();
+  const auto spot = give_way.Update(request);
+  ASSERT_TRUE(spot.has_value());
+  EXPECT_NEAR(spot->x, 1.9, 1e-6);
+  EXPECT_NEAR(spot->y, -1.24, 0.021);
+  EXPECT_EQ(give_way.person(), std::optional<int>(1));
+  // No via points while waiting.
+  EXPECT_TRUE(give_way.Via(request).empty());
+  // The person has come through and passed: released; the band goes
+  // through the doorway along the plan, by a point 0.3 m short of its mouth
+  // and one 0.3 m beyond its far end (narrow from x = 2.9 to 3.1, probed
+  // every 0.1 m: open again at 3.2), each until the robot is there.
+  request.start = {1.9, -1.24, 0.0};
+  request.people = {Walker(1, {-1.0, 0.3}, {-1.0, 0.0})};
   EXPECT_FALSE(give_way.Update(request).has_value());
+  std::vector<Eigen::Vector2d> via = give_way.Via(request);
+  ASSERT_EQ(via.size(), 2u);
+  EXPECT_NEAR(via[0].x(), 2.6, 1e-6);
+  EXPECT_NEAR(via[0].y(), 0.0, 1e-9);
+  EXPECT_NEAR(via[1].x(), 3.5, 1e-6);
+  request.start = {2.55, 0.0, 0.0};
+  via = give_way.Via(request);
+  ASSERT_EQ(via.size(), 1u);
+  EXPECT_NEAR(via[0].x(), 3.5, 1e-6);
+  request.start = {3.45, 0.0, 0.0};
+  EXPECT_TRUE(give_way.Via(request).empty());
+}
+
+TEST(GiveWay, NotForALongPassageAheadNorNearAWall) {
+  // A corridor ahead (x from 3 to 12) with the person in it: they may come
+  // out of it a way the robot does not go; no spot.
+  PlanRequest corridor = CorridorRequest();
+  corridor.obstacles = {Obstacle::Segment(3.0, -1.1, 12.0, -1.1),
+                        Obstacle::Segment(3.0, 1.1, 12.0, 1.1)};
+  GiveWay give_way{GiveWayParams()};
+  EXPECT_FALSE(give_way.Update(corridor).has_value());
+  // The doorway with a wall 1 m beside the robot: not in the open (a
+  // corridor met at an angle looks like a short narrow place); no spot.
+  PlanRequest near_wall = DoorwayRequest();
+  near_wall.obstacles.push_back(Obstacle::Segment(-2.0, -1.0, 2.0, -1.0));
+  EXPECT_FALSE(give_way.Update(near_wall).has_value());
+  // A person already through the doorway (on the robot's side): nothing
+  // between them, no spot.
+  PlanRequest through = DoorwayRequest();
+  through.people = {Walker(1, {2.0, 0.3}, {-1.0, 0.0})};
+  EXPECT_FALSE(give_way.Update(through).has_value());
 }
 
 TEST(GiveWay, KeepsItsSpotUntilThePersonHasPassed) {
