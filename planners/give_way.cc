@@ -55,10 +55,7 @@ double FreeRoom(const Obstacles& obstacles, const Eigen::Vector2d& from,
                 const Eigen::Vector2d& direction, double clearance,
                 double max) {
   auto clear = [&](const Eigen::Vector2d& p) {
-    for (const Obstacle& o : obstacles) {
-      if (!o.IsDynamic() && o.Distance(p) < clearance) return false;
-    }
-    return true;
+    return InTheOpen(obstacles, p, clearance);
   };
   if (!clear(from)) return 0.0;
   double s = 0.0;
