@@ -494,6 +494,7 @@ class HomotopyTebPlanner::Cycle {
       group.run(warm_ahead);
       if (planner_.class_search_hook_) planner_.class_search_hook_();
       SearchClasses();
+      bool warm_thread_joins = false;
       {
         std::lock_guard<std::mutex> lock(mutex);
         if (warm == Warm::kPending) warm = Warm::kClaimed;
@@ -501,11 +502,17 @@ class HomotopyTebPlanner::Cycle {
         screening = MakeScreening(warm == Warm::kClaimed ? -1 : 0);
         // Finished before the queue existed: counted here.
         if (warm == Warm::kDone) count_warm(warm_ok);
+        warm_thread_joins = warm == Warm::kRunning;
       }
-      // Threads beyond the two, as RunOuterIterations would use them.
+      // The other threads, as RunOuterIterations would use them.  Only a
+      // warm band still running joins the screening when it is done; one
+      // that finished during the search (or never started) has left its
+      // thread, which gets a worker of its own: else a search slower than
+      // the warm band's iteration (20 people: 1.1 ms against 0.9) left the
+      // whole screening to this thread.
       const int workers =
           std::min(planner_.num_threads_, static_cast<int>(jobs_.size()));
-      for (int w = 2; w < workers; ++w) {
+      for (int w = warm_thread_joins ? 2 : 1; w < workers; ++w) {
         group.run([&] { screening->Work(); });
       }
       screening->Work();
@@ -525,22 +532,7 @@ class HomotopyTebPlanner::Cycle {
     if (screen_ < outer_) {
       for (CandidateBand& c : candidates_) c.screened_out = true;
       const size_t kept_count = Keep(order);
-      std::vector<int> finished(order.begin(), order.begin() + kept_count);
-      if (rival_job_ >= 0) {
-        // The detour rival starts cold, so after the screening iterations
-        // it is far from its optimum, and as a band of the warm band's
-        // class one of the two would be dropped there as a duplicate: the
-        // rival never won (traced in turn_right, seed 108: 128-150 against
-        // 14 for a warm band of 14 s for 5 m), or won unfinished.  Both
-        // are finished and compared on their finished costs.
-        for (const int j : {0, rival_job_}) {
-          if (std::find(finished.begin(), finished.end(), j) ==
-              finished.end()) {
-            finished.push_back(j);
-          }
-        }
-      }
-      Finish(finished);
+      Finish(BandsToFinish(order));
       MarkDuplicateClasses(&candidates_);
       chosen = SelectCandidate(config_, &candidates_);
       for (size_t next = kept_count; chosen < 0 && next < order.size();
@@ -707,13 +699,35 @@ class HomotopyTebPlanner::Cycle {
                     static_cast<size_t>(config_.selection_screening_keep));
   }
 
+  // The bands finished after the screening: the Keep(order) first of the
+  // selection order, and the warm band and its detour rival when there is
+  // one.  The rival starts cold, so after the screening iterations it is
+  // far from its optimum, and as a band of the warm band's class one of
+  // the two would be dropped there as a duplicate: the rival never won
+  // (traced in turn_right, seed 108: 128-150 against 14 for a warm band of
+  // 14 s for 5 m), or won unfinished.  Both are finished and compared on
+  // their finished costs.
+  std::vector<int> BandsToFinish(const std::vector<int>& order) const {
+    std::vector<int> finished(order.begin(), order.begin() + Keep(order));
+    if (rival_job_ >= 0) {
+      for (const int j : {0, rival_job_}) {
+        if (std::find(finished.begin(), finished.end(), j) == finished.end()) {
+          finished.push_back(j);
+        }
+      }
+    }
+    return finished;
+  }
+
   // What an idle thread does in the screening (under its lock).  While the
   // last bands are screened: continue the screened band of lowest screened
   // cost (it is nearly always among those kept).  Once all are: continue
-  // the bands the screening keeps (as SelectAndFinish will find them, on
-  // the same read-outs), least advanced first, so that their remaining
-  // iterations start without waiting for the others'.  The choice only
-  // decides what runs when; each band's result is the same.
+  // the bands SelectAndFinish will finish (BandsToFinish, on the same
+  // read-outs; with a detour rival also it and the warm band, else the
+  // rival's remaining iterations ran alone on one thread after the
+  // screening), least advanced first, so that their remaining iterations
+  // start without waiting for the others'.  The choice only decides what
+  // runs when; each band's result is the same.
   int Idle(const std::vector<char>& busy) {
     bool all_screened = true;
     for (size_t j = 0; j < jobs_.size(); ++j) {
@@ -736,8 +750,7 @@ class HomotopyTebPlanner::Cycle {
       std::vector<CandidateBand> c = candidates_;
       MarkScreened(&c);
       int chosen = -1;
-      kept_ = SelectionOrder(config_, have_warm(), &c, &chosen);
-      kept_.resize(Keep(kept_));
+      kept_ = BandsToFinish(SelectionOrder(config_, have_warm(), &c, &chosen));
       kept_known_ = true;
     }
     for (int b : kept_) {
@@ -811,7 +824,7 @@ class HomotopyTebPlanner::Cycle {
   std::vector<int> progress_;
   std::vector<char> failed_;
   std::vector<double> screened_cost_;
-  // The bands the screening keeps, once every band is screened (Idle).
+  // The bands to finish (BandsToFinish), once every band is screened (Idle).
   std::vector<int> kept_;
   bool kept_known_ = false;
 };

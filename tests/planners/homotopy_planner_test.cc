@@ -5,16 +5,17 @@
 #include <chrono>
 #include <cmath>
 #include <limits>
+#include <map>
 #include <mutex>
 #include <random>
 #include <set>
 #include <thread>
 #include <utility>
 
-#include "planners/scene.h"
 #include "framework/geometry.h"
 #include "gtest/gtest.h"
 #include "planners/band_checks.h"
+#include "planners/scene.h"
 #include "tests/planners/band_loops.h"
 #include "tests/planners/test_people.h"
 #include "tests/planners/trajectory_checks.h"
@@ -748,6 +749,122 @@ TEST(HomotopyTebPlanner, ThreadsDoNotChangeTheResult) {
                     "(no TBB worker free in time); compared the queued path "
                     "only";
   }
+}
+
+}  // namespace
+}  // namespace mpteb
+
+namespace mpteb {
+namespace {
+
+// One outer iteration of one band as the edge hook saw it start (the hook
+// runs at the start of every outer iteration of every band).
+struct IterationRecord {
+  const TimedElasticBand* band = nullptr;
+  std::thread::id thread;
+  std::chrono::steady_clock::time_point time;
+};
+
+class IterationLog {
+ public:
+  // The hook also sleeps, so that an iteration lasts long enough for a
+  // second thread to take work up even on a loaded machine.
+  TebBandOptimizer::EdgeHook Hook(std::chrono::milliseconds pause) {
+    return [this, pause](TimedElasticBand* band, double) {
+      {
+        std::lock_guard<std::mutex> lock(mutex_);
+        records_.push_back({band, std::this_thread::get_id(),
+                            std::chrono::steady_clock::now()});
+      }
+      std::this_thread::sleep_for(pause);
+    };
+  }
+  std::vector<IterationRecord> Take() {
+    std::lock_guard<std::mutex> lock(mutex_);
+    std::vector<IterationRecord> r;
+    r.swap(records_);
+    return r;
+  }
+
+ private:
+  std::mutex mutex_;
+  std::vector<IterationRecord> records_;
+};
+
+TEST(HomotopyTebPlanner, BothThreadsScreenWhenTheWarmBandEndsDuringTheSearch) {
+  // The warm band's first iteration runs beside the class search; when it
+  // ends before the search (here: a search made slow), its thread has left,
+  // and the screening needs a worker of its own, else all of it runs on
+  // the search's thread.
+  const Scene scene = StandardScene();
+  HomotopyTebPlanner planner(scene.config, nullptr, 2);
+  IterationLog log;
+  planner.SetEdgeHook(log.Hook(std::chrono::milliseconds(2)));
+  std::mutex mutex;
+  std::chrono::steady_clock::time_point search_start;
+  planner.SetClassSearchHookForTesting([&] {
+    std::this_thread::sleep_for(std::chrono::milliseconds(40));
+    std::lock_guard<std::mutex> lock(mutex);
+    search_start = std::chrono::steady_clock::now();
+  });
+  ASSERT_EQ(planner.Plan(scene.request).status, PlanStatus::kOk);
+  int cycles_on_two_threads = 0;
+  for (int cycle = 0; cycle < 4; ++cycle) {
+    log.Take();
+    ASSERT_EQ(planner.Plan(scene.request).status, PlanStatus::kOk);
+    ASSERT_TRUE(planner.candidates()[0].warm_start);
+    ASSERT_GE(planner.candidates().size(), 3u);
+    std::set<std::thread::id> after_search;
+    for (const IterationRecord& r : log.Take()) {
+      std::lock_guard<std::mutex> lock(mutex);
+      if (r.time > search_start) after_search.insert(r.thread);
+    }
+    if (after_search.size() == 2) ++cycles_on_two_threads;
+  }
+  EXPECT_GE(cycles_on_two_threads, 1);
+}
+
+TEST(HomotopyTebPlanner, TheDetourRivalIsFinishedBesideTheKeptBand) {
+  // With one band kept by the screening, the warm band and its detour
+  // rival are both finished (BandsToFinish), and the one not kept goes on
+  // during the screening beside the kept one.  Each iteration sleeps one
+  // pause (in the edge hook).  Side by side, the last of the 8 iterations
+  // starts about 3 pauses after the first (the warm band's first iteration
+  // runs beside the class search, the rival's right after it).  Finished
+  // after the screening, the band not kept would start its last 2 or 3
+  // iterations only when the kept band's 4 had ended: at least 5 pauses.
+  TebConfig config;
+  config.selection_screening_keep = 1;
+  ASSERT_EQ(config.no_outer_iterations, 4);
+  const PlanRequest request = LoopRequest();
+  HomotopyTebPlanner planner(config, nullptr, 2);
+  IterationLog log;
+  // Long against an iteration's own work, also in a sanitizer build.
+  const std::chrono::milliseconds pause(30);
+  planner.SetEdgeHook(log.Hook(pause));
+  int side_by_side = 0;
+  for (int trial = 0; trial < 3; ++trial) {
+    planner.Reset();
+    planner.Plan(request);
+    ASSERT_NE(planner.MutableWarmBandForTesting(), nullptr);
+    TieLoop(planner.MutableWarmBandForTesting());
+    log.Take();
+    planner.Plan(request);
+    ASSERT_EQ(planner.detour_rivals(), trial + 1);
+    ASSERT_EQ(planner.candidates().size(), 2u);  // the warm band, the rival
+    for (const CandidateBand& c : planner.candidates()) {
+      EXPECT_EQ(c.outer_iterations, config.no_outer_iterations);
+    }
+    const std::vector<IterationRecord> records = log.Take();
+    ASSERT_EQ(records.size(), 2u * config.no_outer_iterations);
+    std::set<const TimedElasticBand*> bands;
+    for (const IterationRecord& r : records) bands.insert(r.band);
+    ASSERT_EQ(bands.size(), 2u);
+    if (records.back().time - records.front().time < 4.5 * pause) {
+      ++side_by_side;
+    }
+  }
+  EXPECT_GE(side_by_side, 1);
 }
 
 }  // namespace
