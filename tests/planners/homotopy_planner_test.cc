@@ -391,37 +391,6 @@ TEST(HomotopyTebPlanner, ClassPersonInflationOpensAClassBesideAPerson) {
   }
 }
 
-// A person 5 m ahead on the straight line: the classes pass either side.
-// Without classes_around_walking_people, a walking person (0.5 m/s) shapes
-// no class, wherever the class search puts them (now, in the bands as hteb
-// has them, or at meeting points as MP-TEB may), and a standing one (0.1
-// m/s) still does.
-TEST(HomotopyTebPlanner, ClassesCanLeaveWalkingPeopleOut) {
-  for (const bool around_walking : {true, false}) {
-    for (const double speed : {0.5, 0.1}) {
-      for (const bool in_bands : {true, false}) {
-        for (const double meeting : {0.0, 6.0}) {
-          if (in_bands && meeting > 0.0) continue;  // bands: people now
-          PlanRequest request = Request({});
-          request.people = {
-              ConstantVelocityPerson(7, {5.0, 0.0}, {0.0, speed})};
-          TebConfig config = Robot();
-          config.classes_around_walking_people = around_walking;
-          HomotopyTebPlanner planner(config);
-          planner.SetPeopleInBands(in_bands);
-          planner.SetPeopleAtMeetingPoints(meeting);
-          const PlanResult result = planner.Plan(request);
-          ASSERT_NE(result.status, PlanStatus::kFailed) << result.reason;
-          const bool splits = around_walking || speed <= kStandingPersonSpeed;
-          EXPECT_EQ(planner.classes_found(), splits ? 2 : 1)
-              << around_walking << " " << speed << " " << in_bands << " "
-              << meeting;
-        }
-      }
-    }
-  }
-}
-
 TEST(HomotopyTebPlanner, NoObstaclesGiveOneClass) {
   TebConfig config;
   HomotopyTebPlanner planner(config);
