@@ -8,7 +8,6 @@
 #include <limits>
 #include <memory>
 #include <mutex>
-#include <set>
 #include <utility>
 
 #include "glog/logging.h"
@@ -152,31 +151,6 @@ void RunOuterIterations(OuterIterations* iterations, PooledTaskArena* arena) {
   }
   arena->Execute(
       [&] { tbb::parallel_for(0, workers, [&](int) { iterations->Work(); }); });
-}
-
-// Removes the people who walk (and dynamic obstacles that move) faster
-// than kStandingPersonSpeed from `obstacles`: people are circles with their
-// track's id (AppendPeopleAsObstacles, AppendPeopleAtMeetingPoints, whose
-// circles have no velocity).
-void LeaveWalkingPeopleOut(const std::vector<PredictedPerson>& people,
-                           const Eigen::Vector2d& robot, double range,
-                           Obstacles* obstacles) {
-  std::set<int> walking;
-  for (const PredictedPerson& p : people) {
-    if (!(p.velocity.norm() <= kStandingPersonSpeed) &&
-        !((p.position - robot).norm() <= range)) {
-      walking.insert(p.id);
-    }
-  }
-  obstacles->erase(
-      std::remove_if(obstacles->begin(), obstacles->end(),
-                     [&](const Obstacle& o) {
-                       if (o.id >= 0 && walking.count(o.id) > 0) return true;
-                       return o.id < 0 && o.IsDynamic() &&
-                              !(o.velocity.norm() <= kStandingPersonSpeed) &&
-                              !(o.Distance(robot) <= range);
-                     }),
-      obstacles->end());
 }
 
 // SelectCandidate's rule for which candidates take part, and the cost they
@@ -409,11 +383,6 @@ class HomotopyTebPlanner::Cycle {
       } else {
         AppendPeopleAsObstacles(request_.people, &class_obstacles);
       }
-    }
-    if (!config_.classes_around_walking_people) {
-      LeaveWalkingPeopleOut(request_.people, request_.start.position(),
-                            config_.walking_people_class_range,
-                            &class_obstacles);
     }
     graph_ = std::make_unique<VisibilityGraph>(
         class_obstacles, request_.start.position(), request_.goal.position(),

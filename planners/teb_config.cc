@@ -153,13 +153,6 @@ const OptionTable<TebConfig>& TebConfig::Options() {
                    "accepted, not used (planners/README.md)")
            .Double("h_signature_threshold", &TebConfig::h_signature_threshold,
                    "", 0, 1000, "accepted, not used (planners/README.md)")
-           .Bool("classes_around_walking_people",
-                 &TebConfig::classes_around_walking_people,
-                 "hteb: the classes go around walking people too (false: "
-                 "around obstacles and people slower than 0.2 m/s)")
-           .Double("walking_people_class_range",
-                   &TebConfig::walking_people_class_range, "m", 0, 1e6,
-                   "hteb: walking people this near still shape the classes")
            .Bool("selection_alternative_time_cost",
                  &TebConfig::selection_alternative_time_cost,
                  "bands compared with the time cost replaced by their duration")

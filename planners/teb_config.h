@@ -15,9 +15,6 @@ namespace mpteb {
 // (its teb_config.h), so that a user's teb YAML works as it is.  Read with
 // ApplyYaml: a flat map of these names, optionally under a
 // `TebLocalPlannerROS:` key as in a ROS parameter file.
-// A person slower than this counts as standing (classes_around_walking_people).
-constexpr double kStandingPersonSpeed = 0.2;  // m/s
-
 struct TebConfig {
   // Robot.
   double max_vel_x = 0.4;            // m/s
@@ -93,17 +90,6 @@ struct TebConfig {
   // it on any other term.  Off, as teb's default.
   bool selection_alternative_time_cost = false;
   double h_signature_threshold = 0.1;
-  // mpteb's own: the class search goes around people who walk (faster than
-  // kStandingPersonSpeed) too, as teb's does around every dynamic obstacle.
-  // Where a walking person is now (or where the robot would meet them) is
-  // not where the band passes them, and in a crowd the classes around
-  // them send the bands on detours; the bands keep clear of them either
-  // way (dynamic-obstacle edges, MP-TEB's terms).  false: the classes go
-  // around obstacles and standing people only.
-  bool classes_around_walking_people = true;
-  // With it false: walking people within this distance of the robot still
-  // shape the classes (the side to pass them on is chosen now).
-  double walking_people_class_range = 2.0;  // m
   // mpteb's own: with several classes, every band first gets this many
   // outer iterations, the selection_screening_keep best bands by the
   // selection (with the hysteresis above) on those costs get the remaining
