@@ -73,18 +73,18 @@ void GiveWay::Reset() {
   lost_ = 0;
   done_.clear();
   via_.clear();
-  via_s_.clear();
 }
 
 std::vector<Eigen::Vector2d> GiveWay::Via(const PlanRequest& request) {
   if (via_.empty() || person_) return {};
   const double s_robot =
       ArcLength(path_, ProjectOntoPolyline(path_, request.start.position()));
-  while (!via_.empty() && s_robot >= via_s_.front() - kViaPassed) {
+  while (!via_.empty() && s_robot >= via_.front().s - kViaPassed) {
     via_.erase(via_.begin());
-    via_s_.erase(via_s_.begin());
   }
-  return via_;
+  std::vector<Eigen::Vector2d> points;
+  for (const ViaPoint& v : via_) points.push_back(v.position);
+  return points;
 }
 
 std::vector<Eigen::Vector2d> GiveWay::PlanAhead(
@@ -153,7 +153,7 @@ std::optional<Pose2d> GiveWay::Trigger(const PlanRequest& request) {
         }
       }
       if (s_mouth >= 0.0) {
-        s_end = s_mouth;
+        s_end = s_mouth + kBottleneckStep;
         while (s_end <= s_person && narrow_at(s_end)) s_end += kBottleneckStep;
         if (s_end > s_person || s_end - s_mouth > kMaxBottleneck) {
           s_mouth = -1.0;
@@ -191,13 +191,11 @@ std::optional<Pose2d> GiveWay::Trigger(const PlanRequest& request) {
     spot_ = {p.x(), p.y(), std::atan2(c.direction.y(), c.direction.x())};
     lost_ = 0;
     via_.clear();
-    via_s_.clear();
     if (s_mouth >= 0.0) {
       for (double s : {std::max(s_mouth - kViaBefore, 0.0),
                        s_end + kViaBefore}) {
-        via_.push_back(PointAlong(ahead, s, heading).position);
-        via_s_.push_back(
-            ArcLength(path_, ProjectOntoPolyline(path_, via_.back())));
+        const Eigen::Vector2d v = PointAlong(ahead, s, heading).position;
+        via_.push_back({v, ArcLength(path_, ProjectOntoPolyline(path_, v))});
       }
     }
     return spot_;

@@ -105,9 +105,12 @@ class GiveWay {
   std::vector<Eigen::Vector2d> path_;  // the plan ahead when it was chosen
   int lost_ = 0;
   std::set<int> done_;
-  // The bottleneck's via points and their arc lengths along path_.
-  std::vector<Eigen::Vector2d> via_;
-  std::vector<double> via_s_;
+  // The bottleneck's via points, with their arc lengths along path_.
+  struct ViaPoint {
+    Eigen::Vector2d position;
+    double s = 0.0;
+  };
+  std::vector<ViaPoint> via_;
 };
 
 }  // namespace mpteb

@@ -154,9 +154,8 @@ PlanResult MptebPlanner::Plan(const PlanRequest& request) {
     }
   }
   if (give_way_ && !spot) {
-    for (const Eigen::Vector2d& via : give_way_->Via(request)) {
-      inner.via_points.push_back(via);
-    }
+    const std::vector<Eigen::Vector2d> via = give_way_->Via(request);
+    inner.via_points.insert(inner.via_points.end(), via.begin(), via.end());
   }
   result = base_->Plan(inner);
   scene_.obstacles = nullptr;
