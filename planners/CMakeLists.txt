@@ -19,7 +19,6 @@ target_link_libraries(mpteb_planners_cgal PRIVATE
 mpteb_add_library(planners
   SOURCES
     band_checks.cc
-    braking_check.cc
     crowd_agent_config.cc
     crowd_agent_planner.cc
     dwa_config.cc
@@ -43,7 +42,6 @@ mpteb_add_library(planners
     $<TARGET_OBJECTS:mpteb_planners_cgal>
   HEADERS
     band_checks.h
-    braking_check.h
     crowd_agent_config.h
     crowd_agent_planner.h
     dwa_config.h

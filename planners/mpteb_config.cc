@@ -91,21 +91,6 @@ const OptionTable<MptebConfig::Selection>& SelectionOptions() {
   return *table;
 }
 
-const OptionTable<MptebConfig::Braking>& BrakingOptions() {
-  using B = MptebConfig::Braking;
-  static const auto* const table =
-      &(*new OptionTable<B>())
-           .Bool("enabled", &B::enabled,
-                 "scale the first command down until the robot can brake "
-                 "short of every person")
-           .Double("margin", &B::margin, "m", 0.0, 10.0,
-                   "kept beyond contact while braking, surface to surface")
-           .Double("period", &B::period, "s", 0.0, 10.0,
-                   "the command is held this long before braking (the "
-                   "control period)");
-  return *table;
-}
-
 // Where the keys of the flat `mpteb:` section of 2026-12-22 went.
 const std::vector<std::pair<const char*, const char*>>& RenamedKeys() {
   static const auto* const renamed =
@@ -181,7 +166,6 @@ const OptionTable<MptebConfig>& MptebConfig::Options() {
         .Group("class_search", &MptebConfig::class_search,
                &ClassSearchOptions())
         .Group("give_way", &MptebConfig::give_way, &GiveWayOptions())
-        .Group("braking", &MptebConfig::braking, &BrakingOptions())
         .Group("selection", &MptebConfig::selection, &SelectionOptions());
     for (const auto& [old_key, instead] : RenamedKeys()) {
       t->Renamed(old_key, instead);

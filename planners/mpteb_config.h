@@ -111,18 +111,6 @@ struct MptebConfig {
   };
   GiveWay give_way;
 
-  // The first command against the robot's braking distance (BrakingCheck,
-  // planners/braking_check.h): scaled down until, held for `period` and
-  // then braked at acc_lim_x on the same arc, it never takes the robot
-  // toward a person (walking on at constant velocity) closer than contact +
-  // `margin`.
-  struct Braking {
-    bool enabled = false;
-    double margin = 0.1;  // m, surface to surface
-    double period = 0.1;  // s, the control period
-  };
-  Braking braking;
-
   // hteb base: how the band to follow is chosen among the classes.
   struct Selection {
     // A band whose first poses collide with a predicted person counts as

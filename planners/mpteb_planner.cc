@@ -3,14 +3,11 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
-#include <cstdio>
 #include <limits>
 
 #include "glog/logging.h"
 #include "planners/band_checks.h"
-#include "planners/braking_check.h"
 #include "planners/homotopy_planner.h"
-#include "planners/stop_reason.h"
 #include "planners/teb_planner.h"
 
 namespace mpteb {
@@ -180,30 +177,6 @@ PlanResult MptebPlanner::Plan(const PlanRequest& request) {
       result.reason = kCollidesWithPrediction;
       result.v = 0.0;
       result.omega = 0.0;
-    }
-  }
-  if (result.status == PlanStatus::kOk && mpteb_.braking.enabled) {
-    BrakingCheckParams braking;
-    braking.robot_radius = teb_.footprint.CircumscribedRadius();
-    braking.acc_lim_x = teb_.acc_lim_x;
-    braking.period = mpteb_.braking.period;
-    braking.margin = mpteb_.braking.margin;
-    const BrakingLimit limit =
-        LimitForBraking(request.start, request.start_v, result.v, result.omega,
-                        request.people, braking);
-    if (limit.person_id >= 0) {
-      if (result.reason.empty()) {
-        char cause[96];
-        std::snprintf(cause, sizeof(cause),
-                      "person %d %.2f m %s within braking distance",
-                      limit.person_id, limit.distance, limit.bearing);
-        result.reason =
-            std::string(std::abs(limit.v) > kForwardSpeed ? "slowing: "
-                                                          : "stopped: ") +
-            cause;
-      }
-      result.v = limit.v;
-      result.omega = limit.omega;
     }
   }
   result.solve_ms = std::chrono::duration<double, std::milli>(

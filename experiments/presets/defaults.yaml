@@ -39,5 +39,4 @@ mpteb:
     passing_distance: 0.5
     fixed_width: {enabled: false, width: 2.5}
     band_ignores_people: false
-  braking: {enabled: false, margin: 0.1, period: 0.1}
   selection: {clear_of_predictions: true}

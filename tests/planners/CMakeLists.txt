@@ -27,8 +27,5 @@ mpteb_add_test(homotopy_test
 # The crowd baselines (orca, sf).
 mpteb_add_test(crowd_agent_test SOURCES crowd_agent_planner_test.cc DEPS mpteb::planners)
 
-# The first command against the braking distance.
-mpteb_add_test(braking_check_test SOURCES braking_check_test.cc DEPS mpteb::planners)
-
 # Reasons for stops, turns on the spot and reverses.
 mpteb_add_test(stop_reason_test SOURCES stop_reason_test.cc DEPS mpteb::planners)

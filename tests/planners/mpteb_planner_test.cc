@@ -7,7 +7,6 @@
 
 #include "framework/input_error.h"
 #include "gtest/gtest.h"
-#include "planners/braking_check.h"
 #include "planners/homotopy_planner.h"
 #include "planners/planner_factory.h"
 #include "planners/teb_planner.h"
@@ -248,34 +247,6 @@ TEST(MptebPlanner, StopsWhenAPersonIsOnTheFirstPoses) {
   EXPECT_EQ(result.omega, 0.0);
 }
 
-// The robot at 0.9 m/s, a person standing 1.2 m ahead whom the prediction
-// has walking away at 1 m/s: the band follows them, but if they stay, even
-// braking at once ends 0.81 m on, 0.39 m from them.  With the braking check
-// the command is zero and says why.
-TEST(MptebPlanner, BrakingCheckLimitsTheCommandToWhatCanStop) {
-  PlanRequest request;
-  request.goal = {8.0, 0.0, 0.0};
-  request.start_v = 0.9;
-  request.people = {Walker(1, {1.2, 0.0}, {1.0, 0.0})};
-  request.people[0].velocity = {0.0, 0.0};
-  MptebPlanner plain(Robot(), MptebConfig());
-  MptebPlanner braking(Robot(),
-                       Config("{braking: {enabled: true, margin: 0.1}}"));
-  const PlanResult a = plain.Plan(request);
-  const PlanResult b = braking.Plan(request);
-  ASSERT_EQ(a.status, PlanStatus::kOk);
-  ASSERT_EQ(b.status, PlanStatus::kOk);
-  EXPECT_GT(a.v, 0.0);
-  BrakingCheckParams params;
-  params.robot_radius = 0.2;
-  params.acc_lim_x = Robot().acc_lim_x;
-  EXPECT_FALSE(CommandCanBrake(request.start, request.start_v, a.v, a.omega,
-                               request.people, params));
-  EXPECT_EQ(b.v, 0.0);
-  EXPECT_EQ(b.omega, 0.0);
-  EXPECT_EQ(b.reason, "stopped: person 1 1.20 m ahead within braking distance");
-}
-
 TEST(MptebPlanner, CommandsAreFiniteAndWithinLimitsInRandomCrowds) {
   std::mt19937 rng(7);
   std::uniform_real_distribution<double> xy(-1.0, 7.0);
@@ -466,7 +437,6 @@ TEST(MptebConfig, ReadsTheSectionByMechanism) {
   EXPECT_FALSE(defaults.give_way.fixed_width.enabled);
   EXPECT_FALSE(defaults.give_way.band_ignores_people);
   EXPECT_TRUE(defaults.selection.clear_of_predictions);
-  EXPECT_FALSE(defaults.braking.enabled);
 
   const MptebConfig c = Config(
       "{delta_mp: 2, traffic_side: left, weight_optimaltime: 1, people: "
@@ -475,8 +445,7 @@ TEST(MptebConfig, ReadsTheSectionByMechanism) {
       "{enabled: true, distance: 0.25}}, give_way: {enabled: false, range: "
       "6, advance: 2.5, passing_distance: 0.6, fixed_width: {enabled: true, "
       "width: 3}, band_ignores_people: true}, selection: "
-      "{clear_of_predictions: false}, braking: {enabled: true, margin: 0.2, "
-      "period: 0.05}, terms: [predicted_human, "
+      "{clear_of_predictions: false}, terms: [predicted_human, "
       "personal_space], personal_space: {weight: 2}}");
   EXPECT_DOUBLE_EQ(c.delta_mp, 2.0);
   EXPECT_EQ(c.Side(), -1);
@@ -495,9 +464,6 @@ TEST(MptebConfig, ReadsTheSectionByMechanism) {
   EXPECT_DOUBLE_EQ(c.give_way.fixed_width.width, 3.0);
   EXPECT_TRUE(c.give_way.band_ignores_people);
   EXPECT_FALSE(c.selection.clear_of_predictions);
-  EXPECT_TRUE(c.braking.enabled);
-  EXPECT_DOUBLE_EQ(c.braking.margin, 0.2);
-  EXPECT_DOUBLE_EQ(c.braking.period, 0.05);
   EXPECT_EQ(c.terms,
             (std::vector<std::string>{"predicted_human", "personal_space"}));
   const auto terms = c.BuildTerms(nullptr);
