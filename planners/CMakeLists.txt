@@ -23,6 +23,7 @@ mpteb_add_library(planners
     crowd_agent_planner.cc
     dwa_config.cc
     dwa_planner.cc
+    evasion.cc
     give_way.cc
     h_signature.cc
     homotopy_planner.cc
@@ -46,6 +47,7 @@ mpteb_add_library(planners
     crowd_agent_planner.h
     dwa_config.h
     dwa_planner.h
+    evasion.h
     give_way.h
     h_signature.h
     homotopy_planner.h

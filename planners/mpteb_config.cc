@@ -91,6 +91,20 @@ const OptionTable<MptebConfig::Selection>& SelectionOptions() {
   return *table;
 }
 
+const OptionTable<MptebConfig::Evasion>& EvasionOptions() {
+  using E = MptebConfig::Evasion;
+  static const auto* const table =
+      &(*new OptionTable<E>())
+           .Bool("enabled", &E::enabled,
+                 "step out of the way of a person who would walk into the "
+                 "standing robot")
+           .Double("horizon", &E::horizon, "s", 0.1, 10.0,
+                   "how far ahead the rollouts look")
+           .Double("margin", &E::margin, "m", 0.0, 10.0,
+                   "standing is kept while it stays this far from everyone");
+  return *table;
+}
+
 // Where the keys of the flat `mpteb:` section of 2026-12-22 went.
 const std::vector<std::pair<const char*, const char*>>& RenamedKeys() {
   static const auto* const renamed =
@@ -166,6 +180,7 @@ const OptionTable<MptebConfig>& MptebConfig::Options() {
         .Group("class_search", &MptebConfig::class_search,
                &ClassSearchOptions())
         .Group("give_way", &MptebConfig::give_way, &GiveWayOptions())
+        .Group("evasion", &MptebConfig::evasion, &EvasionOptions())
         .Group("selection", &MptebConfig::selection, &SelectionOptions());
     for (const auto& [old_key, instead] : RenamedKeys()) {
       t->Renamed(old_key, instead);

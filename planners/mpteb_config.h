@@ -111,6 +111,17 @@ struct MptebConfig {
   };
   GiveWay give_way;
 
+  // When the robot would stand (no collision-free band, or a command
+  // without speed) and a person comes closer than contact + `margin`
+  // within `horizon` even so, it takes the reachable command that keeps the
+  // most clearance instead (Evade, planners/evasion.h).
+  struct Evasion {
+    bool enabled = true;
+    double horizon = 1.5;  // s
+    double margin = 0.1;   // m, surface to surface
+  };
+  Evasion evasion;
+
   // hteb base: how the band to follow is chosen among the classes.
   struct Selection {
     // A band whose first poses collide with a predicted person counts as

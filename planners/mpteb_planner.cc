@@ -3,11 +3,14 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <cstdio>
 #include <limits>
 
 #include "glog/logging.h"
 #include "planners/band_checks.h"
+#include "planners/evasion.h"
 #include "planners/homotopy_planner.h"
+#include "planners/stop_reason.h"
 #include "planners/teb_planner.h"
 
 namespace mpteb {
@@ -177,6 +180,25 @@ PlanResult MptebPlanner::Plan(const PlanRequest& request) {
       result.reason = kCollidesWithPrediction;
       result.v = 0.0;
       result.omega = 0.0;
+    }
+  }
+  if (mpteb_.evasion.enabled && (result.status == PlanStatus::kInfeasible ||
+                                 (result.status == PlanStatus::kOk &&
+                                  std::abs(result.v) <= kForwardSpeed))) {
+    EvasionParams params;
+    params.horizon = mpteb_.evasion.horizon;
+    params.margin = mpteb_.evasion.margin;
+    const Evasion e = Evade(request, teb_, params);
+    if (e.evade) {
+      char reason[96];
+      std::snprintf(reason, sizeof(reason),
+                    "evading person %d: %.2f m clear instead of %.2f standing",
+                    e.person_id, e.clearance, e.standing_clearance);
+      result.status = PlanStatus::kOk;
+      result.reason = reason;
+      result.v = e.v;
+      result.omega = e.omega;
+      result.trajectory = e.rollout;
     }
   }
   result.solve_ms = std::chrono::duration<double, std::milli>(

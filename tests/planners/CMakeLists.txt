@@ -27,5 +27,8 @@ mpteb_add_test(homotopy_test
 # The crowd baselines (orca, sf).
 mpteb_add_test(crowd_agent_test SOURCES crowd_agent_planner_test.cc DEPS mpteb::planners)
 
+# Stepping out of the way of a person who would walk into the robot.
+mpteb_add_test(evasion_test SOURCES evasion_test.cc DEPS mpteb::planners)
+
 # Reasons for stops, turns on the spot and reverses.
 mpteb_add_test(stop_reason_test SOURCES stop_reason_test.cc DEPS mpteb::planners)

@@ -7,6 +7,7 @@
 
 #include "framework/input_error.h"
 #include "gtest/gtest.h"
+#include "planners/evasion.h"
 #include "planners/homotopy_planner.h"
 #include "planners/planner_factory.h"
 #include "planners/teb_planner.h"
@@ -247,6 +248,29 @@ TEST(MptebPlanner, StopsWhenAPersonIsOnTheFirstPoses) {
   EXPECT_EQ(result.omega, 0.0);
 }
 
+// A person 1 m ahead walking into the standing robot at 1 m/s: no band is
+// clear of them, so without evasion MP-TEB stands; with it (the default)
+// it backs off or turns away, keeping more clearance over the next 1.5 s
+// than standing.
+TEST(MptebPlanner, EvasionStepsOutOfTheWayInsteadOfStanding) {
+  PlanRequest request;
+  request.goal = {6.0, 0.0, 0.0};
+  request.people = {Walker(1, {1.0, 0.0}, {-1.0, 0.0})};
+  MptebPlanner plain(Robot(), Config("{evasion: {enabled: false}}"));
+  MptebPlanner evading(Robot(), MptebConfig());
+  const PlanResult a = plain.Plan(request);
+  const PlanResult b = evading.Plan(request);
+  EXPECT_EQ(a.v, 0.0);
+  EXPECT_EQ(a.omega, 0.0);
+  ASSERT_EQ(b.status, PlanStatus::kOk);
+  EXPECT_EQ(b.reason.rfind("evading person 1: ", 0), 0u) << b.reason;
+  EXPECT_GE(b.v, -Robot().max_vel_x_backwards);
+  EXPECT_LE(b.v, Robot().max_vel_x);
+  EXPECT_LE(std::abs(b.omega), Robot().max_vel_theta);
+  EXPECT_GT(RolloutClearance(request, Robot(), b.v, b.omega, 1.5),
+            RolloutClearance(request, Robot(), 0.0, 0.0, 1.5) + 0.05);
+}
+
 TEST(MptebPlanner, CommandsAreFiniteAndWithinLimitsInRandomCrowds) {
   std::mt19937 rng(7);
   std::uniform_real_distribution<double> xy(-1.0, 7.0);
@@ -437,6 +461,7 @@ TEST(MptebConfig, ReadsTheSectionByMechanism) {
   EXPECT_FALSE(defaults.give_way.fixed_width.enabled);
   EXPECT_FALSE(defaults.give_way.band_ignores_people);
   EXPECT_TRUE(defaults.selection.clear_of_predictions);
+  EXPECT_TRUE(defaults.evasion.enabled);
 
   const MptebConfig c = Config(
       "{delta_mp: 2, traffic_side: left, weight_optimaltime: 1, people: "
@@ -445,7 +470,8 @@ TEST(MptebConfig, ReadsTheSectionByMechanism) {
       "{enabled: true, distance: 0.25}}, give_way: {enabled: false, range: "
       "6, advance: 2.5, passing_distance: 0.6, fixed_width: {enabled: true, "
       "width: 3}, band_ignores_people: true}, selection: "
-      "{clear_of_predictions: false}, terms: [predicted_human, "
+      "{clear_of_predictions: false}, evasion: {enabled: true, horizon: 2, "
+      "margin: 0.2}, terms: [predicted_human, "
       "personal_space], personal_space: {weight: 2}}");
   EXPECT_DOUBLE_EQ(c.delta_mp, 2.0);
   EXPECT_EQ(c.Side(), -1);
@@ -464,6 +490,9 @@ TEST(MptebConfig, ReadsTheSectionByMechanism) {
   EXPECT_DOUBLE_EQ(c.give_way.fixed_width.width, 3.0);
   EXPECT_TRUE(c.give_way.band_ignores_people);
   EXPECT_FALSE(c.selection.clear_of_predictions);
+  EXPECT_TRUE(c.evasion.enabled);
+  EXPECT_DOUBLE_EQ(c.evasion.horizon, 2.0);
+  EXPECT_DOUBLE_EQ(c.evasion.margin, 0.2);
   EXPECT_EQ(c.terms,
             (std::vector<std::string>{"predicted_human", "personal_space"}));
   const auto terms = c.BuildTerms(nullptr);
