@@ -12,5 +12,5 @@ perceptions: [sim]
 params: ../table1_params.yaml
 variants:
   - name: before
-    params: {mpteb: {give_way: {enabled: false}, selection: {clear_of_predictions: false}, priority_side: {margin_within_walls: false}, predicted_human: {weight: 50, constant_velocity_sample: {enabled: false}}, weight_optimaltime: 1}}
+    params: {mpteb: {give_way: {enabled: false}, evasion: {enabled: false}, selection: {clear_of_predictions: false}, priority_side: {margin_within_walls: false}, predicted_human: {weight: 50, constant_velocity_sample: {enabled: false}}, weight_optimaltime: 1}}
   - {name: default, params: {}}
