@@ -97,7 +97,8 @@ bool TebBandOptimizer::WillInitialise(const PlanRequest& request) const {
 void TebBandOptimizer::Prepare(const PlanRequest& request) {
   *optimizer_.mutable_options() = SolverOptions(*config_);
   band_.graph()->ClearEdges();
-  if (!WillInitialise(request)) {
+  const bool cold = WillInitialise(request);
+  if (!cold) {
     band_.UpdateAndPrune(request.start, request.goal, config_->min_samples);
   } else if (request.global_plan.size() >= 2) {
     std::vector<Pose2d> path = request.global_plan;
@@ -110,6 +111,9 @@ void TebBandOptimizer::Prepare(const PlanRequest& request) {
                        config_->min_samples,
                        config_->allow_init_with_backwards_motion);
     initialised_ = true;
+  }
+  if (cold && config_->init_turn_on_the_spot) {
+    band_.TurnOnTheSpotFirst(config_->max_vel_theta);
   }
   has_goal_ = true;
   last_goal_ = request.goal;

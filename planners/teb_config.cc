@@ -52,6 +52,9 @@ const OptionTable<TebConfig>& TebConfig::Options() {
            .Bool("allow_init_with_backwards_motion",
                  &TebConfig::allow_init_with_backwards_motion,
                  "a goal behind the robot starts a backwards band")
+           .Bool("init_turn_on_the_spot", &TebConfig::init_turn_on_the_spot,
+                 "a cold band whose path leaves behind the robot starts "
+                 "with a turn on the spot")
            .Bool("exact_arc_length", &TebConfig::exact_arc_length,
                  "velocities from the arc, not the chord, between poses")
            .Double("force_reinit_new_goal_dist",

@@ -38,6 +38,11 @@ struct TebConfig {
   int max_samples = 500;
   bool global_plan_overwrite_orientation = true;
   bool allow_init_with_backwards_motion = false;
+  // mpteb's own: a cold band whose path leaves behind the robot (more than
+  // 90 degrees from its heading) starts with a turn on the spot
+  // (TimedElasticBand::TurnOnTheSpotFirst); started facing away, the band
+  // settles for reversing along its path, and warm starts keep it.
+  bool init_turn_on_the_spot = true;
   bool exact_arc_length = false;
   double force_reinit_new_goal_dist = 1.0;                              // m
   double force_reinit_new_goal_angular = 0.5 * 3.14159265358979323846;  // rad

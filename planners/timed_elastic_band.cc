@@ -121,6 +121,26 @@ void TimedElasticBand::InitFromPath(const std::vector<Pose2d>& path,
   poses_.back()->set_fixed(true);
 }
 
+int TimedElasticBand::TurnOnTheSpotFirst(double max_vel_theta) {
+  CHECK_GT(max_vel_theta, 0.0);
+  CHECK_EQ(graph_.NumEdges(), 0) << "clear the edges before inserting poses";
+  if (NumPoses() < 2) return 0;
+  const Pose2d start = ToPose(poses_[0]);
+  const Eigen::Vector2d d = poses_[1]->position() - start.position();
+  if (d.norm() < 1e-6) return 0;
+  const double turn =
+      NormalizeAngle(std::atan2(d.y(), d.x()) - start.theta);
+  if (std::abs(turn) <= 0.5 * M_PI) return 0;
+  const double kMaxStep = 0.5;  // rad between inserted headings
+  const int steps = static_cast<int>(std::ceil(std::abs(turn) / kMaxStep));
+  const double step = turn / steps;
+  for (int k = 1; k <= steps; ++k) {
+    InsertPose(k, {start.x, start.y, NormalizeAngle(start.theta + k * step)});
+    InsertTimeDiff(k - 1, std::abs(step) / max_vel_theta);
+  }
+  return steps;
+}
+
 void TimedElasticBand::AutoResize(double dt_ref, double dt_hysteresis,
                                   int min_samples, int max_samples) {
   CHECK_EQ(graph_.NumEdges(), 0) << "clear the edges before resizing";

@@ -39,6 +39,16 @@ class TimedElasticBand {
   void InitFromPath(const std::vector<Pose2d>& path, double max_vel_x,
                     int min_samples, bool overwrite_orientation);
 
+  // A band whose first segment leaves more than 90 degrees from the start
+  // heading starts with a turn on the spot instead: poses at the start
+  // position whose headings step (at most 0.5 rad apart, each interval timed
+  // at max_vel_theta) from the start heading to the segment's direction.
+  // Without them the solver, starting from a start pose that faces away from
+  // the band, settles for reversing along the path (a local minimum that
+  // warm starts keep).  Returns the number of poses inserted.  Call after
+  // InitStraight or InitFromPath.
+  int TurnOnTheSpotFirst(double max_vel_theta);
+
   // teb's autoResize: splits intervals longer than dt_ref + hysteresis and
   // merges those shorter than dt_ref - hysteresis, within [min, max]
   // samples, until nothing changes.

@@ -75,13 +75,15 @@ TEST(Episode, FreezingAndReversingAreTimed) {
   still.scenario_overrides["people"] = YAML::Load("[{start: [0, 1.2]}]");
   EXPECT_EQ(RunEpisode(still).Metric("freezing_s"), 0.0);
 
-  // The goal behind the robot and a planner that may reverse.
+  // The goal behind the robot and a planner that may reverse (and does not
+  // start its band with a turn on the spot).
   EpisodeOptions back = Options("empty_world.yaml", "teb");
   back.scenario_overrides = YAML::Load(
       "robot: {start: [0, 0, 0], goal: [-1.0, 0], min_v: -0.3}\n"
       "simulation: {duration: 8}");
   back.params = YAML::Load(
-      "max_vel_x_backwards: 0.3\nweight_kinematics_forward_drive: 0");
+      "max_vel_x_backwards: 0.3\nweight_kinematics_forward_drive: 0\n"
+      "init_turn_on_the_spot: false");
   const EpisodeResult reversed = RunEpisode(back);
   EXPECT_GT(reversed.Metric("time_reversing_s"), 1.0);
   EXPECT_EQ(reversed.Metric("freezing_s"), 0.0);

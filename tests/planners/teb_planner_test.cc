@@ -40,6 +40,15 @@ BandFigures Figures(const std::vector<TrajectoryPoint>& t) {
   return f;
 }
 
+// Metres the trajectory drives backwards: |v| dt over its reversing samples.
+double BackwardDistance(const std::vector<TrajectoryPoint>& t) {
+  double d = 0.0;
+  for (size_t i = 0; i + 1 < t.size(); ++i) {
+    if (t[i].v < 0.0) d -= t[i].v * (t[i + 1].t - t[i].t);
+  }
+  return d;
+}
+
 void ExpectWithinLimits(const PlanResult& r, const TebConfig& c) {
   EXPECT_TRUE(std::isfinite(r.v));
   EXPECT_TRUE(std::isfinite(r.omega));
@@ -129,6 +138,29 @@ TEST(TebPlanner, GoalBehindTheRobotTurnsOrReverses) {
   EXPECT_TRUE(std::abs(result.omega) > 0.05 || result.v < -0.01)
       << "v " << result.v << " omega " << result.omega;
   EXPECT_NEAR(result.trajectory.back().x, -3.0, 1e-9);
+}
+
+TEST(TebPlanner, InitTurnOnTheSpotTurnsInsteadOfReversing) {
+  // The goal 4 m behind a robot at rest: started with a turn on the spot,
+  // the band turns and drives forward, never backwards.
+  Scene scene = StandardScene();
+  scene.request.obstacles.clear();
+  scene.request.goal = {-4.0, 0.0, M_PI};
+  scene.config.init_turn_on_the_spot = true;
+  TebPlanner planner(scene.config);
+  const PlanResult result = planner.Plan(scene.request);
+  ASSERT_EQ(result.status, PlanStatus::kOk) << result.reason;
+  ExpectWithinLimits(result, scene.config);
+  EXPECT_GT(std::abs(result.omega), 0.05);
+  EXPECT_LT(std::abs(result.v), 0.05);
+  EXPECT_LT(BackwardDistance(result.trajectory), 0.05);
+  EXPECT_NEAR(result.trajectory.back().x, -4.0, 1e-9);
+  // Without it the same request starts by backing away.
+  scene.config.init_turn_on_the_spot = false;
+  TebPlanner plain(scene.config);
+  const PlanResult reversing = plain.Plan(scene.request);
+  ASSERT_EQ(reversing.status, PlanStatus::kOk) << reversing.reason;
+  EXPECT_GT(BackwardDistance(reversing.trajectory), 0.3);
 }
 
 TEST(TebPlanner, TurnInPlaceWhenOnlyTheHeadingIsWrong) {

@@ -2,6 +2,7 @@
 
 #include <cmath>
 
+#include "framework/geometry.h"
 #include "gtest/gtest.h"
 
 namespace mpteb {
@@ -78,6 +79,50 @@ TEST(TimedElasticBand, InitFromPathInsertsUpToMinSamples) {
   // The middle pose of the plan points along the path to the next one.
   EXPECT_TRUE(band.pose(0)->fixed());
   EXPECT_DOUBLE_EQ(band.pose(band.NumPoses() - 1)->y(), 2.0);
+}
+
+TEST(TimedElasticBand, TurnOnTheSpotFirstWhenThePathLeavesBehind) {
+  TimedElasticBand band;
+  band.InitStraight({0, 0, 0}, {-3, 0, M_PI}, 1.0, 4, false);
+  const double duration = band.Duration();
+  // pi rad in steps of at most 0.5 rad: 7 poses at the start position.
+  ASSERT_EQ(band.TurnOnTheSpotFirst(0.5), 7);
+  ASSERT_EQ(band.NumPoses(), 11);
+  ASSERT_EQ(band.NumTimeDiffs(), 10);
+  for (int i = 1; i <= 7; ++i) {
+    EXPECT_DOUBLE_EQ(band.pose(i)->x(), 0.0) << i;
+    EXPECT_DOUBLE_EQ(band.pose(i)->y(), 0.0) << i;
+    EXPECT_FALSE(band.pose(i)->fixed()) << i;
+    EXPECT_NEAR(std::abs(NormalizeAngle(band.pose(i)->theta() -
+                                        band.pose(i - 1)->theta())),
+                M_PI / 7, 1e-12)
+        << i;
+    EXPECT_NEAR(band.time_diff(i - 1)->dt(), M_PI / 7 / 0.5, 1e-12) << i;
+  }
+  // The last turned pose faces along the path; the start keeps its pose.
+  EXPECT_NEAR(std::abs(band.pose(7)->theta()), M_PI, 1e-12);
+  EXPECT_TRUE(band.pose(0)->fixed());
+  EXPECT_DOUBLE_EQ(band.pose(0)->theta(), 0.0);
+  EXPECT_DOUBLE_EQ(band.pose(8)->x(), -1.0);
+  EXPECT_NEAR(band.Duration(), duration + M_PI / 0.5, 1e-9);
+}
+
+TEST(TimedElasticBand, TurnOnTheSpotFirstLeavesABandAheadAlone) {
+  TimedElasticBand band;
+  // The path leaves 80 degrees to the left: within 90, no turn first.
+  band.InitStraight({0, 0, 0}, {std::cos(1.396), std::sin(1.396), 0}, 1.0,
+                    3, false);
+  EXPECT_EQ(band.TurnOnTheSpotFirst(0.5), 0);
+  EXPECT_EQ(band.NumPoses(), 3);
+  // Degenerate: the first segment has no length (start at the goal).
+  band.InitStraight({1, 1, 0}, {1, 1, M_PI}, 1.0, 3, false);
+  EXPECT_EQ(band.TurnOnTheSpotFirst(0.5), 0);
+  // 100 degrees to the right: a turn of two steps, clockwise.
+  band.InitStraight({0, 0, 0}, {std::cos(-1.745), std::sin(-1.745), 0}, 1.0,
+                    3, false);
+  ASSERT_EQ(band.TurnOnTheSpotFirst(0.5), 4);
+  EXPECT_LT(band.pose(1)->theta(), 0.0);
+  EXPECT_NEAR(band.pose(4)->theta(), -1.745, 1e-12);
 }
 
 }  // namespace
