@@ -80,19 +80,18 @@ double RolloutClearance(const PlanRequest& request, const TebConfig& robot,
 }
 
 Evasion Evade(const PlanRequest& request, const TebConfig& robot,
-              const EvasionParams& params, double planned_v,
-              double planned_omega) {
+              const EvasionParams& params) {
   CHECK_GE(params.speed_steps, 1);
   CHECK_GE(params.turn_steps, 1);
   Evasion e;
   int person = -1;
-  e.planned_clearance = RolloutClearance(request, robot, planned_v,
-                                         planned_omega, params.horizon, &person);
+  e.standing_clearance =
+      RolloutClearance(request, robot, 0.0, 0.0, params.horizon, &person);
   e.person_id = person;
-  if (request.people.empty() || e.planned_clearance >= params.margin) {
+  if (request.people.empty() || e.standing_clearance >= params.margin) {
     return e;
   }
-  double best = e.planned_clearance + params.min_gain;
+  double best = e.standing_clearance + params.min_gain;
   const double v_min = -robot.max_vel_x_backwards;
   const double v_max = robot.max_vel_x;
   for (int i = 0; i <= params.speed_steps; ++i) {

@@ -35,9 +35,7 @@ struct Evasion {
   double v = 0.0;
   double omega = 0.0;
   int person_id = -1;  // the person whom standing would not keep clear of
-  // m, surface to surface: of the planned command (standing unless Evade
-  // was given one).
-  double planned_clearance = 0.0;
+  double standing_clearance = 0.0;  // m, surface to surface
   double clearance = 0.0;           // of the chosen rollout
   std::vector<TrajectoryPoint> rollout;
 };
@@ -54,13 +52,8 @@ double RolloutClearance(const PlanRequest& request, const TebConfig& robot,
                         std::vector<TrajectoryPoint>* rollout = nullptr,
                         double margin = 0.0, bool* approaches = nullptr);
 
-// The planned command (planned_v, planned_omega; zero: standing) is kept
-// unless its rollout comes within params.margin of a person; then the
-// reachable command that keeps the most clearance replaces it, if it gains
-// at least params.min_gain.
 Evasion Evade(const PlanRequest& request, const TebConfig& robot,
-              const EvasionParams& params, double planned_v = 0.0,
-              double planned_omega = 0.0);
+              const EvasionParams& params);
 
 }  // namespace mpteb
 

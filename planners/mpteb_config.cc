@@ -101,9 +101,7 @@ const OptionTable<MptebConfig::Evasion>& EvasionOptions() {
            .Double("horizon", &E::horizon, "s", 0.1, 10.0,
                    "how far ahead the rollouts look")
            .Double("margin", &E::margin, "m", 0.0, 10.0,
-                   "standing is kept while it stays this far from everyone")
-           .Bool("while_reversing", &E::while_reversing,
-                 "also when the command reverses");
+                   "standing is kept while it stays this far from everyone");
   return *table;
 }
 

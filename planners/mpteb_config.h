@@ -119,10 +119,6 @@ struct MptebConfig {
     bool enabled = true;
     double horizon = 1.5;  // s
     double margin = 0.1;   // m, surface to surface
-    // Also when the command reverses (the reverse limit is slower than
-    // people walk): the planned command's rollout instead of standing is
-    // what evading must beat.
-    bool while_reversing = false;
   };
   Evasion evasion;
 

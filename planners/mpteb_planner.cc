@@ -182,27 +182,18 @@ PlanResult MptebPlanner::Plan(const PlanRequest& request) {
       result.omega = 0.0;
     }
   }
-  // Standing, or backing away at the reverse limit (slower than people
-  // walk), is what a person who does not react walks into.
-  const bool standing =
-      result.status == PlanStatus::kInfeasible ||
-      (result.status == PlanStatus::kOk && std::abs(result.v) <= kForwardSpeed);
-  const bool reversing = result.status == PlanStatus::kOk &&
-                         result.v < -kForwardSpeed &&
-                         mpteb_.evasion.while_reversing;
-  if (mpteb_.evasion.enabled && (standing || reversing)) {
+  if (mpteb_.evasion.enabled && (result.status == PlanStatus::kInfeasible ||
+                                 (result.status == PlanStatus::kOk &&
+                                  std::abs(result.v) <= kForwardSpeed))) {
     EvasionParams params;
     params.horizon = mpteb_.evasion.horizon;
     params.margin = mpteb_.evasion.margin;
-    const Evasion e = standing ? Evade(request, teb_, params)
-                               : Evade(request, teb_, params, result.v,
-                                       result.omega);
+    const Evasion e = Evade(request, teb_, params);
     if (e.evade) {
       char reason[96];
       std::snprintf(reason, sizeof(reason),
-                    "evading person %d: %.2f m clear instead of %.2f %s",
-                    e.person_id, e.clearance, e.planned_clearance,
-                    standing ? "standing" : "reversing");
+                    "evading person %d: %.2f m clear instead of %.2f standing",
+                    e.person_id, e.clearance, e.standing_clearance);
       result.status = PlanStatus::kOk;
       result.reason = reason;
       result.v = e.v;

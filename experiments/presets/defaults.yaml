@@ -39,5 +39,5 @@ mpteb:
     passing_distance: 0.5
     fixed_width: {enabled: false, width: 2.5}
     band_ignores_people: false
-  evasion: {enabled: true, horizon: 1.5, margin: 0.1, while_reversing: false}
+  evasion: {enabled: true, horizon: 1.5, margin: 0.1}
   selection: {clear_of_predictions: true}

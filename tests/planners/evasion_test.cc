@@ -33,7 +33,7 @@ TEST(Evade, APersonPassingAtADistanceKeepsStanding) {
   request.people = {ConstantVelocityPerson(1, {1.5, 1.5}, {-1.3, 0.0})};
   const Evasion e = Evade(request, Limits(), EvasionParams());
   EXPECT_FALSE(e.evade);
-  EXPECT_NEAR(e.planned_clearance, 1.0, 0.01);
+  EXPECT_NEAR(e.standing_clearance, 1.0, 0.01);
 }
 
 TEST(Evade, StepsAsideFromAPersonWalkingIntoTheStandingRobot) {
@@ -46,9 +46,9 @@ TEST(Evade, StepsAsideFromAPersonWalkingIntoTheStandingRobot) {
   params.horizon = 3.0;
   const Evasion e = Evade(request, Limits(), params);
   EXPECT_EQ(e.person_id, 4);
-  EXPECT_NEAR(e.planned_clearance, -0.1, 1e-6);
+  EXPECT_NEAR(e.standing_clearance, -0.1, 1e-6);
   ASSERT_TRUE(e.evade);
-  EXPECT_GT(e.clearance, e.planned_clearance + params.min_gain);
+  EXPECT_GT(e.clearance, e.standing_clearance + params.min_gain);
   EXPECT_NEAR(e.clearance,
               RolloutClearance(request, Limits(), e.v, e.omega, 3.0), 1e-12);
   EXPECT_LE(std::abs(e.omega), Limits().max_vel_theta);
@@ -59,29 +59,6 @@ TEST(Evade, StepsAsideFromAPersonWalkingIntoTheStandingRobot) {
   EXPECT_EQ(e.rollout.front().x, 0.0);
   // With 1.5 s to look ahead the person is not yet a threat.
   EXPECT_FALSE(Evade(request, Limits(), EvasionParams()).evade);
-}
-
-TEST(Evade, APlannedReverseIsWhatEvadingMustBeat) {
-  PlanRequest request = Standing();
-  request.start_v = -0.2;
-  EvasionParams params;
-  params.horizon = 3.0;
-  // Backing away from a person who walks past 0.4 m to the left does not
-  // keep them off (they reach it at about 2.4 s): the reverse is replaced,
-  // by a move to the right.
-  request.people = {ConstantVelocityPerson(4, {2.6, 0.4}, {-1.3, 0.0})};
-  const Evasion e = Evade(request, Limits(), params, -0.2, 0.0);
-  EXPECT_NEAR(e.planned_clearance,
-              RolloutClearance(request, Limits(), -0.2, 0.0, 3.0), 1e-12);
-  EXPECT_LT(e.planned_clearance, params.margin);
-  ASSERT_TRUE(e.evade);
-  EXPECT_GT(e.clearance, e.planned_clearance + params.min_gain);
-  EXPECT_LT(e.rollout.back().y, 0.0) << e.v << " " << e.omega;
-  // Backing away from someone standing 1 m ahead keeps them off: kept.
-  request.people = {ConstantVelocityPerson(1, {1.0, 0.0}, {0.0, 0.0})};
-  const Evasion kept = Evade(request, Limits(), params, -0.2, 0.0);
-  EXPECT_FALSE(kept.evade);
-  EXPECT_GE(kept.planned_clearance, params.margin);
 }
 
 TEST(RolloutClearance, AStaticObstacleRefusesTheRollout) {
@@ -154,12 +131,12 @@ TEST(Evade, DegenerateInputsStayFinite) {
   PlanRequest request = Standing();
   request.people = {ConstantVelocityPerson(1, {0.0, 0.0}, {0.0, 0.0})};
   const Evasion e = Evade(request, Limits(), EvasionParams());
-  EXPECT_TRUE(std::isfinite(e.planned_clearance));
+  EXPECT_TRUE(std::isfinite(e.standing_clearance));
   EXPECT_TRUE(std::isfinite(e.v));
   EXPECT_TRUE(std::isfinite(e.omega));
   EvasionParams zero;
   zero.horizon = 0.0;
-  EXPECT_TRUE(std::isfinite(Evade(request, Limits(), zero).planned_clearance));
+  EXPECT_TRUE(std::isfinite(Evade(request, Limits(), zero).standing_clearance));
 }
 
 }  // namespace
