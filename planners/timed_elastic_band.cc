@@ -128,8 +128,7 @@ int TimedElasticBand::TurnOnTheSpotFirst(double max_vel_theta) {
   const Pose2d start = ToPose(poses_[0]);
   const Eigen::Vector2d d = poses_[1]->position() - start.position();
   if (d.norm() < 1e-6) return 0;
-  const double turn =
-      NormalizeAngle(std::atan2(d.y(), d.x()) - start.theta);
+  const double turn = NormalizeAngle(std::atan2(d.y(), d.x()) - start.theta);
   if (std::abs(turn) <= 0.5 * M_PI) return 0;
   const double kMaxStep = 0.5;  // rad between inserted headings
   const int steps = static_cast<int>(std::ceil(std::abs(turn) / kMaxStep));

@@ -110,16 +110,16 @@ TEST(TimedElasticBand, TurnOnTheSpotFirstWhenThePathLeavesBehind) {
 TEST(TimedElasticBand, TurnOnTheSpotFirstLeavesABandAheadAlone) {
   TimedElasticBand band;
   // The path leaves 80 degrees to the left: within 90, no turn first.
-  band.InitStraight({0, 0, 0}, {std::cos(1.396), std::sin(1.396), 0}, 1.0,
-                    3, false);
+  band.InitStraight({0, 0, 0}, {std::cos(1.396), std::sin(1.396), 0}, 1.0, 3,
+                    false);
   EXPECT_EQ(band.TurnOnTheSpotFirst(0.5), 0);
   EXPECT_EQ(band.NumPoses(), 3);
   // Degenerate: the first segment has no length (start at the goal).
   band.InitStraight({1, 1, 0}, {1, 1, M_PI}, 1.0, 3, false);
   EXPECT_EQ(band.TurnOnTheSpotFirst(0.5), 0);
   // 100 degrees to the right: a turn of two steps, clockwise.
-  band.InitStraight({0, 0, 0}, {std::cos(-1.745), std::sin(-1.745), 0}, 1.0,
-                    3, false);
+  band.InitStraight({0, 0, 0}, {std::cos(-1.745), std::sin(-1.745), 0}, 1.0, 3,
+                    false);
   ASSERT_EQ(band.TurnOnTheSpotFirst(0.5), 4);
   EXPECT_LT(band.pose(1)->theta(), 0.0);
   EXPECT_NEAR(band.pose(4)->theta(), -1.745, 1e-12);
